@@ -1,0 +1,79 @@
+# The library: one object library, linked into a shared (versioned soname) and a static archive.
+#
+# Every ISA folder is compiled with its own flags and nothing else; api/, dispatch/, common/,
+# portable/ and ball/ are compiled for the baseline only (a stray AVX instruction in a shared
+# file would crash a NAO). New kernel files are picked up by the globs: add a file, re-run cmake.
+
+file(GLOB RVK_BASE_SOURCES CONFIGURE_DEPENDS
+  api/*.cc dispatch/*.cc common/*.cc portable/*.cc ball/*.cc)
+file(GLOB RVK_SSSE3_SOURCES CONFIGURE_DEPENDS ssse3/*.cc)
+file(GLOB RVK_AVX2_SOURCES CONFIGURE_DEPENDS avx2/*.cc)
+file(GLOB RVK_NEON_SOURCES CONFIGURE_DEPENDS neon/*.cc)
+
+set(RVK_SOURCES ${RVK_BASE_SOURCES})
+set(RVK_ISA_DEFINES)
+if(RVK_HAVE_SSSE3)
+  list(APPEND RVK_SOURCES ${RVK_SSSE3_SOURCES})
+  set_source_files_properties(${RVK_SSSE3_SOURCES} PROPERTIES COMPILE_OPTIONS "-mssse3")
+  list(APPEND RVK_ISA_DEFINES RVK_HAVE_SSSE3=1)
+endif()
+if(RVK_HAVE_AVX2)
+  list(APPEND RVK_SOURCES ${RVK_AVX2_SOURCES})
+  # AVX2 only: no FMA, so the compiler cannot contract a*b+c and change float results.
+  set_source_files_properties(${RVK_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  list(APPEND RVK_ISA_DEFINES RVK_HAVE_AVX2=1)
+endif()
+if(RVK_HAVE_NEON)
+  list(APPEND RVK_SOURCES ${RVK_NEON_SOURCES})
+  # NEON is baseline on AArch64; forbid fused multiply-add contraction for bit-identity.
+  set_source_files_properties(${RVK_NEON_SOURCES} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  list(APPEND RVK_ISA_DEFINES RVK_HAVE_NEON=1)
+endif()
+
+find_package(Threads REQUIRED)
+
+add_library(rvk_objects OBJECT ${RVK_SOURCES})
+target_include_directories(rvk_objects
+  PUBLIC
+    "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+    "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+  PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rvk_objects PRIVATE RVK_BUILDING=1 ${RVK_ISA_DEFINES})
+# Exact float arithmetic everywhere: no contraction, no fast-math.
+target_compile_options(rvk_objects PRIVATE -Wall -Wextra -ffp-contract=off -fno-math-errno)
+set_target_properties(rvk_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  C_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+if(TARGET Eigen3::Eigen)
+  target_link_libraries(rvk_objects PRIVATE Eigen3::Eigen)
+endif()
+
+add_library(rvk SHARED $<TARGET_OBJECTS:rvk_objects>)
+target_include_directories(rvk PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:include>")
+target_link_libraries(rvk PRIVATE Threads::Threads)
+set_target_properties(rvk PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${RVK_ABI_VERSION}
+  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/rvk.map")
+# Belt and braces beside -fvisibility=hidden: the version script exports rvk_* and nothing else.
+target_link_options(rvk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/rvk.map"
+  "LINKER:--no-undefined")
+
+add_library(rvk_static STATIC $<TARGET_OBJECTS:rvk_objects>)
+target_include_directories(rvk_static PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:include>")
+target_link_libraries(rvk_static PUBLIC Threads::Threads)
+set_target_properties(rvk_static PROPERTIES OUTPUT_NAME rvk)
+
+# For tests and benchmarks that need the internal headers beside the public ABI.
+add_library(rvk_internal INTERFACE)
+target_include_directories(rvk_internal INTERFACE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rvk_internal INTERFACE ${RVK_ISA_DEFINES})
+target_link_libraries(rvk_internal INTERFACE rvk_static)

@@ -1,0 +1,38 @@
+// rvk_selected_isa: which path each kernel family would take now.
+#include "kernels/common/split.h"
+#include "rvk/rvk.h"
+
+namespace rvk {
+const IsaTable<SplitRowFn>& split_table();
+
+// (HCL: declare its table accessors here.)
+
+
+// (CNS: declare its table accessor here.)
+
+
+// (Histogram and ball: declare their table accessors here.)
+
+
+}  // namespace rvk
+
+extern "C" {
+
+RVK_API int32_t rvk_selected_isa(int32_t kernel) {
+  switch (kernel) {
+    case RVK_KERNEL_SPLIT: return rvk::pick_isa(rvk::split_table().paths());
+
+      // (HCL cases here.)
+
+
+      // (CNS case here.)
+
+
+      // (Histogram and ball cases here.)
+
+
+    default: return RVK_ERR_BAD_PARAM;
+  }
+}
+
+}  // extern "C"

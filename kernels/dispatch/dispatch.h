@@ -1,0 +1,104 @@
+// ISA selection: CPU detection (once, race-free), the RVK_ISA restriction, and the rule that
+// picks one path per kernel. Compiled for the baseline only.
+#ifndef RVK_KERNELS_DISPATCH_DISPATCH_H
+#define RVK_KERNELS_DISPATCH_DISPATCH_H
+
+#include <cstdint>
+
+#include "rvk/rvk.h"
+
+namespace rvk {
+
+// Mask of the RVK_ISA_* paths compiled into this build.
+uint32_t compiled_isas();
+// Mask of compiled paths this CPU and OS can run (detected once; thread-safe).
+uint32_t supported_isas();
+// Current restriction (RVK_ISA_AUTO or one ISA bit); the first call reads RVK_ISA.
+int32_t isa_limit();
+// Sets the restriction; returns an RVK status.
+int32_t set_isa_limit(int32_t isa);
+// Rank used for "no wider than": portable 0, ssse3 1, avx2 2, neon 1.
+int isa_rank(int32_t isa);
+
+// The widest ISA bit in `kernel_paths` (the paths a kernel implements) that is compiled,
+// supported and allowed by the current restriction. Portable is always present.
+int32_t pick_isa(uint32_t kernel_paths);
+
+// A kernel's per-ISA implementations; a null entry means "no such path".
+template <class Fn>
+struct IsaTable {
+  Fn portable;
+  Fn ssse3;
+  Fn avx2;
+  Fn neon;
+
+  uint32_t paths() const {
+    return RVK_ISA_PORTABLE | (ssse3 ? RVK_ISA_SSSE3 : 0u) | (avx2 ? RVK_ISA_AVX2 : 0u) |
+           (neon ? RVK_ISA_NEON : 0u);
+  }
+  Fn get(int32_t isa) const {
+    switch (isa) {
+      case RVK_ISA_SSSE3: return ssse3;
+      case RVK_ISA_AVX2: return avx2;
+      case RVK_ISA_NEON: return neon;
+      default: return portable;
+    }
+  }
+  // The implementation to use for this call, and which ISA that is.
+  Fn select(int32_t* isa_out = nullptr) const {
+    const int32_t isa = pick_isa(paths());
+    if (isa_out) *isa_out = isa;
+    return get(isa);
+  }
+};
+
+// Sets MXCSR to its default (round to nearest, exceptions masked, no FTZ/DAZ) for a scope
+// on x86, so float-based SIMD paths give the documented bytes whatever the caller's mode.
+class ScopedDefaultFloatEnv {
+ public:
+  ScopedDefaultFloatEnv();
+  ~ScopedDefaultFloatEnv();
+  ScopedDefaultFloatEnv(const ScopedDefaultFloatEnv&) = delete;
+  ScopedDefaultFloatEnv& operator=(const ScopedDefaultFloatEnv&) = delete;
+
+ private:
+  uint64_t saved_;
+};
+
+}  // namespace rvk
+
+// Declares `name` in each ISA namespace that this build compiles; use in an ISA-family header.
+#define RVK_DECLARE_ALL_ISAS(decl) \
+  namespace portable {             \
+  decl;                            \
+  }                                \
+  namespace ssse3 {                \
+  decl;                            \
+  }                                \
+  namespace avx2 {                 \
+  decl;                            \
+  }                                \
+  namespace neon {                 \
+  decl;                            \
+  }
+
+// Builds an IsaTable entry list {portable::f, ssse3::f or nullptr, ...} from compile options.
+#if defined(RVK_HAVE_SSSE3)
+#define RVK_IF_SSSE3(x) x
+#else
+#define RVK_IF_SSSE3(x) nullptr
+#endif
+#if defined(RVK_HAVE_AVX2)
+#define RVK_IF_AVX2(x) x
+#else
+#define RVK_IF_AVX2(x) nullptr
+#endif
+#if defined(RVK_HAVE_NEON)
+#define RVK_IF_NEON(x) x
+#else
+#define RVK_IF_NEON(x) nullptr
+#endif
+#define RVK_ISA_TABLE(fn) \
+  { portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), RVK_IF_NEON(neon::fn) }
+
+#endif  // RVK_KERNELS_DISPATCH_DISPATCH_H

@@ -1,0 +1,34 @@
+#include "tests/support/isa.h"
+
+#include <cstdlib>
+
+namespace rvk_test {
+
+std::vector<int32_t> supported_isas() {
+  std::vector<int32_t> out;
+  const uint32_t mask = rvk_isas_supported();
+  for (int32_t isa : {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON})
+    if (mask & static_cast<uint32_t>(isa)) out.push_back(isa);
+  return out;
+}
+
+std::vector<int32_t> simd_isas() {
+  std::vector<int32_t> out;
+  for (int32_t isa : supported_isas())
+    if (isa != RVK_ISA_PORTABLE) out.push_back(isa);
+  return out;
+}
+
+std::string isa_param_name(const ::testing::TestParamInfo<int32_t>& info) {
+  return rvk_isa_name(info.param);
+}
+
+ScopedIsa::ScopedIsa(int32_t isa) : saved_(rvk_get_isa()) {
+  if (rvk_set_isa(isa) != RVK_OK) {
+    ADD_FAILURE() << "cannot select ISA " << rvk_isa_name(isa);
+  }
+}
+
+ScopedIsa::~ScopedIsa() { rvk_set_isa(saved_); }
+
+}  // namespace rvk_test

@@ -1,0 +1,51 @@
+// Per-ISA test instantiation (Highway style): one test body, run once per ISA path that this
+// build compiled and this CPU supports. The fixture restricts the library to that ISA and checks
+// that the kernel really selected it.
+#ifndef RVK_TESTS_SUPPORT_ISA_H
+#define RVK_TESTS_SUPPORT_ISA_H
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <initializer_list>
+#include <vector>
+
+#include "rvk/rvk.h"
+
+namespace rvk_test {
+
+// Every supported ISA bit, portable first.
+std::vector<int32_t> supported_isas();
+// Supported ISAs other than portable (the ones compared against the reference).
+std::vector<int32_t> simd_isas();
+std::string isa_param_name(const ::testing::TestParamInfo<int32_t>& info);
+
+// Restricts the library to one ISA for the lifetime of the object.
+class ScopedIsa {
+ public:
+  explicit ScopedIsa(int32_t isa);
+  ~ScopedIsa();
+
+ private:
+  int32_t saved_;
+};
+
+// Fixture for tests parameterised by ISA: GetParam() is an RVK_ISA_* bit.
+class IsaTest : public ::testing::TestWithParam<int32_t> {
+ protected:
+  int32_t isa() const { return GetParam(); }
+};
+
+}  // namespace rvk_test
+
+// Instantiates a parameterised suite over every supported SIMD ISA (none: the suite is
+// reported as not instantiated, which GoogleTest allows by the macro below).
+#define RVK_INSTANTIATE_FOR_SIMD_ISAS(suite)                                              \
+  GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(suite);                                   \
+  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::simd_isas()),      \
+                           ::rvk_test::isa_param_name)
+#define RVK_INSTANTIATE_FOR_ALL_ISAS(suite)                                               \
+  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::supported_isas()), \
+                           ::rvk_test::isa_param_name)
+
+#endif

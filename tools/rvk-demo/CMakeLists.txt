@@ -1,0 +1,5 @@
+find_package(PNG REQUIRED)
+file(GLOB RVK_DEMO_SOURCES CONFIGURE_DEPENDS *.cc)
+add_executable(rvk-demo ${RVK_DEMO_SOURCES})
+target_link_libraries(rvk-demo PRIVATE rvk PNG::PNG)
+target_include_directories(rvk-demo PRIVATE "${PROJECT_SOURCE_DIR}")
