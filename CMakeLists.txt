@@ -50,6 +50,7 @@ configure_file(cmake/rvk_version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/rvk/r
 
 find_package(Eigen3 3.3 QUIET NO_MODULE)
 add_subdirectory(kernels)
+include(cmake/install.cmake)
 
 if(RVK_BUILD_TOOLS)
   add_subdirectory(tools/rvk-demo)

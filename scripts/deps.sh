@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages a stage needs (as root; with sudo otherwise), only if missing.
+#   scripts/deps.sh demo   build tools + libpng (enough for the library and the demo)
+#   scripts/deps.sh test   + GoogleTest, Google Benchmark, OpenCV, libyuv, Eigen, qemu-user,
+#                            python3-numpy, python3-pytest
+set -euo pipefail
+stage=${1:-test}
+pkgs=(build-essential cmake pkg-config libpng-dev libeigen3-dev)
+if [ "$stage" != demo ]; then
+  pkgs+=(libgtest-dev libbenchmark-dev libopencv-dev libyuv-dev qemu-user python3-numpy python3-pytest)
+fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "Installing: ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO=sudo
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
