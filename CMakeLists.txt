@@ -23,6 +23,7 @@ option(RVK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RVK_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(RVK_BUILD_TOOLS "Build tools/rvk-demo" ON)
 option(RVK_WITH_ORACLES "Use OpenCV and libyuv as test oracles and benchmark peers" ON)
+option(RVK_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; instruments the library)" OFF)
 
 # Which ISA folders apply to this target processor.
 set(RVK_X86 OFF)
@@ -49,6 +50,11 @@ endif()
 configure_file(cmake/rvk_version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/rvk/rvk_version.h" @ONLY)
 
 find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(RVK_BUILD_FUZZERS)
+  # Instrument the library for coverage and memory errors; the harnesses link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_subdirectory(kernels)
 include(cmake/install.cmake)
 
@@ -63,4 +69,9 @@ endif()
 
 if(RVK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(RVK_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

@@ -61,8 +61,11 @@ set_target_properties(rvk PROPERTIES
   SOVERSION ${RVK_ABI_VERSION}
   LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/rvk.map")
 # Belt and braces beside -fvisibility=hidden: the version script exports rvk_* and nothing else.
-target_link_options(rvk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/rvk.map"
-  "LINKER:--no-undefined")
+target_link_options(rvk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/rvk.map")
+if(NOT RVK_BUILD_FUZZERS)
+  # (clang's sanitizer runtimes are resolved by the executable, so not in fuzz builds)
+  target_link_options(rvk PRIVATE "LINKER:--no-undefined")
+endif()
 
 add_library(rvk_static STATIC $<TARGET_OBJECTS:rvk_objects>)
 target_include_directories(rvk_static PUBLIC

@@ -3,12 +3,19 @@
 #   scripts/deps.sh demo   build tools + libpng (enough for the library and the demo)
 #   scripts/deps.sh test   + GoogleTest, Google Benchmark, OpenCV, libyuv, Eigen, qemu-user,
 #                            python3-numpy, python3-pytest
+#   scripts/deps.sh fuzz   clang + its sanitizer/libFuzzer runtime
+#   scripts/deps.sh abi    libabigail (abidw, abidiff)
 set -euo pipefail
 stage=${1:-test}
 pkgs=(build-essential cmake pkg-config libpng-dev libeigen3-dev)
-if [ "$stage" != demo ]; then
-  pkgs+=(libgtest-dev libbenchmark-dev libopencv-dev libyuv-dev qemu-user python3-numpy python3-pytest)
-fi
+case "$stage" in
+  demo) ;;
+  test) pkgs+=(libgtest-dev libbenchmark-dev libopencv-dev libyuv-dev qemu-user python3-numpy python3-pytest
+               python3-venv python3-pip binutils) ;;
+  fuzz) pkgs=(clang libclang-rt-14-dev) ;;
+  abi) pkgs=(abigail-tools) ;;
+  *) echo "unknown stage $stage" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,10 +1,51 @@
 #!/usr/bin/env bash
-# Builds rvk (Release, build/) and runs every test: the GoogleTest suite for every ISA this CPU
-# has, the emulated robot CPUs (qemu), the Python package's tests — all through ctest.
+# Builds rvk and runs every test. Stages (all by default; pick with RVK_TEST_STAGES="..."):
+#   release  Release build in build/, the whole ctest suite: GoogleTest for every ISA this CPU
+#            has, emulated robot CPUs (qemu), Python package, install + consumers, ABI checks
+#   asan     the GoogleTest suite under ASan + UBSan (-fno-sanitize-recover)
+#   tsan     the thread-safety stress program under TSan
+#   abi      libabigail: the ABI of librvk.so against the committed baseline
+#   fuzz     every libFuzzer harness for RVK_FUZZ_SECONDS (default 45) seconds
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/deps.sh test
+stages=${RVK_TEST_STAGES:-"release asan tsan abi fuzz"}
 jobs=$(nproc)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$jobs"
-(cd build && ctest -j"$jobs" --output-on-failure --timeout 1800)
+scripts/deps.sh test
+has() { [[ " $stages " == *" $1 "* ]]; }
+banner() { printf '\n==== %s ====\n' "$*"; }
+
+if has release; then
+  banner "release: build and ctest"
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j"$jobs"
+  (cd build && ctest -j"$jobs" --output-on-failure --timeout 1800)
+fi
+
+if has asan; then
+  banner "asan: GoogleTest suite under AddressSanitizer + UndefinedBehaviorSanitizer"
+  cmake --preset asan -DRVK_BUILD_TOOLS=OFF >/dev/null
+  cmake --build build-asan -j"$jobs" --target rvk_tests
+  # The exhaustive 2^24 sweeps run natively above; here everything else, every ISA.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    build-asan/tests/rvk_tests --gtest_filter='-*Exhaustive*' --gtest_brief=1
+fi
+
+if has tsan; then
+  banner "tsan: thread-safety stress under ThreadSanitizer"
+  cmake --preset tsan -DRVK_BUILD_TOOLS=OFF -DRVK_WITH_ORACLES=OFF >/dev/null
+  cmake --build build-tsan -j"$jobs" --target rvk_stress
+  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/rvk_stress 8 12
+fi
+
+if has abi; then
+  banner "abi: libabigail check against tests/abi/librvk.abi"
+  scripts/deps.sh abi
+  tests/abi/check_abi.sh
+fi
+
+if has fuzz; then
+  banner "fuzz: bounded libFuzzer runs"
+  scripts/deps.sh fuzz
+  scripts/fuzz.sh "${RVK_FUZZ_SECONDS:-45}"
+fi
+banner "all stages passed: $stages"
