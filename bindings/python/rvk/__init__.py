@@ -1,0 +1,32 @@
+"""rvk: robot vision kernels (SIMD image kernels for robot-soccer vision) from Python.
+
+A pure-Python ctypes binding of librvk's C ABI (include/rvk/rvk.h). The library is searched
+in: $RVK_LIBRARY (a file, or a folder holding it), this package's folder, the source tree's
+build/kernels, then the system (ctypes.util.find_library("rvk")); its ABI version must equal
+rvk.ABI_VERSION.
+
+    import rvk
+    planes = rvk.split(frame)            # frame: numpy uint8 (H, 2W) YUYV
+    gray, cls = planes["gray"], planes["class"]
+
+Constants of rvk.h are here without their RVK_ prefix (rvk.CLASS_FIELD, rvk.ISA_AVX2,
+rvk.ERR_ODD_WIDTH, ...). numpy is optional: bytes-like frames work without it.
+"""
+
+from . import _capi
+from ._capi import ABI_VERSION, Error, LibraryError, SplitParams, UnavailableError
+from ._core import (abi_version, compiled_isas, get_isa, isa_name, library_path, selected_isa,
+                    set_isa, status_string, supported_isas, version)
+from .demo import render_demo_frame
+from .split import split
+
+for _name, _value in _capi.constants().items():
+    globals()[_name[len("RVK_"):]] = _value
+del _name, _value
+
+__version__ = version()
+
+__all__ = ["ABI_VERSION", "Error", "LibraryError", "SplitParams", "UnavailableError",
+           "abi_version", "compiled_isas", "get_isa", "isa_name", "library_path",
+           "render_demo_frame", "selected_isa", "set_isa", "split", "status_string",
+           "supported_isas", "version"]

@@ -1,0 +1,319 @@
+"""The C ABI of librvk, declared once: constants, structs, functions, loading, status errors.
+
+Everything that must match include/rvk/rvk.h lives in this module, and
+tests/test_header.py parses the header and checks it against this module:
+every ``#define RVK_*`` integer, every ``typedef struct`` (field names, order, types, size)
+and every ``RVK_API`` function (restype and argtypes). To bind a new C function, add one line
+to FUNCTIONS (and its constants / struct here), then write its Pythonic wrapper elsewhere.
+
+Type conventions: only fixed-width ctypes types. ``uint8_t*`` / ``const uint8_t*`` (pixel
+data) are ``c_void_p`` so that wrappers pass integer addresses of numpy arrays or buffers
+without building ctypes arrays; ``const char*`` is ``c_char_p``; a struct pointer is
+``POINTER(TheStruct)``.
+"""
+
+import ctypes
+import ctypes.util
+import os
+import sys
+from ctypes import POINTER, c_char_p, c_double, c_int32, c_int64, c_uint32, c_uint64, c_void_p
+from pathlib import Path
+from types import SimpleNamespace
+
+# The ABI these bindings were written for (RVK_ABI_VERSION, the soname's major number).
+ABI_VERSION = 1
+
+# ---- #define constants of rvk.h (checked value by value against the header) ----------------
+
+RVK_OK = 0
+RVK_ERR_NULL_POINTER = -1
+RVK_ERR_BAD_SIZE = -2
+RVK_ERR_STRIDE_TOO_SMALL = -3
+RVK_ERR_ODD_WIDTH = -4
+RVK_ERR_SIZE_OVERFLOW = -5
+RVK_ERR_BAD_PARAM = -6
+RVK_ERR_BAD_STRUCT_SIZE = -7
+RVK_ERR_CORRUPT_DATA = -8
+RVK_ERR_INCOMPATIBLE_DATA = -9
+RVK_ERR_UNSUPPORTED_ISA = -10
+RVK_ERR_BUFFER_TOO_SMALL = -11
+RVK_ERR_NO_OUTPUT = -12
+RVK_ERR_OVERLAP = -13
+RVK_ERR_BAD_FORMAT = -14
+RVK_ERR_OUT_OF_MEMORY = -15
+RVK_ERR_IO = -16
+
+RVK_ISA_AUTO = 0
+RVK_ISA_PORTABLE = 1
+RVK_ISA_SSSE3 = 2
+RVK_ISA_AVX2 = 4
+RVK_ISA_NEON = 8
+
+RVK_KERNEL_SPLIT = 1
+RVK_KERNEL_HCL_BUILD = 2
+RVK_KERNEL_HCL_APPLY = 3
+RVK_KERNEL_HCL_PLANES = 4
+RVK_KERNEL_CNS = 5
+RVK_KERNEL_HISTOGRAM = 6
+RVK_KERNEL_BALL_TABLE = 7
+RVK_KERNEL_BALL_CHECK = 8
+
+RVK_FORMAT_YUYV = 1
+RVK_FORMAT_UYVY = 2
+
+RVK_CLASS_NONE = 0
+RVK_CLASS_WHITE = 1
+RVK_CLASS_BLACK = 2
+RVK_CLASS_FIELD = 3
+
+
+def constants():
+    """{name: value} of every RVK_* constant declared above."""
+    return {k: v for k, v in globals().items() if k.startswith("RVK_") and isinstance(v, int)}
+
+
+STATUS_NAMES = {v: k for k, v in constants().items() if k == "RVK_OK" or k.startswith("RVK_ERR_")}
+
+# ---- errors ---------------------------------------------------------------------------------
+
+
+class Error(Exception):
+    """A negative rvk status returned by a C function.
+
+    Attributes: ``status`` (the int), ``name`` ("RVK_ERR_ODD_WIDTH"), ``message`` (the text of
+    rvk_status_string after the name), ``function`` (the C function that returned it, or None).
+    """
+
+    def __init__(self, status, function=None):
+        status = int(status)
+        text = lib.rvk_status_string(status).decode("utf-8", "replace")
+        name, sep, message = text.partition(": ")
+        if not sep or not name.startswith("RVK_"):
+            name, message = STATUS_NAMES.get(status, "RVK_STATUS_%d" % status), text
+        self.status, self.name, self.message, self.function = status, name, message, function
+        super().__init__(status, function)
+
+    def __str__(self):
+        prefix = self.function + ": " if self.function else ""
+        return "%s%s: %s" % (prefix, self.name, self.message)
+
+    def __reduce__(self):
+        return (type(self), (self.status, self.function))
+
+
+class LibraryError(ImportError):
+    """librvk could not be found or loaded, or its ABI version is not the one expected."""
+
+
+class UnavailableError(NotImplementedError):
+    """The loaded librvk does not export a function these bindings declare."""
+
+
+def check(status, function):
+    """Raises Error for a negative status; returns the status otherwise."""
+    if status < 0:
+        raise Error(status, function)
+    return status
+
+
+# ---- structs (layouts checked against the header's typedef structs) ------------------------
+
+
+_INTEGER_CODES = tuple("bBhHiIlLqQ")  # ctypes' type codes of the fixed-width integers
+
+
+class ParamStruct(ctypes.Structure):
+    """Base of rvk's parameter structs: ``Struct(field=value, ...)`` starts from the C library's
+    defaults (its ``rvk_*_default`` function, which also sets struct_size), then applies the
+    keywords. Integer fields are range-checked (ctypes would silently truncate), and unknown
+    attribute names are refused (a typo would otherwise be ignored)."""
+
+    _c_name_ = ""     # the typedef name in rvk.h
+    _defaults_ = ""   # the C function filling defaults and struct_size
+
+    def __init__(self, **fields):
+        super().__init__()
+        check(getattr(lib, self._defaults_)(ctypes.byref(self)), self._defaults_)
+        for k, v in fields.items():
+            if k not in self._field_names():
+                raise TypeError("%s: unknown field %r (fields: %s)"
+                                % (type(self).__name__, k, ", ".join(self._field_names())))
+            setattr(self, k, v)
+
+    @classmethod
+    def _field_names(cls):
+        return tuple(f[0] for f in cls._fields_)
+
+    def __setattr__(self, name, value):
+        ctype = dict(self._fields_).get(name)
+        if ctype is None:
+            raise AttributeError("%s has no field %r (fields: %s)"
+                                 % (type(self).__name__, name, ", ".join(self._field_names())))
+        if getattr(ctype, "_type_", None) in _INTEGER_CODES:
+            try:
+                value = int(value.__index__())
+            except (AttributeError, TypeError):
+                raise TypeError("%s.%s: expected an integer, got %s"
+                                % (type(self).__name__, name, type(value).__name__)) from None
+            bits = 8 * ctypes.sizeof(ctype)
+            lo, hi = (0, 2 ** bits - 1) if ctype(-1).value > 0 else (-2 ** (bits - 1), 2 ** (bits - 1) - 1)
+            if not lo <= value <= hi:
+                raise ValueError("%s.%s: %d does not fit %s" % (type(self).__name__, name, value, ctype.__name__))
+        super().__setattr__(name, value)
+
+    def as_dict(self):
+        return {k: getattr(self, k) for k in self._field_names()}
+
+    def __eq__(self, other):
+        return type(other) is type(self) and other.as_dict() == self.as_dict()
+
+    def __repr__(self):
+        return "%s(%s)" % (type(self).__name__, ", ".join("%s=%r" % kv for kv in self.as_dict().items()))
+
+
+class SplitParams(ParamStruct):
+    """rvk_split_params: the colour-class thresholds of rvk_yuv422_split (SPEC §1)."""
+
+    _c_name_ = "rvk_split_params"
+    _defaults_ = "rvk_split_params_default"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("max_non_color_saturation", c_int32),
+        ("black_white_delimiter", c_int32),
+        ("field_hue_min", c_int32),
+        ("field_hue_max", c_int32),
+    ]
+
+
+STRUCTS = (SplitParams,)
+
+# ---- functions: (name, restype, argtypes), one line per RVK_API function -------------------
+
+i32, i64, u32, u64, f64, u8p, cstr = c_int32, c_int64, c_uint32, c_uint64, c_double, c_void_p, c_char_p
+_SPLIT_P = POINTER(SplitParams)
+
+FUNCTIONS = (
+    ("rvk_status_string", cstr, (i32,)),
+    ("rvk_version_string", cstr, ()),
+    ("rvk_abi_version", i32, ()),
+    ("rvk_isa_name", cstr, (i32,)),
+    ("rvk_isas_compiled", u32, ()),
+    ("rvk_isas_supported", u32, ()),
+    ("rvk_set_isa", i32, (i32,)),
+    ("rvk_get_isa", i32, ()),
+    ("rvk_selected_isa", i32, (i32,)),
+    # §1 split
+    ("rvk_split_params_default", i32, (_SPLIT_P,)),
+    ("rvk_yuv422_split", i32, (u8p, i64, i32, i32, i32, _SPLIT_P,
+                               u8p, i64, u8p, i64, u8p, i64, u8p, i64)),
+    # §2 HCL, §3 CNS, §4 histogram/Otsu, §5 ball: add their lines here.
+    # Demo support
+    ("rvk_render_demo_frame", i32, (i32, i32, u8p, i64)),
+)
+
+# ---- loading --------------------------------------------------------------------------------
+
+_HERE = Path(__file__).resolve().parent
+
+
+def library_names():
+    """File names librvk may have on this platform, the ABI-specific one first."""
+    if sys.platform == "win32":
+        return ["rvk.dll", "librvk.dll"]
+    if sys.platform == "darwin":
+        return ["librvk.%d.dylib" % ABI_VERSION, "librvk.dylib"]
+    return ["librvk.so.%d" % ABI_VERSION, "librvk.so"]
+
+
+def search_paths():
+    """(origin, path) of the explicit candidates, in search order: $RVK_LIBRARY (a file, or a
+    folder holding librvk), the package folder, then <repo>/build/kernels when the package sits
+    in an rvk source tree. (The system search, ctypes.util.find_library, comes after these.)"""
+    env = os.environ.get("RVK_LIBRARY")
+    if env:
+        p = Path(env)
+        if p.is_dir():
+            return [("RVK_LIBRARY", str(p / n)) for n in library_names()]
+        return [("RVK_LIBRARY", env)]
+    out = [("package folder", str(_HERE / n)) for n in library_names()]
+    repo = _HERE.parents[2]
+    if (repo / "include" / "rvk" / "rvk.h").is_file():
+        out += [("build tree", str(repo / "build" / "kernels" / n)) for n in library_names()]
+    return out
+
+
+def open_library(path, origin="", expected_abi=ABI_VERSION):
+    """Loads one library file and checks its ABI version; raises LibraryError."""
+    where = "%s (%s)" % (path, origin) if origin else str(path)
+    try:
+        cdll = ctypes.CDLL(str(path))
+    except OSError as e:
+        raise LibraryError("rvk: cannot load %s: %s" % (where, e)) from None
+    try:
+        abi_fn = cdll.rvk_abi_version
+    except AttributeError:
+        raise LibraryError("rvk: %s is not an rvk library (no rvk_abi_version)" % where) from None
+    abi_fn.restype, abi_fn.argtypes = c_int32, ()
+    abi = abi_fn()
+    if abi != expected_abi:
+        raise LibraryError(
+            "rvk: %s has ABI version %d, but these Python bindings were written for ABI version "
+            "%d; use a library and bindings from the same rvk release (RVK_LIBRARY selects the "
+            "library file)" % (where, abi, expected_abi))
+    return cdll
+
+
+def find_and_open():
+    """The first existing candidate is loaded (and must be right: no silent fall-through)."""
+    env_set = bool(os.environ.get("RVK_LIBRARY"))
+    tried = []
+    for origin, path in search_paths():
+        if os.path.isfile(path):
+            return open_library(path, origin), path
+        tried.append(path)
+    if env_set:
+        raise LibraryError("rvk: RVK_LIBRARY=%s does not name an rvk library file (or a folder "
+                           "holding %s)" % (os.environ["RVK_LIBRARY"], " or ".join(library_names())))
+    system = ctypes.util.find_library("rvk")
+    if system:
+        return open_library(system, "system"), system
+    raise LibraryError("rvk: librvk not found. Searched: $RVK_LIBRARY (unset), %s, and the system "
+                       "library path. Build it (cmake -S . -B build && cmake --build build) or "
+                       "set RVK_LIBRARY to the library file." % ", ".join(tried))
+
+
+class _Unavailable:
+    """Stands in for a declared function the loaded library does not export."""
+
+    def __init__(self, name, path):
+        self.__name__, self._path = name, path
+
+    def __call__(self, *args, **kwargs):
+        raise UnavailableError("%s is not exported by %s (the library is older than these "
+                               "bindings, or was built without it)" % (self.__name__, self._path))
+
+    def __bool__(self):
+        return False
+
+
+def bind(cdll, path):
+    """A namespace of every FUNCTIONS entry, with argtypes/restype set (or _Unavailable)."""
+    ns = SimpleNamespace()
+    for name, restype, argtypes in FUNCTIONS:
+        try:
+            fn = getattr(cdll, name)
+        except AttributeError:
+            fn = _Unavailable(name, path)
+        else:
+            fn.restype, fn.argtypes = restype, argtypes
+        setattr(ns, name, fn)
+    return ns
+
+
+def available(name):
+    """True if the loaded library exports the declared function `name`."""
+    return bool(getattr(lib, name))
+
+
+_cdll, LIBRARY_PATH = find_and_open()
+lib = bind(_cdll, LIBRARY_PATH)

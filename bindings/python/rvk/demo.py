@@ -1,0 +1,160 @@
+"""The demo: rvk's built-in synthetic frame, and the PNGs tools/rvk-demo writes for a frame.
+
+Files, as tools/rvk-demo names them: <out>/<name>_input.png (the frame as RGB), _gray.png,
+_class.png (FIELD green (0,160,0), WHITE white, BLACK black, NONE magenta (255,0,255), any
+other value mid grey), _saturation.png (the plane as 8-bit gray) and _hue.png (RGB: the hue as
+a rainbow whose brightness is min(255, 2 * saturation), so that uncoloured pixels stay dark;
+hsv_to_rgb below is the demo's integer HSV formula).
+"""
+
+import os
+import re
+import time
+
+from . import _capi
+from ._arrays import Exports, int32, new_plane, np, plane_out
+from ._capi import Error, lib
+from ._png import write_png
+from .split import format_code, split
+
+DEMO_WIDTH, DEMO_HEIGHT = 640, 480
+CLASS_COLOURS = {_capi.RVK_CLASS_FIELD: (0, 160, 0), _capi.RVK_CLASS_WHITE: (255, 255, 255),
+                 _capi.RVK_CLASS_BLACK: (0, 0, 0), _capi.RVK_CLASS_NONE: (255, 0, 255)}
+OTHER_COLOUR = (128, 128, 128)
+
+
+def render_demo_frame(width=DEMO_WIDTH, height=DEMO_HEIGHT, out=None):
+    """rvk_render_demo_frame: the built-in synthetic field frame as YUYV, a numpy (H, 2W) array
+    (a bytearray without numpy), or written into `out`. rvk.UnavailableError if the loaded
+    library lacks the function."""
+    w, h = int32(width, "width"), int32(height, "height")
+    exports = Exports()
+    try:
+        if out is None:
+            obj, ptr, stride = new_plane(w, h, 2)
+            if np is not None and w > 0 and h > 0:
+                obj = obj.reshape(h, 2 * w)
+        else:
+            obj = out
+            ptr, stride = plane_out(out, "out", 2, w, h, exports)
+        status = lib.rvk_render_demo_frame(w, h, ptr, stride)
+    finally:
+        exports.release()
+    if status:
+        raise Error(status, "rvk_render_demo_frame")
+    return obj
+
+
+def size_from_name(path):
+    """(W, H) from a "..._WxH.<ext>" file name, or None."""
+    m = re.search(r"_(\d+)x(\d+)\.[^./\\]+$", os.path.basename(path))
+    return (int(m.group(1)), int(m.group(2))) if m and int(m.group(1)) > 0 and int(m.group(2)) > 0 else None
+
+
+def _clamp(x):
+    return 0 if x < 0 else 255 if x > 255 else x
+
+
+def yuyv_to_rgb(frame, width, height, fmt="yuyv"):
+    """Packed RGB bytes (3*W per row) of a contiguous 4:2:2 frame, with SPEC §2's exact
+    full-range BT.601 (JFIF) integer formulas; each pixel uses its own Y and the pair's U, V."""
+    uyvy = format_code(fmt) == _capi.RVK_FORMAT_UYVY
+    iy0, iu, iy1, iv = (1, 0, 3, 2) if uyvy else (0, 1, 2, 3)
+    if np is not None:
+        q = np.frombuffer(frame, np.uint8, 2 * width * height).reshape(height, width // 2, 4).astype(np.int64)
+        u, v = q[..., iu] - 128, q[..., iv] - 128
+        dr = (91881 * v + 32768) >> 16
+        dg = (-22554 * u - 46802 * v + 32768) >> 16
+        db = (116130 * u + 32768) >> 16
+        y = np.stack([q[..., iy0], q[..., iy1]], axis=-1)  # (H, W/2, 2)
+        rgb = np.stack([y + dr[..., None], y + dg[..., None], y + db[..., None]], axis=-1)
+        return np.clip(rgb, 0, 255).astype(np.uint8).reshape(height, width, 3).tobytes()
+    src = memoryview(frame).cast("B")
+    out = bytearray(3 * width * height)
+    o = 0
+    for i in range(0, 2 * width * height, 4):
+        u, v = src[i + iu] - 128, src[i + iv] - 128
+        dr = (91881 * v + 32768) >> 16
+        dg = (-22554 * u - 46802 * v + 32768) >> 16
+        db = (116130 * u + 32768) >> 16
+        for y in (src[i + iy0], src[i + iy1]):
+            out[o], out[o + 1], out[o + 2] = _clamp(y + dr), _clamp(y + dg), _clamp(y + db)
+            o += 3
+    return bytes(out)
+
+
+def class_to_rgb(cls):
+    """Packed RGB bytes of a class plane (contiguous W*H bytes, bytes-like) in the demo's colours."""
+    plane = bytes(cls)
+    rgb = bytearray(3 * len(plane))
+    for c in range(3):
+        table = bytes(CLASS_COLOURS.get(i, OTHER_COLOUR)[c] for i in range(256))
+        rgb[c::3] = plane.translate(table)
+    return bytes(rgb)
+
+
+def hsv_to_rgb(hue, saturation, value):
+    """The demo's integer HSV -> RGB: hue 0...255 (256 = 360 degrees, red at 0), s, v 0...255."""
+    h, s, v = hue % 256, max(0, min(255, saturation)), max(0, min(255, value))
+    sector, f = h * 6 // 256, (h * 6) % 256
+    p = v * (255 - s) // 255
+    q = v * (255 * 255 - s * f) // (255 * 255)
+    t = v * (255 * 255 - s * (255 - f)) // (255 * 255)
+    return ((v, t, p), (q, v, p), (p, v, t), (p, q, v), (t, p, v), (v, p, q))[sector]
+
+
+_HUE_LUT = []
+
+
+def hue_to_rgb(hue, saturation):
+    """Packed RGB bytes of contiguous hue and saturation planes: hsv_to_rgb(hue, 255,
+    min(255, 2 * saturation)) per pixel."""
+    if not _HUE_LUT:
+        _HUE_LUT.append(bytes(c for i in range(65536) for c in hsv_to_rgb(i >> 8, 255, min(255, 2 * (i & 255)))))
+    lut = _HUE_LUT[0]
+    if np is not None:
+        idx = np.frombuffer(hue, np.uint8).astype(np.int64) * 256 + np.frombuffer(saturation, np.uint8)
+        return np.frombuffer(lut, np.uint8).reshape(65536, 3)[idx].tobytes()
+    out = bytearray(3 * len(hue))
+    for i, (hv, sv) in enumerate(zip(hue, saturation)):
+        j = 3 * (hv * 256 + sv)
+        out[3 * i:3 * i + 3] = lut[j:j + 3]
+    return bytes(out)
+
+
+def class_shares(cls):
+    """{class name: fraction of pixels} of a class plane (bytes)."""
+    n = max(1, len(cls))
+    return {name: cls.count(code) / n for name, code in (("FIELD", _capi.RVK_CLASS_FIELD),
+            ("WHITE", _capi.RVK_CLASS_WHITE), ("BLACK", _capi.RVK_CLASS_BLACK), ("NONE", _capi.RVK_CLASS_NONE))}
+
+
+def _plane_bytes(p):
+    return np.ascontiguousarray(p).tobytes() if np is not None else bytes(p)
+
+
+def write_demo_pngs(frame, name, out_dir, width, height, fmt="yuyv", params=None, repeat=20):
+    """Splits a contiguous frame and writes the five PNGs; returns (paths, ms per split of all
+    four outputs, the best of `repeat` calls into the same planes, class shares)."""
+    os.makedirs(out_dir, exist_ok=True)
+    planes = split(frame, fmt, params, OUTPUTS_ALL, width=width, height=height)
+    ms = float("inf")
+    for _ in range(max(1, repeat)):
+        t0 = time.perf_counter()
+        split(frame, fmt, params, out=planes, width=width, height=height)
+        ms = min(ms, 1e3 * (time.perf_counter() - t0))
+    cls, sat = _plane_bytes(planes["class"]), _plane_bytes(planes["saturation"])
+    files = [("input", yuyv_to_rgb(frame, width, height, fmt), 3),
+             ("gray", _plane_bytes(planes["gray"]), 1),
+             ("class", class_to_rgb(cls), 3),
+             ("saturation", sat, 1),
+             ("hue", hue_to_rgb(_plane_bytes(planes["hue"]), sat), 3)]
+    paths = []
+    for suffix, data, channels in files:
+        path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
+        write_png(path, data, width, height, channels)
+        paths.append(path)
+    return paths, ms, class_shares(cls)
+
+
+OUTPUTS_ALL = ("gray", "class", "saturation", "hue")

@@ -1,0 +1,212 @@
+"""python -m rvk demo / info, the PNG writer, and rvk.render_demo_frame."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+import rvk
+from conftest import PY_DIR, plane_bytes, random_frame
+from pngread import LIBPNG, read_png
+from rvk import _capi, _png, demo
+
+NEEDS_LIBPNG = pytest.mark.skipif(LIBPNG is None, reason="libpng not found to decode PNGs with")
+COLOURS = {3: (0, 160, 0), 1: (255, 255, 255), 2: (0, 0, 0), 0: (255, 0, 255)}  # FIELD WHITE BLACK NONE
+
+
+def run_rvk(*args, block_numpy=False, cwd=None):
+    code = "import sys, runpy; sys.argv = ['rvk'] + sys.argv[1:]; "
+    if block_numpy:
+        code += "sys.modules['numpy'] = None; "
+    code += "runpy.run_module('rvk', run_name='__main__')"
+    env = dict(os.environ, PYTHONPATH=str(PY_DIR))
+    return subprocess.run([sys.executable, "-c", code] + list(args), capture_output=True, text=True,
+                          env=env, cwd=cwd)
+
+
+def ref_rgb(frame, w, h):
+    """YUYV -> RGB restated from SPEC §2 (Python's >> is a floor shift)."""
+    out = bytearray()
+    for i in range(0, 2 * w * h, 4):
+        u, v = frame[i + 1] - 128, frame[i + 3] - 128
+        for y in (frame[i], frame[i + 2]):
+            for d in ((91881 * v + 32768) >> 16, (-22554 * u - 46802 * v + 32768) >> 16,
+                      (116130 * u + 32768) >> 16):
+                out.append(max(0, min(255, y + d)))
+    return bytes(out)
+
+
+def ref_hsv(h, s, v):
+    """Integer HSV -> RGB, the demo's formula (hue 256 = 360 degrees), in six sectors."""
+    sector, f = h * 6 // 256, h * 6 % 256
+    p, q, t = v * (255 - s) // 255, v * (65025 - s * f) // 65025, v * (65025 - s * (255 - f)) // 65025
+    return [(v, t, p), (q, v, p), (p, v, t), (p, q, v), (t, p, v), (v, p, q)][sector]
+
+
+def test_hsv_corners():
+    assert ref_hsv(0, 255, 255) == demo.hsv_to_rgb(0, 255, 255) == (255, 0, 0)
+    assert demo.hsv_to_rgb(256 // 3 + 1, 255, 255)[1] == 255  # green sector
+    assert demo.hsv_to_rgb(171, 255, 255)[2] == 255  # blue sector
+    assert demo.hsv_to_rgb(17, 0, 200) == (200, 200, 200)
+    assert all(demo.hsv_to_rgb(h, 255, 77) == ref_hsv(h, 255, 77) for h in range(256))
+
+
+def test_info():
+    r = run_rvk("info")
+    assert r.returncode == 0, r.stderr
+    assert "rvk %s (ABI %d)" % (rvk.version(), rvk.abi_version()) in r.stdout
+    assert "compiled ISAs:  " + ", ".join(rvk.compiled_isas()) in r.stdout
+    assert "CPU ISAs:       " + ", ".join(rvk.supported_isas()) in r.stdout
+    assert "split" in r.stdout and rvk.selected_isa("split") in r.stdout
+
+
+@NEEDS_LIBPNG
+@pytest.mark.parametrize("block_numpy", [False, True])
+def test_demo_on_a_frame_file(tmp_path, block_numpy):
+    w, h = 18, 6
+    frame = bytearray(random_frame(w, h, 5))
+    frame[0:4] = b"\x10\x80\xf0\x80"  # a few exact colours: black, white, grey, saturated
+    frame[4:8] = b"\xff\x00\xff\xff"
+    path = tmp_path / ("synthetic_%dx%d.yuyv" % (w, h))
+    path.write_bytes(bytes(frame))
+    out = tmp_path / "out"
+    r = run_rvk("demo", str(path), "--out", str(out), block_numpy=block_numpy)
+    assert r.returncode == 0, r.stderr
+    planes = rvk.split(bytes(frame), outputs=("gray", "class", "saturation", "hue"), width=w, height=h)
+    stem = "synthetic_%dx%d" % (w, h)
+    assert sorted(os.listdir(out)) == sorted("%s_%s.png" % (stem, s) for s in
+                                             ("input", "gray", "class", "saturation", "hue"))
+    for s in ("gray", "saturation"):
+        assert read_png(out / ("%s_%s.png" % (stem, s))) == (w, h, "gray", plane_bytes(planes[s])), s
+    hue_rgb = b"".join(bytes(ref_hsv(hv, 255, min(255, 2 * sv)))
+                       for hv, sv in zip(plane_bytes(planes["hue"]), plane_bytes(planes["saturation"])))
+    assert read_png(out / (stem + "_hue.png")) == (w, h, "rgb", hue_rgb)
+    cls = plane_bytes(planes["class"])
+    assert read_png(out / (stem + "_class.png")) == (w, h, "rgb", b"".join(bytes(COLOURS[c]) for c in cls))
+    assert read_png(out / (stem + "_input.png")) == (w, h, "rgb", ref_rgb(frame, w, h))
+    assert "wrote %s" % (out / (stem + "_gray.png")) in r.stdout
+
+
+@NEEDS_LIBPNG
+def test_demo_uyvy_and_explicit_size(tmp_path):
+    w, h = 8, 4
+    yuyv = random_frame(w, h, 8)
+    uyvy = bytes(yuyv[i ^ 1] for i in range(len(yuyv)))
+    (tmp_path / "raw.bin").write_bytes(uyvy)
+    r = run_rvk("demo", str(tmp_path / "raw.bin"), str(w), str(h), "--format", "uyvy", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert read_png(tmp_path / "raw_input.png")[3] == ref_rgb(yuyv, w, h)
+    r = run_rvk("demo", str(tmp_path / "raw.bin"), str(w), str(h), "--isa", "portable", "--out", str(tmp_path))
+    assert r.returncode == 0 and "(portable, best of" in r.stdout, r.stderr
+    r = run_rvk("demo", str(tmp_path / "raw.bin"), str(w), str(h), "--isa", "sse9", "--out", str(tmp_path))
+    assert r.returncode == 1 and "unknown ISA 'sse9'" in r.stderr
+
+
+def test_demo_usage_errors(tmp_path):
+    (tmp_path / "x_8x4.yuyv").write_bytes(b"\0" * 10)
+    r = run_rvk("demo", str(tmp_path / "x_8x4.yuyv"), "--out", str(tmp_path))
+    assert r.returncode != 0 and "has 10 bytes, a 8x4 4:2:2 frame 64" in r.stderr
+    (tmp_path / "noname.yuyv").write_bytes(b"\0" * 10)
+    r = run_rvk("demo", str(tmp_path / "noname.yuyv"))
+    assert r.returncode != 0 and "no _WxH in the file name" in r.stderr
+    (tmp_path / "odd_3x2.yuyv").write_bytes(b"\0" * 12)
+    r = run_rvk("demo", str(tmp_path / "odd_3x2.yuyv"), "--out", str(tmp_path))
+    assert r.returncode == 1 and "RVK_ERR_ODD_WIDTH" in r.stderr
+
+
+@NEEDS_LIBPNG
+def test_png_writer(tmp_path):
+    rgb = bytes(range(256)) * 3
+    _png.write_png(tmp_path / "a.png", rgb, 16, 16, 3)
+    assert read_png(tmp_path / "a.png") == (16, 16, "rgb", rgb)
+    _png.write_png(tmp_path / "b.png", rgb[:7], 7, 1, 1)
+    assert read_png(tmp_path / "b.png") == (7, 1, "gray", rgb[:7])
+    with pytest.raises(ValueError):
+        _png.encode_png(b"123", 2, 2, 1)
+
+
+def test_size_from_name():
+    assert demo.size_from_name("/a/naoth_tests_4602_640x480.yuyv") == (640, 480)
+    assert demo.size_from_name("htwk_benchmark_image.yuv422") is None
+    assert demo.size_from_name("x_0x480.yuyv") is None
+
+
+needs_demo_frame = pytest.mark.skipif(not _capi.available("rvk_render_demo_frame"),
+                                      reason="the loaded librvk lacks rvk_render_demo_frame")
+
+
+def test_missing_demo_frame_is_a_clear_error():
+    if _capi.available("rvk_render_demo_frame"):
+        pytest.skip("rvk_render_demo_frame is available")
+    with pytest.raises(rvk.UnavailableError, match="rvk_render_demo_frame is not exported by"):
+        rvk.render_demo_frame()
+    r = run_rvk("demo", "--out", "/nonexistent-dir-not-created")
+    assert r.returncode == 1 and "rvk_render_demo_frame is not exported" in r.stderr
+
+
+@needs_demo_frame
+def test_render_demo_frame():
+    a = rvk.render_demo_frame(64, 32)
+    assert plane_bytes(a) == plane_bytes(rvk.render_demo_frame(64, 32))  # deterministic
+    buf = bytearray(2 * 64 * 32)
+    assert rvk.render_demo_frame(64, 32, out=buf) is buf and bytes(buf) == plane_bytes(a)
+    for (w, h), name in (((17, 32), "RVK_ERR_ODD_WIDTH"), ((8, 32), "RVK_ERR_BAD_SIZE"),
+                         ((64, 0), "RVK_ERR_BAD_SIZE")):
+        with pytest.raises(rvk.Error) as e:
+            rvk.render_demo_frame(w, h)
+        assert e.value.name == name and e.value.function == "rvk_render_demo_frame"
+    cls = plane_bytes(rvk.split(plane_bytes(a), outputs=("class",), width=64, height=32)["class"])
+    assert cls.count(rvk.CLASS_FIELD) > len(cls) // 4  # a green field, with lines and a ball
+
+
+@needs_demo_frame
+def test_render_demo_frame_numpy(np):
+    a = rvk.render_demo_frame(32, 16)
+    assert isinstance(a, np.ndarray) and a.shape == (16, 64) and a.dtype == np.uint8
+    canvas = np.zeros((20, 80), np.uint8)
+    rvk.render_demo_frame(32, 16, out=canvas[2:18, 4:68])
+    assert (canvas[2:18, 4:68] == a).all() and canvas[:2].sum() == 0 and canvas[:, :4].sum() == 0
+
+
+@needs_demo_frame
+@NEEDS_LIBPNG
+def test_demo_builtin_frame(tmp_path):
+    r = run_rvk("demo", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    frame = plane_bytes(rvk.render_demo_frame(640, 480))
+    gray = rvk.split(frame, outputs=("gray",), width=640, height=480)["gray"]
+    assert read_png(tmp_path / "demo_640x480_gray.png") == (640, 480, "gray", plane_bytes(gray))
+    assert len(os.listdir(tmp_path)) == 5
+
+
+def c_demo_binary():
+    """tools/rvk-demo of the build the tested library comes from (<build>/kernels/librvk.so)."""
+    exe = os.environ.get("RVK_DEMO") or os.path.join(
+        os.path.dirname(os.path.dirname(os.path.realpath(rvk.library_path()))), "tools", "rvk-demo", "rvk-demo")
+    return exe if os.access(exe, os.X_OK) else None
+
+
+@NEEDS_LIBPNG
+@pytest.mark.parametrize("builtin", [False, True])
+def test_same_pngs_as_the_c_demo(tmp_path, builtin):
+    exe = c_demo_binary()
+    if exe is None:
+        pytest.skip("tools/rvk-demo is not built beside the tested library (set RVK_DEMO)")
+    if builtin and not _capi.available("rvk_render_demo_frame"):
+        pytest.skip("the loaded librvk lacks rvk_render_demo_frame")
+    args = []
+    if not builtin:
+        w, h = 34, 10
+        frame = tmp_path / ("synthetic_%dx%d.yuyv" % (w, h))
+        frame.write_bytes(random_frame(w, h, 77))
+        args = [str(frame)]
+    r_c = subprocess.run([exe] + args + ["--out", str(tmp_path / "c"), "--repeat", "1"],
+                         capture_output=True, text=True)
+    assert r_c.returncode == 0, r_c.stderr
+    r_py = run_rvk("demo", *args, "--out", str(tmp_path / "py"))
+    assert r_py.returncode == 0, r_py.stderr
+    py_files = sorted(os.listdir(tmp_path / "py"))
+    assert len(py_files) == 5 and set(py_files) <= set(os.listdir(tmp_path / "c"))
+    for f in py_files:
+        assert read_png(tmp_path / "py" / f) == read_png(tmp_path / "c" / f), f
