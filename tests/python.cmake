@@ -4,7 +4,7 @@
 set(RVK_TEST_PYTHON "/usr/bin/python3" CACHE FILEPATH
     "Python interpreter (with pytest; numpy optional) that runs bindings/python/tests")
 set(RVK_PYTHON_TESTS_DIR "${PROJECT_SOURCE_DIR}/bindings/python/tests")
-if(EXISTS "${RVK_PYTHON_TESTS_DIR}")
+if(EXISTS "${RVK_PYTHON_TESTS_DIR}" AND NOT CMAKE_CROSSCOMPILING)
   execute_process(COMMAND "${RVK_TEST_PYTHON}" -c "import pytest"
                   RESULT_VARIABLE RVK_PYTEST_MISSING OUTPUT_QUIET ERROR_QUIET)
   if(RVK_PYTEST_MISSING EQUAL 0)

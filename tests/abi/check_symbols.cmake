@@ -1,6 +1,9 @@
 # Fails unless the dynamic symbols defined by LIB are exactly the committed list EXPECTED, and
 # every one of them is declared in HEADER (and every RVK_API function of HEADER is exported).
-execute_process(COMMAND nm -D --defined-only ${LIB} OUTPUT_VARIABLE nm_out RESULT_VARIABLE rc)
+if(NOT NM)
+  set(NM nm)
+endif()
+execute_process(COMMAND ${NM} -D --defined-only ${LIB} OUTPUT_VARIABLE nm_out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "nm failed on ${LIB}")
 endif()
