@@ -198,6 +198,72 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
  * ============================================================================================ */
 
 /* (CNS section: declarations go here.) */
+/*
+ * Input: gray plane I (1 byte per pixel). Output: 2 bytes per pixel, interleaved
+ * (gx + 128, gy + 128): byte 2x of an output row is gx + 128, byte 2x + 1 is gy + 128.
+ *
+ * Interior pixel (1 <= x <= W-2, 1 <= y <= H-2), over its 3x3 neighbourhood (rows y-1..y+1):
+ *   sx = sum Kx*I, Kx = [[-1 0 1], [-2 0 2], [-1 0 1]]  (> 0 when brightness grows rightwards)
+ *   sy = sum Ky*I, Ky = Kx transposed                  (> 0 when it grows downwards)
+ *   S1 = sum w*I, S2 = sum w*I^2, w = [1 2 1]^T [1 2 1]
+ *   V  = 16*S2 - S1^2 + 256*sigma^2, sigma = min_contrast      (0 <= V <= 20 808 000)
+ *   g(s) = 0 if V == 0, else sign(s) * min(127, k), k the largest integer >= 0 with k == 0 or
+ *          (2k-1)^2 * V <= 131072 * s^2; that is round(|s| * sqrt(32768 / V)), halves away
+ *          from zero, computed exactly (every ISA gives the same bytes; no approximate
+ *          reciprocal square root survives uncorrected).
+ *   gx = g(sx), gy = g(sy).
+ * This is B-Human's (sqrt(2)/16) * Sobel / sqrt(Var3x3 + sigma^2) at scale 128. A horizontal
+ * ramp of slope a gives gx = round(128a / sqrt(a^2 + 2 sigma^2)); the two pixels beside a
+ * vertical step of height h give gx = round(4h * sqrt(32768 / (48h^2 + 256 sigma^2))) (104 for
+ * h = 255, sigma = 10; 0.82 of full scale when h >> sigma); flat areas give 0.
+ * Border pixels (x == 0, x == W-1, y == 0 or y == H-1) are (128, 128); an image of width or
+ * height 1 or 2 is all border.
+ *
+ * Parameters: min_contrast in 0 ... 255 (default 10). With 0, V == 0 on perfectly flat
+ * neighbourhoods and g is 0 there.
+ */
+typedef struct rvk_cns_params {
+  uint32_t struct_size; /* sizeof(rvk_cns_params) */
+  int32_t min_contrast; /* sigma, 0 ... 255, default 10 (gray levels) */
+} rvk_cns_params;
+
+/* A rectangle of pixels: columns [x, x + width), rows [y, y + height). */
+typedef struct rvk_rect {
+  int32_t x;
+  int32_t y;
+  int32_t width;
+  int32_t height;
+} rvk_rect;
+
+/* Fills *params with struct_size = sizeof(rvk_cns_params) and min_contrast = 10.
+ * RVK_ERR_NULL_POINTER if params is NULL. */
+RVK_API int32_t rvk_cns_params_default(rvk_cns_params* params);
+
+/* The whole image: writes every output pixel (2 * width bytes of each of height rows of dst;
+ * dst_stride in bytes >= 2 * width). params NULL = defaults.
+ * Errors: RVK_ERR_NULL_POINTER (src, dst), RVK_ERR_BAD_SIZE (width or height <= 0),
+ * RVK_ERR_STRIDE_TOO_SMALL (src_stride < width, dst_stride < 2 * width),
+ * RVK_ERR_SIZE_OVERFLOW, RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_BAD_PARAM (min_contrast outside
+ * 0 ... 255), RVK_ERR_OVERLAP (src and dst planes overlap). */
+RVK_API int32_t rvk_cns(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
+                        const rvk_cns_params* params, uint8_t* dst, int64_t dst_stride);
+
+/* Regions of interest: dst is the full-frame output plane (same layout as for rvk_cns); for
+ * each of the rect_count rectangles, clipped to the image, writes exactly the output pixels
+ * inside it, with exactly the bytes rvk_cns writes there (border pixels included: a
+ * rectangle touching the image border gets (128, 128) there). Every byte of dst outside all
+ * rectangles is left untouched (also the padding between rows). Rectangles may overlap each
+ * other (the bytes are the same), be empty or lie outside the image (nothing written for
+ * them); rect_count 0 is valid (nothing written). Reads only the input rows and columns the
+ * rectangles need (one pixel around each, inside the image).
+ * Errors: RVK_ERR_NULL_POINTER (src, dst, or rects with rect_count > 0), RVK_ERR_BAD_SIZE
+ * (width or height <= 0, rect_count < 0), RVK_ERR_STRIDE_TOO_SMALL, RVK_ERR_SIZE_OVERFLOW,
+ * RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_BAD_PARAM (min_contrast outside 0 ... 255, a rectangle
+ * with width < 0 or height < 0), RVK_ERR_OVERLAP (src or the rects array overlaps dst; checked
+ * on the whole planes). On any error nothing is written. */
+RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t width,
+                             int32_t height, const rvk_cns_params* params, const rvk_rect* rects,
+                             int32_t rect_count, uint8_t* dst, int64_t dst_stride);
 
 
 /* ============================================================================================

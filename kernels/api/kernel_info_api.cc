@@ -9,6 +9,7 @@ const IsaTable<SplitRowFn>& split_table();
 
 
 // (CNS: declare its table accessor here.)
+uint32_t cns_isa_paths();
 
 
 // (Histogram and ball: declare their table accessors here.)
@@ -26,6 +27,7 @@ RVK_API int32_t rvk_selected_isa(int32_t kernel) {
 
 
       // (CNS case here.)
+    case RVK_KERNEL_CNS: return rvk::pick_isa(rvk::cns_isa_paths());
 
 
       // (Histogram and ball cases here.)
