@@ -100,5 +100,8 @@ class ScopedDefaultFloatEnv {
 #endif
 #define RVK_ISA_TABLE(fn) \
   { portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), RVK_IF_NEON(neon::fn) }
+// For a family that has no NEON path yet: AArch64 builds use portable for it.
+#define RVK_ISA_TABLE_X86(fn) \
+  { portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), nullptr }
 
 #endif  // RVK_KERNELS_DISPATCH_DISPATCH_H

@@ -263,6 +263,17 @@ def open_library(path, origin="", expected_abi=ABI_VERSION):
     return cdll
 
 
+def ld_library_path_candidates():
+    """librvk.so.<ABI> in each $LD_LIBRARY_PATH folder (Linux), in order: part of the system
+    step, looked at before ctypes.util.find_library because on Linux that only sees
+    $LD_LIBRARY_PATH through binutils (ld -t, objdump) and the unversioned librvk.so, which a
+    runtime-only install (a robot) may lack; dlopen itself would search these folders first."""
+    if not sys.platform.startswith("linux"):
+        return []
+    dirs = [d for d in os.environ.get("LD_LIBRARY_PATH", "").split(os.pathsep) if d]
+    return [os.path.join(d, library_names()[0]) for d in dirs]
+
+
 def find_and_open():
     """The first existing candidate is loaded (and must be right: no silent fall-through)."""
     env_set = bool(os.environ.get("RVK_LIBRARY"))
@@ -274,6 +285,9 @@ def find_and_open():
     if env_set:
         raise LibraryError("rvk: RVK_LIBRARY=%s does not name an rvk library file (or a folder "
                            "holding %s)" % (os.environ["RVK_LIBRARY"], " or ".join(library_names())))
+    for path in ld_library_path_candidates():
+        if os.path.isfile(path):
+            return open_library(path, "LD_LIBRARY_PATH"), path
     system = ctypes.util.find_library("rvk")
     if system:
         return open_library(system, "system"), system
