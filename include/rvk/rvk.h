@@ -190,7 +190,156 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
  * §2 HCL colourfulness look-up table
  * ============================================================================================ */
 
-/* (HCL section: declarations go here.) */
+/* The HCL colour model (hue, colourfulness, lightness) classifies camera colours by table
+ * look-up. The table is indexed by YUV and folds the conversion in. Typical use:
+ *
+ *   rvk_hcl_classes cs; rvk_hcl_classes_default(&cs);     (or fill your own boxes)
+ *   int64_t n; rvk_hcl_table_size(6, 6, 6, &n);             (n bytes, caller-owned)
+ *   rvk_hcl_table_build(&cs, 6, 6, 6, 0, table, n);          (once per slider move)
+ *   rvk_hcl_apply(frame, stride, w, h, RVK_FORMAT_YUYV, table, n, 6, 6, 6, cls, w);  (per frame)
+ *
+ * The table is a plain caller-owned byte array (no handle, no allocation in the per-frame
+ * path); its bit widths travel beside it as three int32_t.
+ *
+ * Exact per-colour definition (SPEC §2), for channel values Y, U, V in 0 ... 255:
+ *   u = U - 128, v = V - 128, ">>" a floor shift, clamp to [0, 255]:
+ *   R = clamp(Y + ((91881*v + 32768) >> 16))
+ *   G = clamp(Y + ((-22554*u - 46802*v + 32768) >> 16))
+ *   B = clamp(Y + ((116130*u + 32768) >> 16))                (full-range BT.601, JFIF)
+ *   mx = max(R, G, B), mn = min(R, G, B), d = mx - mn
+ *   L = (mx + mn + 1) >> 1
+ *   C = round(sqrt(R^2 + G^2 + B^2 - RG - GB - BR))          (0 ... 255, never a tie)
+ *   H = 0 if d == 0; else t = G - B if mx == R, 2d + B - R if mx == G (and not R),
+ *       4d + R - G otherwise; t += 6d if t < 0; H = floor((256t + 3d) / (6d)) mod 256
+ *       (the quotient reaches 256 just below 360 degrees, which the mod makes 0)
+ *       (HSL hue, 256 = 360 degrees, red 0, yellow 43, green 85, blue 171; never a tie)
+ *   class = id of the first class (in array order) whose three ranges contain (H, C, L);
+ *           0 if none. All ranges are inclusive; the H range wraps through 0 when
+ *           h_min > h_max (H >= h_min || H <= h_max); C and L ranges need min <= max.
+ *
+ * Table layout: bits_y, bits_u, bits_v in 1 ... 8 each, sum <= 24; 2^(bits_y+bits_u+bits_v)
+ * bytes; the cell of (Y, U, V) is
+ *   ((Y >> (8 - bits_y)) << (bits_u + bits_v)) | ((U >> (8 - bits_u)) << bits_v) | (V >> (8 - bits_v))
+ * and each cell holds the class of its centre, channel value (i << (8 - b)) + ((1 << (8 - b)) >> 1).
+ * With 8/8/8 bits every colour is its own cell (16 MiB).
+ *
+ * Every path (portable, SSSE3, AVX2) gives the same bytes; the SIMD paths use float square
+ * root and division only where the result is provably exact (checked on all 2^24 colours).
+ */
+
+#define RVK_HCL_MAX_CLASSES 15
+#define RVK_HCL_FORMAT_VERSION 1 /* the save format written by this library */
+
+/* Class ids of rvk_hcl_classes_default (white, black and field match RVK_CLASS_* of §1). */
+#define RVK_HCL_CLASS_WHITE 1
+#define RVK_HCL_CLASS_BLACK 2
+#define RVK_HCL_CLASS_FIELD 3
+#define RVK_HCL_CLASS_ORANGE 4
+#define RVK_HCL_CLASS_YELLOW 5
+
+/* One class: a box in H, C, L. Every bound is 0 ... 255 and inclusive. */
+typedef struct rvk_hcl_class {
+  int32_t id;           /* 1 ... 15 (several boxes may share an id) */
+  int32_t h_min, h_max; /* wraps through 0 when h_min > h_max */
+  int32_t c_min, c_max; /* c_min <= c_max */
+  int32_t l_min, l_max; /* l_min <= l_max */
+} rvk_hcl_class;
+
+/* A class set: classes[0 ... count-1], tested in that order (first match wins).
+ * As an input, struct_size must be a multiple of 4, at most sizeof(rvk_hcl_classes) and at
+ * least offsetof(rvk_hcl_classes, classes) + count * sizeof(rvk_hcl_class) (entries beyond count
+ * are ignored and need not exist); a NULL class-set pointer means rvk_hcl_classes_default. As an
+ * output (rvk_hcl_table_load) struct_size must be sizeof(rvk_hcl_classes); unused entries are
+ * zeroed. */
+typedef struct rvk_hcl_classes {
+  uint32_t struct_size; /* sizeof(rvk_hcl_classes) */
+  int32_t count;        /* 0 ... RVK_HCL_MAX_CLASSES */
+  rvk_hcl_class classes[RVK_HCL_MAX_CLASSES];
+} rvk_hcl_classes;
+
+/* Fills *classes with struct_size = sizeof(rvk_hcl_classes) and the default set, in this order
+ * (generic ranges, not tuned to any frame set):
+ *   RVK_HCL_CLASS_WHITE  H 0...255  C 0...30   L 140...255
+ *   RVK_HCL_CLASS_BLACK  H 0...255  C 0...30   L 0...60
+ *   RVK_HCL_CLASS_FIELD  H 50...120 C 16...255 L 16...220   (70 ... 169 degrees: greens)
+ *   RVK_HCL_CLASS_ORANGE H 5...30   C 60...255 L 40...230   (7 ... 42 degrees)
+ *   RVK_HCL_CLASS_YELLOW H 31...50  C 60...255 L 60...245   (44 ... 70 degrees)
+ * RVK_ERR_NULL_POINTER if classes is NULL. */
+RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes);
+
+/* *bytes = 2^(bits_y + bits_u + bits_v), the size of a table.
+ * Errors: RVK_ERR_NULL_POINTER (bytes), RVK_ERR_BAD_PARAM (a width outside 1 ... 8 or sum > 24). */
+RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_v, int64_t* bytes);
+
+/* Builds the table: writes all 2^(bits_y+bits_u+bits_v) cells at table[0 ...] (bytes beyond
+ * are untouched). classes NULL = rvk_hcl_classes_default.
+ * threads: 1 ... 64 worker threads, or 0 = one per online core (std::thread::
+ * hardware_concurrency, at most 64); never more than 2^bits_y (one Y slab per task). This is the
+ * only rvk function that starts threads (joined before it returns) and allocates: three int16
+ * arrays of max(2^(bits_u+bits_v), 32) entries. If a thread cannot be started its share runs on
+ * the calling thread (same bytes). The result does not depend on threads or on the ISA.
+ * Errors, in this order: RVK_ERR_NULL_POINTER (table), RVK_ERR_BAD_PARAM (bit widths),
+ * RVK_ERR_BUFFER_TOO_SMALL (table_bytes < the table size), RVK_ERR_BAD_STRUCT_SIZE,
+ * RVK_ERR_BAD_PARAM (count, an id or a bound out of range, c_min > c_max or l_min > l_max,
+ * threads outside 0 ... 64), RVK_ERR_OVERLAP (the class set lies inside the table),
+ * RVK_ERR_OUT_OF_MEMORY (nothing written then). */
+RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits_y,
+                                    int32_t bits_u, int32_t bits_v, int32_t threads,
+                                    uint8_t* table, int64_t table_bytes);
+
+/* Class plane of a 4:2:2 image (RVK_FORMAT_YUYV / _UYVY, width even): dst(x, y) = table[cell of
+ * (Y of that pixel, U and V of its pair)], the cell index as in the layout above. No threads,
+ * no allocation. table must hold at least 2^(bits_y+bits_u+bits_v) bytes (only those are read).
+ * Errors: RVK_ERR_NULL_POINTER (src, table, dst), RVK_ERR_BAD_SIZE, RVK_ERR_ODD_WIDTH,
+ * RVK_ERR_STRIDE_TOO_SMALL (src_stride < 2*width, dst_stride < width), RVK_ERR_SIZE_OVERFLOW,
+ * RVK_ERR_BAD_FORMAT, RVK_ERR_BAD_PARAM (bit widths), RVK_ERR_BUFFER_TOO_SMALL (table_bytes),
+ * RVK_ERR_OVERLAP (dst overlaps src or the table). */
+RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t width,
+                              int32_t height, int32_t format, const uint8_t* table,
+                              int64_t table_bytes, int32_t bits_y, int32_t bits_u, int32_t bits_v,
+                              uint8_t* dst, int64_t dst_stride);
+
+/* Per-pixel H, C, L planes of a 4:2:2 image (each pixel with its own Y and its pair's U, V),
+ * exactly the formulas above, for calibration tools. Each output W x H uint8, NULL-able (at
+ * least one). Portable path only (rvk_selected_isa(RVK_KERNEL_HCL_PLANES) says so).
+ * Errors: RVK_ERR_NULL_POINTER (src), RVK_ERR_NO_OUTPUT, RVK_ERR_BAD_SIZE, RVK_ERR_ODD_WIDTH,
+ * RVK_ERR_STRIDE_TOO_SMALL, RVK_ERR_SIZE_OVERFLOW, RVK_ERR_BAD_FORMAT, RVK_ERR_OVERLAP. */
+RVK_API int32_t rvk_hcl_planes(const uint8_t* src, int64_t src_stride, int32_t width,
+                               int32_t height, int32_t format, uint8_t* h, int64_t h_stride,
+                               uint8_t* c, int64_t c_stride, uint8_t* l, int64_t l_stride);
+
+/* Serialises a table with its bit widths and class set into buf (format version 1, little
+ * endian, 128 + 2^(bits_y+bits_u+bits_v) bytes):
+ *   0   "RVKHCL" (6 bytes), uint16 format version (1)
+ *   8   uint8 bits_y, bits_u, bits_v, class count
+ *   12  15 x 7 uint8: id, h_min, h_max, c_min, c_max, l_min, l_max (unused entries 0)
+ *   117 3 reserved bytes (0), 120 uint32 cell count, 124 the cells
+ *   end uint32 CRC-32 (IEEE 802.3: reflected 0xEDB88320, init and final xor 0xFFFFFFFF) of
+ *       every byte before it
+ * buf NULL: only *written = the size needed (buf_bytes ignored). The class set is stored as
+ * given (classes NULL = the default set); the cells are not rebuilt or compared with it.
+ * Errors, in this order: RVK_ERR_NULL_POINTER (table, written), RVK_ERR_BAD_PARAM (bit
+ * widths), RVK_ERR_BUFFER_TOO_SMALL (table_bytes < the table size), RVK_ERR_BAD_STRUCT_SIZE,
+ * RVK_ERR_BAD_PARAM (class set, or a cell > 15), RVK_ERR_BUFFER_TOO_SMALL (buf_bytes < the size
+ * needed; the one error that writes an output: *written = the size needed, as in query mode),
+ * RVK_ERR_OVERLAP (buf overlaps the table, the class set or *written). */
+RVK_API int32_t rvk_hcl_table_save(const rvk_hcl_classes* classes, int32_t bits_y,
+                                   int32_t bits_u, int32_t bits_v, const uint8_t* table,
+                                   int64_t table_bytes, uint8_t* buf, int64_t buf_bytes,
+                                   int64_t* written);
+
+/* Parses and verifies a saved table. The whole buffer is checked (size, checksum, every field)
+ * before anything is written; every output is NULL-able: all NULL just verifies; table NULL
+ * gives the bit widths (and class set) so the caller can size the table, then call again.
+ * bytes must be exactly the saved size (trailing bytes are an error).
+ * Errors: RVK_ERR_NULL_POINTER (buf), RVK_ERR_INCOMPATIBLE_DATA (not starting with "RVKHCL",
+ * or another format version), RVK_ERR_CORRUPT_DATA (bytes <= 0, truncated, wrong length,
+ * checksum mismatch, a field out of range), RVK_ERR_BAD_STRUCT_SIZE (classes->struct_size),
+ * RVK_ERR_BUFFER_TOO_SMALL (table_bytes < the stored table size), RVK_ERR_OVERLAP (an output
+ * overlaps buf or another output). */
+RVK_API int32_t rvk_hcl_table_load(const uint8_t* buf, int64_t bytes, rvk_hcl_classes* classes,
+                                   int32_t* bits_y, int32_t* bits_u, int32_t* bits_v,
+                                   uint8_t* table, int64_t table_bytes);
 
 
 /* ============================================================================================

@@ -6,6 +6,9 @@ namespace rvk {
 const IsaTable<SplitRowFn>& split_table();
 
 // (HCL: declare its table accessors here.)
+uint32_t hcl_build_isa_paths();
+uint32_t hcl_apply_isa_paths();
+uint32_t hcl_planes_isa_paths();
 
 
 // (CNS: declare its table accessor here.)
@@ -23,6 +26,9 @@ RVK_API int32_t rvk_selected_isa(int32_t kernel) {
     case RVK_KERNEL_SPLIT: return rvk::pick_isa(rvk::split_table().paths());
 
       // (HCL cases here.)
+    case RVK_KERNEL_HCL_BUILD: return rvk::pick_isa(rvk::hcl_build_isa_paths());
+    case RVK_KERNEL_HCL_APPLY: return rvk::pick_isa(rvk::hcl_apply_isa_paths());
+    case RVK_KERNEL_HCL_PLANES: return rvk::pick_isa(rvk::hcl_planes_isa_paths());
 
 
       // (CNS case here.)

@@ -1,0 +1,257 @@
+// The HCL table entry points (SPEC §2): class sets, table size, build (threads), apply and the
+// H, C, L planes. Validate, pick the ISA once, loop the row / slab kernel.
+#include <cstddef>
+#include <cstring>
+#include <exception>
+#include <new>
+#include <thread>
+#include <vector>
+
+#include "kernels/api/hcl_api.h"
+#include "kernels/api/validate.h"
+
+namespace rvk {
+
+const IsaTable<HclBuildSlabFn>& hcl_build_table() {
+  static const IsaTable<HclBuildSlabFn> table = RVK_ISA_TABLE(hcl_build_slab);
+  return table;
+}
+const IsaTable<HclApplyRowFn>& hcl_apply_table() {
+  static const IsaTable<HclApplyRowFn> table = RVK_ISA_TABLE(hcl_apply_row);
+  return table;
+}
+const IsaTable<HclPlanesRowFn>& hcl_planes_table() {
+  static const IsaTable<HclPlanesRowFn> table = {portable::hcl_planes_row, nullptr, nullptr,
+                                                 nullptr};
+  return table;
+}
+uint32_t hcl_build_isa_paths() { return hcl_build_table().paths(); }
+uint32_t hcl_apply_isa_paths() { return hcl_apply_table().paths(); }
+uint32_t hcl_planes_isa_paths() { return hcl_planes_table().paths(); }
+
+int32_t hcl_check_bits(int32_t by, int32_t bu, int32_t bv, int64_t* cells) {
+  if (!in_range(by, 1, 8) || !in_range(bu, 1, 8) || !in_range(bv, 1, 8) || by + bu + bv > 24)
+    return RVK_ERR_BAD_PARAM;
+  *cells = int64_t{1} << (by + bu + bv);
+  return RVK_OK;
+}
+
+int64_t hcl_classes_span(const rvk_hcl_classes* user) {
+  if (!user) return 0;
+  uint32_t size = 0;
+  std::memcpy(&size, user, sizeof size);
+  return size;
+}
+
+int32_t hcl_read_classes(const rvk_hcl_classes* user, rvk_hcl_classes* out) {
+  std::memset(out, 0, sizeof *out);
+  if (!user) return rvk_hcl_classes_default(out);
+  uint32_t size = 0;
+  int32_t count = 0;
+  std::memcpy(&size, user, sizeof size);
+  const uint32_t head = offsetof(rvk_hcl_classes, classes);
+  if (size % 4 != 0 || size < head || size > sizeof(rvk_hcl_classes))
+    return RVK_ERR_BAD_STRUCT_SIZE;
+  std::memcpy(&count, reinterpret_cast<const char*>(user) + offsetof(rvk_hcl_classes, count),
+              sizeof count);
+  if (!in_range(count, 0, RVK_HCL_MAX_CLASSES)) return RVK_ERR_BAD_PARAM;
+  if (size < head + static_cast<uint32_t>(count) * sizeof(rvk_hcl_class))
+    return RVK_ERR_BAD_STRUCT_SIZE;
+  out->struct_size = sizeof(rvk_hcl_classes);
+  out->count = count;
+  std::memcpy(out->classes, reinterpret_cast<const char*>(user) + head,
+              static_cast<size_t>(count) * sizeof(rvk_hcl_class));
+  for (int32_t k = 0; k < count; ++k) {
+    const rvk_hcl_class& c = out->classes[k];
+    if (!in_range(c.id, 1, 15) || !in_range(c.h_min, 0, 255) || !in_range(c.h_max, 0, 255) ||
+        !in_range(c.c_min, 0, 255) || !in_range(c.c_max, c.c_min, 255) ||
+        !in_range(c.l_min, 0, 255) || !in_range(c.l_max, c.l_min, 255))
+      return RVK_ERR_BAD_PARAM;
+  }
+  return RVK_OK;
+}
+
+HclClassSet hcl_class_set(const rvk_hcl_classes& cs) {
+  HclClassSet s;
+  std::memset(&s, 0, sizeof s);
+  s.count = cs.count;
+  for (int32_t k = 0; k < cs.count; ++k) {
+    const rvk_hcl_class& c = cs.classes[k];
+    s.id[k] = static_cast<uint8_t>(c.id);
+    s.h_min[k] = static_cast<uint8_t>(c.h_min);
+    s.h_width[k] = static_cast<uint8_t>(c.h_max - c.h_min);  // mod 256
+    s.c_min[k] = static_cast<uint8_t>(c.c_min);
+    s.c_max[k] = static_cast<uint8_t>(c.c_max);
+    s.l_min[k] = static_cast<uint8_t>(c.l_min);
+    s.l_max[k] = static_cast<uint8_t>(c.l_max);
+  }
+  return s;
+}
+
+bool hcl_ranges_overlap(const void* a, int64_t an, const void* b, int64_t bn) {
+  if (!a || !b || an <= 0 || bn <= 0) return false;
+  const uintptr_t a0 = reinterpret_cast<uintptr_t>(a), b0 = reinterpret_cast<uintptr_t>(b);
+  return a0 < b0 + static_cast<uintptr_t>(bn) && b0 < a0 + static_cast<uintptr_t>(an);
+}
+
+namespace {
+
+// Runs slabs [first, last) of a build on the calling thread (with its own float environment:
+// MXCSR is per thread).
+void build_slabs(HclBuildSlabFn fn, const HclBuildCtx* ctx, int32_t by, int32_t first,
+                 int32_t last, uint8_t* table) {
+  ScopedDefaultFloatEnv fenv;
+  for (int32_t yi = first; yi < last; ++yi)
+    fn(*ctx, hcl_math::cell_centre(yi, by), table + static_cast<int64_t>(yi) * ctx->uv_cells);
+}
+
+int32_t build(const rvk_hcl_classes& cs, int32_t by, int32_t bu, int32_t bv, int32_t threads,
+              uint8_t* table) {
+  const int32_t uv_cells = 1 << (bu + bv);
+  const int32_t padded = uv_cells > kHclBuildBlock ? uv_cells : kHclBuildBlock;
+  std::vector<int16_t> offsets(3 * static_cast<size_t>(padded), 0);
+  int16_t* dr = offsets.data();
+  int16_t* dg = dr + padded;
+  int16_t* db = dg + padded;
+  for (int32_t ui = 0; ui < (1 << bu); ++ui) {
+    const int32_t u = hcl_math::cell_centre(ui, bu) - 128;
+    for (int32_t vi = 0; vi < (1 << bv); ++vi) {
+      const int32_t v = hcl_math::cell_centre(vi, bv) - 128, k = (ui << bv) | vi;
+      dr[k] = static_cast<int16_t>(hcl_math::offset_r(u, v));
+      dg[k] = static_cast<int16_t>(hcl_math::offset_g(u, v));
+      db[k] = static_cast<int16_t>(hcl_math::offset_b(u, v));
+    }
+  }
+  const HclBuildCtx ctx{hcl_class_set(cs), by, uv_cells, padded, dr, dg, db};
+  const HclBuildSlabFn fn = hcl_build_table().select();
+
+  const int32_t slabs = 1 << by;
+  if (threads == 0) {
+    const unsigned hw = std::thread::hardware_concurrency();
+    threads = hw == 0 ? 1 : (hw > 64 ? 64 : static_cast<int32_t>(hw));
+  }
+  if (threads > slabs) threads = slabs;
+  // Contiguous shares of slabs; share t is [t * slabs / threads, (t + 1) * slabs / threads).
+  std::vector<std::thread> workers;
+  std::vector<int32_t> orphaned;  // shares whose thread could not be started
+  workers.reserve(static_cast<size_t>(threads));
+  orphaned.reserve(static_cast<size_t>(threads));
+  for (int32_t t = 1; t < threads; ++t) {
+    const int32_t first = t * slabs / threads, last = (t + 1) * slabs / threads;
+    try {
+      workers.emplace_back(build_slabs, fn, &ctx, by, first, last, table);
+    } catch (const std::exception&) {
+      orphaned.push_back(t);
+    }
+  }
+  build_slabs(fn, &ctx, by, 0, slabs / threads, table);
+  for (int32_t t : orphaned)
+    build_slabs(fn, &ctx, by, t * slabs / threads, (t + 1) * slabs / threads, table);
+  for (std::thread& w : workers) w.join();
+  return RVK_OK;
+}
+
+}  // namespace
+}  // namespace rvk
+
+extern "C" {
+
+RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes) {
+  if (!classes) return RVK_ERR_NULL_POINTER;
+  std::memset(classes, 0, sizeof *classes);
+  classes->struct_size = sizeof(rvk_hcl_classes);
+  const rvk_hcl_class defaults[5] = {
+      {RVK_HCL_CLASS_WHITE, 0, 255, 0, 30, 140, 255},
+      {RVK_HCL_CLASS_BLACK, 0, 255, 0, 30, 0, 60},
+      {RVK_HCL_CLASS_FIELD, 50, 120, 16, 255, 16, 220},
+      {RVK_HCL_CLASS_ORANGE, 5, 30, 60, 255, 40, 230},
+      {RVK_HCL_CLASS_YELLOW, 31, 50, 60, 255, 60, 245},
+  };
+  classes->count = 5;
+  std::memcpy(classes->classes, defaults, sizeof defaults);
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_v,
+                                   int64_t* bytes) {
+  if (!bytes) return RVK_ERR_NULL_POINTER;
+  int64_t cells = 0;
+  const int32_t st = rvk::hcl_check_bits(bits_y, bits_u, bits_v, &cells);
+  if (st != RVK_OK) return st;
+  *bytes = cells;
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits_y,
+                                    int32_t bits_u, int32_t bits_v, int32_t threads,
+                                    uint8_t* table, int64_t table_bytes) {
+  using namespace rvk;
+  if (!table) return RVK_ERR_NULL_POINTER;
+  int64_t cells = 0;
+  int32_t st = hcl_check_bits(bits_y, bits_u, bits_v, &cells);
+  if (st != RVK_OK) return st;
+  if (table_bytes < cells) return RVK_ERR_BUFFER_TOO_SMALL;
+  rvk_hcl_classes cs;
+  if ((st = hcl_read_classes(classes, &cs)) != RVK_OK) return st;
+  if (!in_range(threads, 0, 64)) return RVK_ERR_BAD_PARAM;
+  if (hcl_ranges_overlap(classes, hcl_classes_span(classes), table, cells)) return RVK_ERR_OVERLAP;
+  try {
+    return build(cs, bits_y, bits_u, bits_v, threads, table);
+  } catch (const std::bad_alloc&) {
+    return RVK_ERR_OUT_OF_MEMORY;
+  } catch (...) {
+    return RVK_ERR_OUT_OF_MEMORY;
+  }
+}
+
+RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t width,
+                              int32_t height, int32_t format, const uint8_t* table,
+                              int64_t table_bytes, int32_t bits_y, int32_t bits_u, int32_t bits_v,
+                              uint8_t* dst, int64_t dst_stride) {
+  using namespace rvk;
+  if (!src || !table || !dst) return RVK_ERR_NULL_POINTER;
+  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
+  if (width & 1) return RVK_ERR_ODD_WIDTH;
+  const PlaneRef planes[2] = {{src, src_stride, width, height, 2},
+                              {dst, dst_stride, width, height, 1}};
+  int32_t st = check_planes(planes, 2);
+  if (st != RVK_OK) return st;
+  if (format != RVK_FORMAT_YUYV && format != RVK_FORMAT_UYVY) return RVK_ERR_BAD_FORMAT;
+  int64_t cells = 0;
+  if ((st = hcl_check_bits(bits_y, bits_u, bits_v, &cells)) != RVK_OK) return st;
+  if (table_bytes < cells) return RVK_ERR_BUFFER_TOO_SMALL;
+  if ((st = check_no_overlap(planes, 2)) != RVK_OK) return st;
+  const PlaneRef tab{table, cells, static_cast<int32_t>(cells), 1, 1};
+  if (plane_span(tab) < 0) return RVK_ERR_SIZE_OVERFLOW;
+  if (planes_overlap(tab, planes[1])) return RVK_ERR_OVERLAP;
+
+  const HclApplyParams p{format, bits_y, bits_u, bits_v, table};
+  const HclApplyRowFn row = hcl_apply_table().select();
+  for (int32_t y = 0; y < height; ++y) row(src + y * src_stride, width, p, dst + y * dst_stride);
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_hcl_planes(const uint8_t* src, int64_t src_stride, int32_t width,
+                               int32_t height, int32_t format, uint8_t* h, int64_t h_stride,
+                               uint8_t* c, int64_t c_stride, uint8_t* l, int64_t l_stride) {
+  using namespace rvk;
+  const PlaneRef planes[4] = {{src, src_stride, width, height, 2},
+                              {h, h_stride, width, height, 1},
+                              {c, c_stride, width, height, 1},
+                              {l, l_stride, width, height, 1}};
+  if (!src) return RVK_ERR_NULL_POINTER;
+  if (!h && !c && !l) return RVK_ERR_NO_OUTPUT;
+  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
+  if (width & 1) return RVK_ERR_ODD_WIDTH;
+  int32_t st = check_planes(planes, 4);
+  if (st != RVK_OK) return st;
+  if (format != RVK_FORMAT_YUYV && format != RVK_FORMAT_UYVY) return RVK_ERR_BAD_FORMAT;
+  if ((st = check_no_overlap(planes, 4)) != RVK_OK) return st;
+  const HclPlanesRowFn row = hcl_planes_table().select();
+  for (int32_t y = 0; y < height; ++y)
+    row(src + y * src_stride, width, format, h ? h + y * h_stride : nullptr,
+        c ? c + y * c_stride : nullptr, l ? l + y * l_stride : nullptr);
+  return RVK_OK;
+}
+
+}  // extern "C"
