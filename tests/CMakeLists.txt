@@ -31,7 +31,12 @@ if(PNG_FOUND)
 endif()
 
 include(GoogleTest)
-gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+if(CMAKE_CROSSCOMPILING)
+  # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying.
+  gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-*DeathTest*" PROPERTIES TIMEOUT 1200)
+else()
+  gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
 
 # Extra test scripts (Python, header checks, emulated CPUs) register themselves here.
 file(GLOB RVK_TEST_CMAKE CONFIGURE_DEPENDS *.cmake)

@@ -6,7 +6,7 @@ if(QEMU_X86_64 AND RVK_X86 AND RVK_HAVE_SSSE3)
   foreach(cpu core2duo Denverton)
     add_test(NAME emulated_${cpu}
              COMMAND ${QEMU_X86_64} -cpu ${cpu} $<TARGET_FILE:rvk_tests>
-                     --gtest_filter=-*Exhaustive*:*DeathTest*:GuardedRow.*:GuardedPlane.*)
+                     --gtest_filter=-*Exhaustive*:*DeathTest*)
     set_tests_properties(emulated_${cpu} PROPERTIES ENVIRONMENT "RVK_EXPECT_BEST_ISA=ssse3" TIMEOUT 1500)
   endforeach()
 endif()

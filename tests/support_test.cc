@@ -16,7 +16,7 @@ TEST(Sha256, KnownAnswers) {  // FIPS 180-4 examples
   EXPECT_EQ(sha256_hex(m, 56), "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
 }
 
-TEST(GuardedRow, TouchingPastTheEndFaults) {
+TEST(GuardedRowDeathTest, TouchingPastTheEndFaults) {
   EXPECT_DEATH(
       {
         GuardedRow r(100);
@@ -34,7 +34,7 @@ TEST(GuardedRow, TouchingPastTheEndFaults) {
       "");
 }
 
-TEST(GuardedPlane, RowsEndAtGuardPages) {
+TEST(GuardedPlaneDeathTest, RowsEndAtGuardPages) {
   EXPECT_DEATH(
       {
         GuardedPlane pl(37, 3, GuardedPlane::kEndAtPage);

@@ -1,0 +1,17 @@
+# Cross-compiling for AArch64 (NEON) with Debian's crossbuild-essential-arm64; the test binaries
+# run under qemu-aarch64 (CMAKE_CROSSCOMPILING_EMULATOR, so ctest just works).
+#   cmake --preset aarch64   (or -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-aarch64.cmake)
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR aarch64)
+set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
+set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
+set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu /usr/lib/aarch64-linux-gnu)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
+find_program(RVK_QEMU_AARCH64 qemu-aarch64)
+if(RVK_QEMU_AARCH64)
+  set(CMAKE_CROSSCOMPILING_EMULATOR "${RVK_QEMU_AARCH64};-L;/usr/aarch64-linux-gnu")
+endif()
