@@ -5,6 +5,7 @@
 #                            python3-numpy, python3-pytest
 #   scripts/deps.sh fuzz   clang + its sanitizer/libFuzzer runtime
 #   scripts/deps.sh abi    libabigail (abidw, abidiff)
+#   scripts/deps.sh aarch64  the arm64 cross toolchain, arm64 GoogleTest/Benchmark/libpng, qemu-user
 set -euo pipefail
 stage=${1:-test}
 pkgs=(build-essential cmake pkg-config libpng-dev libeigen3-dev)
@@ -14,6 +15,10 @@ case "$stage" in
                python3-venv python3-pip binutils) ;;
   fuzz) pkgs=(clang libclang-rt-14-dev) ;;
   abi) pkgs=(abigail-tools) ;;
+  aarch64)
+    pkgs=(crossbuild-essential-arm64 qemu-user libgtest-dev:arm64 libbenchmark-dev:arm64 libpng-dev:arm64)
+    dpkg --print-foreign-architectures | grep -qx arm64 || {
+      [ "$(id -u)" -eq 0 ] && dpkg --add-architecture arm64 || sudo dpkg --add-architecture arm64; } ;;
   *) echo "unknown stage $stage" >&2; exit 2 ;;
 esac
 missing=()

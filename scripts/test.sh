@@ -6,9 +6,11 @@
 #   tsan     the thread-safety stress program under TSan
 #   abi      libabigail: the ABI of librvk.so against the committed baseline
 #   fuzz     every libFuzzer harness for RVK_FUZZ_SECONDS (default 45) seconds
+#   aarch64  cross build for AArch64 (NEON), the whole C suite under qemu-aarch64, then a
+#            portable-only AArch64 build with the non-exhaustive suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
-stages=${RVK_TEST_STAGES:-"release asan tsan abi fuzz"}
+stages=${RVK_TEST_STAGES:-"release asan tsan abi fuzz aarch64"}
 jobs=$(nproc)
 scripts/deps.sh test
 has() { [[ " $stages " == *" $1 "* ]]; }
@@ -47,5 +49,17 @@ if has fuzz; then
   banner "fuzz: bounded libFuzzer runs"
   scripts/deps.sh fuzz
   scripts/fuzz.sh "${RVK_FUZZ_SECONDS:-45}"
+fi
+if has aarch64; then
+  banner "aarch64: NEON cross build, C suite under qemu-aarch64"
+  scripts/deps.sh aarch64
+  cmake --preset aarch64 >/dev/null
+  cmake --build build-aarch64 -j"$jobs"
+  (cd build-aarch64 && ctest -j"$jobs" --output-on-failure --timeout 2400)
+  banner "aarch64: portable path alone"
+  cmake --preset aarch64 -B build-aarch64-portable -DRVK_ENABLE_NEON=OFF -DRVK_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build build-aarch64-portable -j"$jobs" --target rvk_tests
+  qemu-aarch64 -L /usr/aarch64-linux-gnu build-aarch64-portable/tests/rvk_tests \
+    --gtest_filter='-*Exhaustive*:*DeathTest*' --gtest_brief=1
 fi
 banner "all stages passed: $stages"
