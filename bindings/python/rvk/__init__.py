@@ -8,15 +8,22 @@ rvk.ABI_VERSION.
     import rvk
     planes = rvk.split(frame)            # frame: numpy uint8 (H, 2W) YUYV
     gray, cls = planes["gray"], planes["class"]
+    grad = rvk.cns(gray)                 # (H, W, 2) uint8: gx + 128, gy + 128
+    gx, gy = rvk.cns_signed(grad).transpose(2, 0, 1)  # int8, -127 ... 127
+    table = rvk.HclTable.build()         # HCL class table, default classes, 8/8/8 bits
+    ids = table.apply(frame)             # (H, W) uint8 class ids (rvk.HCL_CLASS_*)
 
 Constants of rvk.h are here without their RVK_ prefix (rvk.CLASS_FIELD, rvk.ISA_AVX2,
 rvk.ERR_ODD_WIDTH, ...). numpy is optional: bytes-like frames work without it.
 """
 
 from . import _capi
-from ._capi import ABI_VERSION, Error, LibraryError, SplitParams, UnavailableError
+from ._capi import ABI_VERSION, CnsParams, Error, LibraryError, Rect, SplitParams, UnavailableError
+from ._capi import HclClass, HclClasses
 from ._core import (abi_version, compiled_isas, get_isa, isa_name, library_path, selected_isa,
                     set_isa, status_string, supported_isas, version)
+from .cns import cns, cns_signed
+from .hcl import HclTable, hcl_planes
 from .demo import render_demo_frame
 from .split import split
 
@@ -26,7 +33,10 @@ del _name, _value
 
 __version__ = version()
 
-__all__ = ["ABI_VERSION", "Error", "LibraryError", "SplitParams", "UnavailableError",
+__all__ = ["ABI_VERSION", "CnsParams", "Error", "LibraryError", "Rect", "SplitParams",
+           "UnavailableError",
+           "cns", "cns_signed",
+           "HclClass", "HclClasses", "HclTable", "hcl_planes",
            "abi_version", "compiled_isas", "get_isa", "isa_name", "library_path",
            "render_demo_frame", "selected_isa", "set_isa", "split", "status_string",
            "supported_isas", "version"]

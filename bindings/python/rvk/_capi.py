@@ -66,6 +66,14 @@ RVK_CLASS_WHITE = 1
 RVK_CLASS_BLACK = 2
 RVK_CLASS_FIELD = 3
 
+RVK_HCL_MAX_CLASSES = 15
+RVK_HCL_FORMAT_VERSION = 1
+RVK_HCL_CLASS_WHITE = 1
+RVK_HCL_CLASS_BLACK = 2
+RVK_HCL_CLASS_FIELD = 3
+RVK_HCL_CLASS_ORANGE = 4
+RVK_HCL_CLASS_YELLOW = 5
+
 
 def constants():
     """{name: value} of every RVK_* constant declared above."""
@@ -185,12 +193,110 @@ class SplitParams(ParamStruct):
     ]
 
 
-STRUCTS = (SplitParams,)
+class CnsParams(ParamStruct):
+    """rvk_cns_params: the contrast floor sigma of rvk_cns / rvk_cns_rois (SPEC §3)."""
+
+    _c_name_ = "rvk_cns_params"
+    _defaults_ = "rvk_cns_params_default"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("min_contrast", c_int32),
+    ]
+
+
+class Rect(ctypes.Structure):
+    """rvk_rect: columns [x, x + width), rows [y, y + height) (a plain struct, no struct_size)."""
+
+    _c_name_ = "rvk_rect"
+    _fields_ = [
+        ("x", c_int32),
+        ("y", c_int32),
+        ("width", c_int32),
+        ("height", c_int32),
+    ]
+
+    def __repr__(self):
+        return "Rect(x=%d, y=%d, width=%d, height=%d)" % (self.x, self.y, self.width, self.height)
+
+
+class HclClass(ctypes.Structure):
+    """rvk_hcl_class: one HCL class, id 1 ... 15 and inclusive ranges on H (wrapping through 0
+    when h_min > h_max), C and L, each 0 ... 255 (a plain struct, no struct_size).
+    ``HclClass(id, h_min=0, h_max=255, c_min=0, c_max=255, l_min=0, l_max=255)``; fields are
+    checked to be integers that fit int32 (the ranges themselves are checked by the C library:
+    rvk.Error RVK_ERR_BAD_PARAM)."""
+
+    _c_name_ = "rvk_hcl_class"
+    _fields_ = [
+        ("id", c_int32),
+        ("h_min", c_int32),
+        ("h_max", c_int32),
+        ("c_min", c_int32),
+        ("c_max", c_int32),
+        ("l_min", c_int32),
+        ("l_max", c_int32),
+    ]
+    FIELDS = tuple(f[0] for f in _fields_)
+
+    def __init__(self, id, h_min=0, h_max=255, c_min=0, c_max=255, l_min=0, l_max=255):  # noqa: A002
+        super().__init__()
+        for k, v in zip(self.FIELDS, (id, h_min, h_max, c_min, c_max, l_min, l_max)):
+            setattr(self, k, v)
+
+    def __setattr__(self, name, value):
+        if name not in self.FIELDS:
+            raise AttributeError("HclClass has no field %r (fields: %s)" % (name, ", ".join(self.FIELDS)))
+        try:
+            value = int(value.__index__())
+        except (AttributeError, TypeError):
+            raise TypeError("HclClass.%s: expected an integer, got %s" % (name, type(value).__name__)) from None
+        if not -2 ** 31 <= value < 2 ** 31:
+            raise ValueError("HclClass.%s: %d does not fit int32_t" % (name, value))
+        super().__setattr__(name, value)
+
+    def as_tuple(self):
+        """(id, h_min, h_max, c_min, c_max, l_min, l_max)."""
+        return tuple(getattr(self, k) for k in self.FIELDS)
+
+    def __eq__(self, other):
+        return isinstance(other, HclClass) and other.as_tuple() == self.as_tuple()
+
+    __hash__ = None
+
+    def __repr__(self):
+        return "HclClass(%s)" % ", ".join("%s=%d" % kv for kv in zip(self.FIELDS, self.as_tuple()))
+
+
+class HclClasses(ParamStruct):
+    """rvk_hcl_classes: a class set, classes[0 ... count-1] tested in order (first match wins);
+    ``HclClasses()`` is the library's default set (rvk_hcl_classes_default)."""
+
+    _c_name_ = "rvk_hcl_classes"
+    _defaults_ = "rvk_hcl_classes_default"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("count", c_int32),
+        ("classes", HclClass * RVK_HCL_MAX_CLASSES),
+    ]
+
+    def entries(self):
+        """Copies of classes[0 ... count-1] (count clamped to 0 ... RVK_HCL_MAX_CLASSES)."""
+        n = max(0, min(self.count, RVK_HCL_MAX_CLASSES))
+        return tuple(HclClass(*self.classes[i].as_tuple()) for i in range(n))
+
+    def as_dict(self):
+        return {"struct_size": self.struct_size, "count": self.count,
+                "classes": [c.as_tuple() for c in self.entries()]}
+
+
+STRUCTS = (SplitParams, CnsParams, Rect, HclClass, HclClasses)
 
 # ---- functions: (name, restype, argtypes), one line per RVK_API function -------------------
 
 i32, i64, u32, u64, f64, u8p, cstr = c_int32, c_int64, c_uint32, c_uint64, c_double, c_void_p, c_char_p
 _SPLIT_P = POINTER(SplitParams)
+_CNS_P, _RECT_P = POINTER(CnsParams), POINTER(Rect)
+_HCLS_P = POINTER(HclClasses)
 
 FUNCTIONS = (
     ("rvk_status_string", cstr, (i32,)),
@@ -206,7 +312,20 @@ FUNCTIONS = (
     ("rvk_split_params_default", i32, (_SPLIT_P,)),
     ("rvk_yuv422_split", i32, (u8p, i64, i32, i32, i32, _SPLIT_P,
                                u8p, i64, u8p, i64, u8p, i64, u8p, i64)),
-    # §2 HCL, §3 CNS, §4 histogram/Otsu, §5 ball: add their lines here.
+    # §3 CNS
+    ("rvk_cns_params_default", i32, (_CNS_P,)),
+    ("rvk_cns", i32, (u8p, i64, i32, i32, _CNS_P, u8p, i64)),
+    ("rvk_cns_rois", i32, (u8p, i64, i32, i32, _CNS_P, _RECT_P, i32, u8p, i64)),
+    # §2 HCL
+    ("rvk_hcl_classes_default", i32, (_HCLS_P,)),
+    ("rvk_hcl_table_size", i32, (i32, i32, i32, POINTER(i64))),
+    ("rvk_hcl_table_build", i32, (_HCLS_P, i32, i32, i32, i32, u8p, i64)),
+    ("rvk_hcl_apply", i32, (u8p, i64, i32, i32, i32, u8p, i64, i32, i32, i32, u8p, i64)),
+    ("rvk_hcl_planes", i32, (u8p, i64, i32, i32, i32, u8p, i64, u8p, i64, u8p, i64)),
+    ("rvk_hcl_table_save", i32, (_HCLS_P, i32, i32, i32, u8p, i64, u8p, i64, POINTER(i64))),
+    ("rvk_hcl_table_load", i32, (u8p, i64, _HCLS_P, POINTER(i32), POINTER(i32), POINTER(i32),
+                                 u8p, i64)),
+    # §4 histogram/Otsu, §5 ball: add their lines here.
     # Demo support
     ("rvk_render_demo_frame", i32, (i32, i32, u8p, i64)),
 )

@@ -4,9 +4,14 @@ Files, as tools/rvk-demo names them: <out>/<name>_input.png (the frame as RGB), 
 _class.png (FIELD green (0,160,0), WHITE white, BLACK black, NONE magenta (255,0,255), any
 other value mid grey), _saturation.png (the plane as 8-bit gray) and _hue.png (RGB: the hue as
 a rainbow whose brightness is min(255, 2 * saturation), so that uncoloured pixels stay dark;
-hsv_to_rgb below is the demo's integer HSV formula).
+hsv_to_rgb below is the demo's integer HSV formula), and the CNS pictures of tools/rvk-demo's
+cns_demo.cc with the same pixels: _cns.png (rvk.cns of the gray plane, each pixel
+cns_colour(gx, gy): gradient direction as hue, magnitude as brightness) and _cns_rois.png (the
+gray plane darkened to gray // 2, a white outline just outside each of cns_demo_rects(), and the
+CNS colours of the pixels rvk_cns_rois wrote inside them).
 """
 
+import math
 import os
 import re
 import time
@@ -15,6 +20,7 @@ from . import _capi
 from ._arrays import Exports, int32, new_plane, np, plane_out
 from ._capi import Error, lib
 from ._png import write_png
+from .cns import cns
 from .split import format_code, split
 
 DEMO_WIDTH, DEMO_HEIGHT = 640, 480
@@ -154,7 +160,104 @@ def write_demo_pngs(frame, name, out_dir, width, height, fmt="yuyv", params=None
         path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
         write_png(path, data, width, height, channels)
         paths.append(path)
+    paths += write_cns_pngs(_plane_bytes(planes["gray"]), name, out_dir, width, height)
     return paths, ms, class_shares(cls)
 
 
 OUTPUTS_ALL = ("gray", "class", "saturation", "hue")
+
+
+# ---- CNS pictures (tools/rvk-demo/cns_demo.cc, pixel for pixel) ------------------------------
+
+
+def cns_colour(b0, b1):
+    """RGB of one CNS output pixel (b0 = gx + 128, b1 = gy + 128): hsv_to_rgb(hue, 255, value),
+    hue = floor(atan2(gy, gx) * 128 / pi + 0.5) mod 256 (0 = red = brightness growing rightwards,
+    64 downwards, 128 leftwards, 192 upwards; never a tie for integer gx, gy), value =
+    min(255, floor(2 * sqrt(gx^2 + gy^2))); (128, 128), no gradient, is black."""
+    gx, gy = b0 - 128, b1 - 128
+    if gx == 0 and gy == 0:
+        return (0, 0, 0)
+    hue = math.floor(math.atan2(gy, gx) * 128.0 / math.pi + 0.5) % 256
+    return hsv_to_rgb(hue, 255, min(255, math.isqrt(4 * (gx * gx + gy * gy))))
+
+
+_CNS_LUT = []
+
+
+def _cns_lut():
+    """3 * 65536 bytes: the colour of (b0 << 8) | b1."""
+    if not _CNS_LUT:
+        _CNS_LUT.append(bytes(c for i in range(65536) for c in cns_colour(i >> 8, i & 255)))
+    return _CNS_LUT[0]
+
+
+def cns_demo_rects(width, height):
+    """The rectangles of _cns_rois.png: side s = max(2, min(W, H) * 2 // 15) (64 at 640x480),
+    centred at (W/2, H/2), (W/4, H/4), (3W/4, H/4), (W/4, 3H/4), (3W/4, 3H/4) and (0, H/2)
+    (half outside the image: clipping and the border); integer division, as (x, y, w, h)."""
+    w, h = width, height
+    s = max(2, min(w, h) * 2 // 15)
+    centres = ((w // 2, h // 2), (w // 4, h // 4), (3 * w // 4, h // 4), (w // 4, 3 * h // 4),
+               (3 * w // 4, 3 * h // 4), (0, h // 2))
+    return [(cx - s // 2, cy - s // 2, s, s) for cx, cy in centres]
+
+
+def _outline(rect, width, height):
+    """Pixel indices of the 1-pixel outline just outside `rect`, clipped to the image."""
+    x, y, rw, rh = rect
+    x0, y0, x1, y1 = x - 1, y - 1, x + rw, y + rh
+    for yy in range(max(0, y0), min(height - 1, y1) + 1):
+        if yy in (y0, y1):
+            xs = range(max(0, x0), min(width - 1, x1) + 1)
+        else:
+            xs = [xx for xx in (x0, x1) if 0 <= xx < width]
+        for xx in xs:
+            yield yy * width + xx
+
+
+def cns_pictures(gray, width, height):
+    """(full, rois): packed RGB bytes of the two CNS pictures of a contiguous W*H gray plane."""
+    lut = _cns_lut()
+    rects = cns_demo_rects(width, height)
+    grad = cns(gray, width=width, height=height)
+    roi = cns(gray, rois=rects, width=width, height=height)  # zero-filled outside the rects
+    n = width * height
+    if np is not None:
+        table = np.frombuffer(lut, np.uint8).reshape(65536, 3)
+        g2 = grad.reshape(n, 2).astype(np.int64)
+        full = table[(g2[:, 0] << 8) | g2[:, 1]]
+        dark = (np.frombuffer(gray, np.uint8, n) // 2).astype(np.uint8)
+        pic = np.repeat(dark[:, None], 3, axis=1)
+        for r in rects:
+            idx = np.fromiter(_outline(r, width, height), np.int64)
+            pic[idx] = 255
+        r2 = roi.reshape(n, 2).astype(np.int64)
+        written = (r2[:, 0] | r2[:, 1]) != 0
+        pic[written] = table[(r2[written, 0] << 8) | r2[written, 1]]
+        return full.tobytes(), pic.tobytes()
+    g, r2, src = bytes(grad), bytes(roi), bytes(gray)
+    full, pic = bytearray(3 * n), bytearray(3 * n)
+    for i in range(n):
+        j = 3 * ((g[2 * i] << 8) | g[2 * i + 1])
+        full[3 * i:3 * i + 3] = lut[j:j + 3]
+        d = src[i] // 2
+        pic[3 * i:3 * i + 3] = bytes((d, d, d))
+    for r in rects:
+        for i in _outline(r, width, height):
+            pic[3 * i:3 * i + 3] = b"\xff\xff\xff"
+    for i in range(n):
+        if r2[2 * i] | r2[2 * i + 1]:
+            j = 3 * ((r2[2 * i] << 8) | r2[2 * i + 1])
+            pic[3 * i:3 * i + 3] = lut[j:j + 3]
+    return bytes(full), bytes(pic)
+
+
+def write_cns_pngs(gray, name, out_dir, width, height):
+    """Writes <name>_cns.png and <name>_cns_rois.png of a contiguous gray plane; their paths."""
+    paths = []
+    for suffix, data in zip(("cns", "cns_rois"), cns_pictures(gray, width, height)):
+        path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
+        write_png(path, data, width, height, 3)
+        paths.append(path)
+    return paths

@@ -1,5 +1,6 @@
 """python -m rvk demo / info, the PNG writer, and rvk.render_demo_frame."""
 
+import math
 import os
 import subprocess
 import sys
@@ -13,6 +14,8 @@ from rvk import _capi, _png, demo
 
 NEEDS_LIBPNG = pytest.mark.skipif(LIBPNG is None, reason="libpng not found to decode PNGs with")
 COLOURS = {3: (0, 160, 0), 1: (255, 255, 255), 2: (0, 0, 0), 0: (255, 0, 255)}  # FIELD WHITE BLACK NONE
+# The PNG suffixes `demo` writes for every frame, in no particular order.
+DEMO_SUFFIXES = ("input", "gray", "class", "saturation", "hue", "cns", "cns_rois")
 
 
 def run_rvk(*args, block_numpy=False, cwd=None):
@@ -42,6 +45,35 @@ def ref_hsv(h, s, v):
     sector, f = h * 6 // 256, h * 6 % 256
     p, q, t = v * (255 - s) // 255, v * (65025 - s * f) // 65025, v * (65025 - s * (255 - f)) // 65025
     return [(v, t, p), (q, v, p), (p, v, t), (p, q, v), (t, p, v), (v, p, q)][sector]
+
+
+def ref_cns_colour(gx, gy):
+    """The CNS picture's colour of a gradient: hue = direction (0 = +x, 64 = +y, 256 = 360
+    degrees, rounded half up), value = floor(2 * |(gx, gy)|) clamped to 255, black for (0, 0)."""
+    if gx == gy == 0:
+        return (0, 0, 0)
+    hue = math.floor(math.degrees(math.atan2(gy, gx)) * 256 / 360 + 0.5) % 256
+    value = min(255, math.isqrt(4 * gx * gx + 4 * gy * gy))
+    return tuple(ref_hsv(hue, 255, value))
+
+
+def ref_cns_pictures(gray, w, h):
+    """(full, rois) RGB bytes of the two CNS PNGs, restated from the demo's documentation: the
+    rectangles have side max(2, 2 * min(W, H) // 15) around six fixed points; the rois picture
+    is gray // 2, white on the ring just outside each rectangle, CNS colours inside them."""
+    grad = plane_bytes(rvk.cns(gray, width=w, height=h))  # the kernel itself: see test_cns.py
+    colour = [ref_cns_colour(grad[2 * i] - 128, grad[2 * i + 1] - 128) for i in range(w * h)]
+    full = b"".join(bytes(c) for c in colour)
+    s = max(2, 2 * min(w, h) // 15)
+    rects = [(cx - s // 2, cy - s // 2) for cx, cy in ((w // 2, h // 2), (w // 4, h // 4),
+             (3 * w // 4, h // 4), (w // 4, 3 * h // 4), (3 * w // 4, 3 * h // 4), (0, h // 2))]
+    rois = []
+    for y in range(h):
+        for x in range(w):
+            inside = any(x0 <= x < x0 + s and y0 <= y < y0 + s for x0, y0 in rects)
+            ring = any(x0 - 1 <= x <= x0 + s and y0 - 1 <= y <= y0 + s for x0, y0 in rects)
+            rois.append(colour[y * w + x] if inside else (255, 255, 255) if ring else (gray[y * w + x] // 2,) * 3)
+    return full, b"".join(bytes(c) for c in rois)
 
 
 def test_hsv_corners():
@@ -75,8 +107,7 @@ def test_demo_on_a_frame_file(tmp_path, block_numpy):
     assert r.returncode == 0, r.stderr
     planes = rvk.split(bytes(frame), outputs=("gray", "class", "saturation", "hue"), width=w, height=h)
     stem = "synthetic_%dx%d" % (w, h)
-    assert sorted(os.listdir(out)) == sorted("%s_%s.png" % (stem, s) for s in
-                                             ("input", "gray", "class", "saturation", "hue"))
+    assert sorted(os.listdir(out)) == sorted("%s_%s.png" % (stem, s) for s in DEMO_SUFFIXES)
     for s in ("gray", "saturation"):
         assert read_png(out / ("%s_%s.png" % (stem, s))) == (w, h, "gray", plane_bytes(planes[s])), s
     hue_rgb = b"".join(bytes(ref_hsv(hv, 255, min(255, 2 * sv)))
@@ -86,6 +117,9 @@ def test_demo_on_a_frame_file(tmp_path, block_numpy):
     assert read_png(out / (stem + "_class.png")) == (w, h, "rgb", b"".join(bytes(COLOURS[c]) for c in cls))
     assert read_png(out / (stem + "_input.png")) == (w, h, "rgb", ref_rgb(frame, w, h))
     assert "wrote %s" % (out / (stem + "_gray.png")) in r.stdout
+    full, rois = ref_cns_pictures(plane_bytes(planes["gray"]), w, h)
+    assert read_png(out / (stem + "_cns.png")) == (w, h, "rgb", full)
+    assert read_png(out / (stem + "_cns_rois.png")) == (w, h, "rgb", rois)
 
 
 @NEEDS_LIBPNG
@@ -177,7 +211,10 @@ def test_demo_builtin_frame(tmp_path):
     frame = plane_bytes(rvk.render_demo_frame(640, 480))
     gray = rvk.split(frame, outputs=("gray",), width=640, height=480)["gray"]
     assert read_png(tmp_path / "demo_640x480_gray.png") == (640, 480, "gray", plane_bytes(gray))
-    assert len(os.listdir(tmp_path)) == 5
+    assert len(os.listdir(tmp_path)) == len(DEMO_SUFFIXES)
+    full, rois = ref_cns_pictures(plane_bytes(gray), 640, 480)
+    assert read_png(tmp_path / "demo_640x480_cns.png") == (640, 480, "rgb", full)
+    assert read_png(tmp_path / "demo_640x480_cns_rois.png") == (640, 480, "rgb", rois)
 
 
 def c_demo_binary():
@@ -188,8 +225,8 @@ def c_demo_binary():
 
 
 @NEEDS_LIBPNG
-@pytest.mark.parametrize("builtin", [False, True])
-def test_same_pngs_as_the_c_demo(tmp_path, builtin):
+@pytest.mark.parametrize("builtin,w,h", [(False, 34, 10), (False, 130, 72), (True, 0, 0)])
+def test_same_pngs_as_the_c_demo(tmp_path, builtin, w, h):
     exe = c_demo_binary()
     if exe is None:
         pytest.skip("tools/rvk-demo is not built beside the tested library (set RVK_DEMO)")
@@ -197,7 +234,6 @@ def test_same_pngs_as_the_c_demo(tmp_path, builtin):
         pytest.skip("the loaded librvk lacks rvk_render_demo_frame")
     args = []
     if not builtin:
-        w, h = 34, 10
         frame = tmp_path / ("synthetic_%dx%d.yuyv" % (w, h))
         frame.write_bytes(random_frame(w, h, 77))
         args = [str(frame)]
@@ -207,6 +243,6 @@ def test_same_pngs_as_the_c_demo(tmp_path, builtin):
     r_py = run_rvk("demo", *args, "--out", str(tmp_path / "py"))
     assert r_py.returncode == 0, r_py.stderr
     py_files = sorted(os.listdir(tmp_path / "py"))
-    assert len(py_files) == 5 and set(py_files) <= set(os.listdir(tmp_path / "c"))
+    assert len(py_files) == len(DEMO_SUFFIXES) and set(py_files) <= set(os.listdir(tmp_path / "c"))
     for f in py_files:
         assert read_png(tmp_path / "py" / f) == read_png(tmp_path / "c" / f), f
