@@ -80,3 +80,7 @@ add_library(rvk_internal INTERFACE)
 target_include_directories(rvk_internal INTERFACE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(rvk_internal INTERFACE ${RVK_ISA_DEFINES})
 target_link_libraries(rvk_internal INTERFACE rvk_static)
+
+# The same names as the installed package, for projects that embed rvk with add_subdirectory.
+add_library(rvk::rvk ALIAS rvk)
+add_library(rvk::rvk_static ALIAS rvk_static)

@@ -180,6 +180,7 @@ typedef struct rvk_split_params {
  * eye on real NAO frames). RVK_ERR_NULL_POINTER if params is NULL. */
 RVK_API int32_t rvk_split_params_default(rvk_split_params* params);
 
+/* The split itself: formula, outputs and errors as described at the top of this section. */
 RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t width,
                                  int32_t height, int32_t format, const rvk_split_params* params,
                                  uint8_t* gray, int64_t gray_stride, uint8_t* cls,
