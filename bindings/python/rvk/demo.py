@@ -8,7 +8,11 @@ hsv_to_rgb below is the demo's integer HSV formula), and the CNS pictures of too
 cns_demo.cc with the same pixels: _cns.png (rvk.cns of the gray plane, each pixel
 cns_colour(gx, gy): gradient direction as hue, magnitude as brightness) and _cns_rois.png (the
 gray plane darkened to gray // 2, a white outline just outside each of cns_demo_rects(), and the
-CNS colours of the pixels rvk_cns_rois wrote inside them).
+CNS colours of the pixels rvk_cns_rois wrote inside them), and the HCL pictures of hcl_demo.cc
+with the same pixels: _hcl_class.png (the default class set's 8/8/8 table applied, each id in
+the colour HCL_CLASS_COLOURS gives it: FIELD green, WHITE white, BLACK black, ORANGE orange,
+YELLOW yellow, 0 mid grey), _hcl_h.png (the hue as a rainbow whose brightness is
+min(255, 2 * C)), _hcl_c.png and _hcl_l.png (the C and L planes as 8-bit gray).
 """
 
 import math
@@ -21,6 +25,7 @@ from ._arrays import Exports, int32, new_plane, np, plane_out
 from ._capi import Error, lib
 from ._png import write_png
 from .cns import cns
+from .hcl import HclTable, hcl_planes
 from .split import format_code, split
 
 DEMO_WIDTH, DEMO_HEIGHT = 640, 480
@@ -140,7 +145,7 @@ def _plane_bytes(p):
 
 
 def write_demo_pngs(frame, name, out_dir, width, height, fmt="yuyv", params=None, repeat=20):
-    """Splits a contiguous frame and writes the five PNGs; returns (paths, ms per split of all
+    """Splits a contiguous frame and writes the demo PNGs; returns (paths, ms per split of all
     four outputs, the best of `repeat` calls into the same planes, class shares)."""
     os.makedirs(out_dir, exist_ok=True)
     planes = split(frame, fmt, params, OUTPUTS_ALL, width=width, height=height)
@@ -161,6 +166,7 @@ def write_demo_pngs(frame, name, out_dir, width, height, fmt="yuyv", params=None
         write_png(path, data, width, height, channels)
         paths.append(path)
     paths += write_cns_pngs(_plane_bytes(planes["gray"]), name, out_dir, width, height)
+    paths += write_hcl_pngs(frame, name, out_dir, width, height, fmt)
     return paths, ms, class_shares(cls)
 
 
@@ -259,5 +265,50 @@ def write_cns_pngs(gray, name, out_dir, width, height):
     for suffix, data in zip(("cns", "cns_rois"), cns_pictures(gray, width, height)):
         path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
         write_png(path, data, width, height, 3)
+        paths.append(path)
+    return paths
+
+
+# ---- HCL pictures (tools/rvk-demo/hcl_demo.cc, pixel for pixel) ------------------------------
+
+# RGB of each class id 0 ... 15 (anything larger: as 0).
+HCL_CLASS_COLOURS = (
+    (128, 128, 128),  # 0: no class
+    (255, 255, 255),  # HCL_CLASS_WHITE
+    (0, 0, 0),        # HCL_CLASS_BLACK
+    (0, 160, 0),      # HCL_CLASS_FIELD
+    (255, 128, 0),    # HCL_CLASS_ORANGE
+    (255, 255, 0),    # HCL_CLASS_YELLOW
+    (255, 0, 0), (0, 0, 255), (0, 255, 255), (255, 0, 255), (128, 0, 255),  # ids 6 ... 15
+    (0, 128, 255), (128, 64, 0), (255, 128, 192), (0, 255, 128), (128, 128, 0),
+)
+
+
+def hcl_class_to_rgb(cls):
+    """Packed RGB bytes of an HCL class plane (contiguous W*H bytes) in HCL_CLASS_COLOURS."""
+    plane = bytes(cls)
+    rgb = bytearray(3 * len(plane))
+    for c in range(3):
+        table = bytes(HCL_CLASS_COLOURS[i if i < 16 else 0][c] for i in range(256))
+        rgb[c::3] = plane.translate(table)
+    return bytes(rgb)
+
+
+def hcl_pictures(frame, width, height, fmt="yuyv", table=None):
+    """{suffix: (bytes, channels)} of the four HCL pictures of a contiguous 4:2:2 frame; `table`
+    defaults to the default class set's 8/8/8 table."""
+    table = table or HclTable.build()
+    cls = _plane_bytes(table.apply(frame, fmt, width=width, height=height))
+    p = {k: _plane_bytes(v) for k, v in hcl_planes(frame, fmt, width=width, height=height).items()}
+    return {"hcl_class": (hcl_class_to_rgb(cls), 3), "hcl_h": (hue_to_rgb(p["h"], p["c"]), 3),
+            "hcl_c": (p["c"], 1), "hcl_l": (p["l"], 1)}
+
+
+def write_hcl_pngs(frame, name, out_dir, width, height, fmt="yuyv"):
+    """Writes <name>_hcl_class.png, _hcl_h.png, _hcl_c.png and _hcl_l.png; their paths."""
+    paths = []
+    for suffix, (data, channels) in hcl_pictures(frame, width, height, fmt).items():
+        path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
+        write_png(path, data, width, height, channels)
         paths.append(path)
     return paths

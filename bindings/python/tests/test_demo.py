@@ -15,7 +15,11 @@ from rvk import _capi, _png, demo
 NEEDS_LIBPNG = pytest.mark.skipif(LIBPNG is None, reason="libpng not found to decode PNGs with")
 COLOURS = {3: (0, 160, 0), 1: (255, 255, 255), 2: (0, 0, 0), 0: (255, 0, 255)}  # FIELD WHITE BLACK NONE
 # The PNG suffixes `demo` writes for every frame, in no particular order.
-DEMO_SUFFIXES = ("input", "gray", "class", "saturation", "hue", "cns", "cns_rois")
+DEMO_SUFFIXES = ("input", "gray", "class", "saturation", "hue", "cns", "cns_rois",
+                 "hcl_class", "hcl_h", "hcl_c", "hcl_l")
+# The HCL class picture: no class grey, WHITE, BLACK, FIELD green, ORANGE, YELLOW.
+HCL_COLOURS = {0: (128, 128, 128), 1: (255, 255, 255), 2: (0, 0, 0), 3: (0, 160, 0),
+               4: (255, 128, 0), 5: (255, 255, 0)}
 
 
 def run_rvk(*args, block_numpy=False, cwd=None):
@@ -120,6 +124,15 @@ def test_demo_on_a_frame_file(tmp_path, block_numpy):
     full, rois = ref_cns_pictures(plane_bytes(planes["gray"]), w, h)
     assert read_png(out / (stem + "_cns.png")) == (w, h, "rgb", full)
     assert read_png(out / (stem + "_cns_rois.png")) == (w, h, "rgb", rois)
+    # HCL: the kernels themselves are tested in test_hcl.py; here the pictures made of them.
+    ids = plane_bytes(rvk.HclTable.build().apply(bytes(frame), width=w, height=h))
+    want = b"".join(bytes(HCL_COLOURS[c]) for c in ids)
+    assert read_png(out / (stem + "_hcl_class.png")) == (w, h, "rgb", want)
+    hcl = {k: plane_bytes(v) for k, v in rvk.hcl_planes(bytes(frame), width=w, height=h).items()}
+    assert read_png(out / (stem + "_hcl_c.png")) == (w, h, "gray", hcl["c"])
+    assert read_png(out / (stem + "_hcl_l.png")) == (w, h, "gray", hcl["l"])
+    hue_rgb = b"".join(bytes(ref_hsv(hv, 255, min(255, 2 * cv))) for hv, cv in zip(hcl["h"], hcl["c"]))
+    assert read_png(out / (stem + "_hcl_h.png")) == (w, h, "rgb", hue_rgb)
 
 
 @NEEDS_LIBPNG

@@ -63,6 +63,7 @@ def _norm(c_type):
 def parse_structs(text):
     """{typedef name: [(C type, field name, array length or None)]}; opaque typedefs -> None."""
     src = _strip(text)
+    defines = parse_defines(text)  # array lengths may be RVK_* constants
     out = {}
     for m in re.finditer(r"typedef\s+struct\s+(\w+)\s*\{(.*?)\}\s*(\w+)\s*;", src, flags=re.S):
         fields = []
@@ -70,9 +71,17 @@ def parse_structs(text):
             decl = " ".join(decl.split())
             if not decl:
                 continue
-            fm = re.fullmatch(r"(.*?)\s*\b(\w+)\s*(?:\[(\d+)\])?", decl)
-            assert fm and "," not in decl, "cannot parse field %r of %s (one field per declaration)" % (decl, m.group(3))
-            fields.append((_norm(fm.group(1)), fm.group(2), int(fm.group(3)) if fm.group(3) else None))
+            # "int32_t h_min, h_max;": one type, then plain or array declarators.
+            first, *more = [d.strip() for d in decl.split(",")]
+            fm = re.fullmatch(r"(.*?)\s*\b(\w+\s*(?:\[\w+\])?)", first)
+            assert fm, "cannot parse field %r of %s" % (decl, m.group(3))
+            for d in [fm.group(2)] + more:
+                dm = re.fullmatch(r"(\w+)\s*(?:\[(\w+)\])?", d)
+                assert dm, "cannot parse field %r of %s (no * in a declarator list)" % (decl, m.group(3))
+                n = dm.group(2)  # an array length: digits or an RVK_* constant
+                length = None if n is None else int(n) if n.isdigit() else defines.get(n)
+                assert n is None or length, "%s.%s: unknown array length %r" % (m.group(3), d, n)
+                fields.append((_norm(fm.group(1)), dm.group(1), length))
         out[m.group(3)] = fields
     for m in re.finditer(r"typedef\s+struct\s+(\w+)\s+(\w+)\s*;", src):
         out.setdefault(m.group(2), None)
@@ -120,6 +129,9 @@ def test_header_parses():
     assert funcs["rvk_abi_version"] == ("int32_t", [])
     assert funcs["rvk_status_string"] == ("char*", [("int32_t", "status")])
     assert parse_structs(header_text())["rvk_split_params"][0] == ("uint32_t", "struct_size", None)
+    structs = parse_structs(header_text())  # a declarator list and a #define array length
+    assert structs["rvk_hcl_class"][1:3] == [("int32_t", "h_min", None), ("int32_t", "h_max", None)]
+    assert structs["rvk_hcl_classes"][2] == ("rvk_hcl_class", "classes", 15)
 
 
 def test_every_header_function_is_declared_in_python():
