@@ -206,12 +206,463 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
 
 /* (Histogram/Otsu section: declarations go here.) */
 
+/* A rectangle of a plane, in pixels. (The same struct may also be declared by another section;
+ * the guard keeps one definition.) */
+#ifndef RVK_RECT_DEFINED
+#define RVK_RECT_DEFINED
+typedef struct rvk_rect {
+  int32_t x;      /* left column */
+  int32_t y;      /* top row */
+  int32_t width;  /* columns */
+  int32_t height; /* rows */
+} rvk_rect;
+#endif
+
+/* Histogram of a gray plane, or of the rectangle `rect` of it (NULL = the whole plane):
+ * hist[v] = number of pixels of value v, v = 0 ... 255. Every entry of hist is written.
+ * Reads only bytes [x, x + rect.width) of rows y ... y + rect.height - 1 (all rows and bytes of
+ * the plane if rect is NULL). The plane itself must still be a valid plane (stride, overflow).
+ *
+ * The rectangle is not clipped: it must lie inside the plane (x >= 0, y >= 0,
+ * x + width <= plane width, y + height <= plane height), else RVK_ERR_BAD_PARAM; a negative
+ * rect width or height is RVK_ERR_BAD_PARAM, a zero one counts nothing (hist all zero).
+ * The counted region must have at most UINT32_MAX pixels (RVK_ERR_SIZE_OVERFLOW otherwise), so
+ * every count and their sum fit uint32_t. Counts are counts: every ISA path gives the same.
+ *
+ * Errors: RVK_ERR_NULL_POINTER (src, hist), RVK_ERR_BAD_SIZE (width or height <= 0),
+ * RVK_ERR_STRIDE_TOO_SMALL, RVK_ERR_SIZE_OVERFLOW (plane span, or region > UINT32_MAX pixels),
+ * RVK_ERR_BAD_PARAM (rect), RVK_ERR_OVERLAP (hist overlaps the plane). */
+RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t width,
+                              int32_t height, const rvk_rect* rect, uint32_t hist[256]);
+
+/* Otsu threshold (SPEC §4). For the values of a histogram, plane (rectangle) or sample list:
+ * dark = values <= t, bright = values > t. Among the t in [0, 254] for which both classes are
+ * non-empty, t maximises
+ *     S_dark^2 / n_dark + S_bright^2 / n_bright
+ * (n = count, S = sum of the values of a class; equivalently the between-class variance), the
+ * values compared EXACTLY (integer cross-multiplication, no floating point); ties go to the
+ * lowest t. So t is always a value that occurs, the largest of the dark class, and threshold
+ * images b(x) = (v(x) > t) equal OpenCV's cv::threshold(THRESH_BINARY | THRESH_OTSU) (which
+ * uses the same rule in double precision and may report another t of the same split, inside a
+ * gap of empty bins, or differ on exact float near-ties).
+ *
+ * With fewer than two distinct values (including no values at all) there is no threshold:
+ * found = 0, threshold = -1, every value counts as dark (count_dark = n, mean_dark = their
+ * mean, or 0 if n = 0), count_bright = 0, mean_bright = 0. This is not an error (RVK_OK).
+ * Means are the exact integer sums divided by the counts in double (correctly rounded).
+ *
+ * The result struct: the caller sets struct_size (a multiple of 4 in
+ * [4, sizeof(rvk_otsu_result)], else RVK_ERR_BAD_STRUCT_SIZE); the library writes every field
+ * that lies wholly inside struct_size (an older, smaller struct gets the fields it has) and
+ * never writes struct_size itself. On an error nothing is written. */
+typedef struct rvk_otsu_result {
+  uint32_t struct_size;  /* set by the caller: sizeof(rvk_otsu_result) */
+  int32_t found;         /* 1 = threshold exists, 0 = fewer than two distinct values */
+  int32_t threshold;     /* t in [0, 254] if found, else -1 */
+  uint32_t count_dark;   /* values <= t (no threshold: all values) */
+  uint32_t count_bright; /* values > t (no threshold: 0) */
+  double mean_dark;      /* sum_dark / count_dark (0 if count_dark is 0) */
+  double mean_bright;    /* sum_bright / count_bright (0 if count_bright is 0) */
+} rvk_otsu_result;
+
+/* Otsu on a 256-bin histogram. The counts must sum to at most UINT32_MAX
+ * (RVK_ERR_SIZE_OVERFLOW otherwise). Errors: RVK_ERR_NULL_POINTER (hist, result),
+ * RVK_ERR_SIZE_OVERFLOW, RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_OVERLAP (result overlaps hist). */
+RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* result);
+
+/* Otsu on a gray plane or a rectangle of it: rvk_histogram (same rules, same errors with
+ * result in place of hist) followed by rvk_otsu_histogram, without a histogram in memory. */
+RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t width,
+                               int32_t height, const rvk_rect* rect, rvk_otsu_result* result);
+
+/* Otsu on a list of `count` values (the ball check uses 20). count 0 is valid (no threshold;
+ * samples may then be NULL). Errors: RVK_ERR_NULL_POINTER (result; samples when count != 0),
+ * RVK_ERR_BAD_SIZE (count < 0), RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_OVERLAP (result overlaps the
+ * samples). */
+RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu_result* result);
+
 
 /* ============================================================================================
  * §5 Ball-pattern table and ball check
  * ============================================================================================ */
 
 /* (Ball section: declarations go here.) */
+
+/* ---- Ball-pattern table (SPEC §5) ---------------------------------------------------------
+ *
+ * Sample points: rvk_ball_sample_points() returns the 20 unit vectors of SPEC §5 (camera axes:
+ * x right, y down, z forward; the cap faces the camera). A pattern is 20 bits, sample 0 in bit
+ * 19 ... sample 19 in bit 0 (bits = (bits << 1) | white_i); 1 = white.
+ *
+ * A table is an opaque set of patterns: 2^20 bits (128 KiB) plus the parameters it was
+ * generated with. Tables are created by rvk_ball_table_create, filled by generate, load or
+ * insert, and are safe to read (count, contains, save) from any number of threads at once;
+ * writing (generate, load, insert, clear) needs exclusive access.
+ *
+ * Surfaces:
+ *  - texture == NULL: the built-in procedural truncated icosahedron. Orientation (ball
+ *    coordinates, before the rotation M): the 12 black pentagons are centred on the icosahedron
+ *    vertices normalize(0, ±1, ±φ), normalize(±1, ±φ, 0), normalize(±φ, 0, ±1), φ = (1+√5)/2.
+ *    The corners of the pentagon around vertex c are normalize(2c + n) for its five neighbours
+ *    n (the vertices at the minimal distance 2 from c in the unnormalised coordinates). A
+ *    direction p is black iff for some vertex c, p is on c's side (dot > 0) of every great
+ *    circle through two consecutive corners (corners ordered around c), dot = n.x·p.x + n.y·p.y +
+ *    n.z·p.z with the edge normal n = corner_e × corner_e+1 (sign chosen so n·c > 0). Points
+ *    exactly on an edge (dot == 0) are white. With M = identity the vertices (0, ±1, -φ)/|.|
+ *    lie above and below sample 13 = (0, 0, -1), which sees white (the middle of the edge
+ *    between two hexagons); sample 11 (y = -0.38) is black (inside the pentagon around
+ *    (0, -1, -φ)).
+ *  - texture != NULL: a caller's equirectangular 8-bit gray image (any size, white iff the
+ *    byte is >= 128), read exactly as SPEC §5: lon = atan2(p.x, p.z); p' = p rotated by -lon
+ *    about y, i.e. p'.z = sin(lon)·p.x + cos(lon)·p.z; lat = atan2(p.y, p'.z) + π/2;
+ *    col = int((lon + π)·W / (2π)) mod W, row = int(lat·H / π) mod H (int() truncates).
+ *    Row 0 is the texture's first row (lat 0, the -y pole); column 0 starts at lon = -π.
+ */
+
+#define RVK_BALL_SAMPLE_COUNT 20
+#define RVK_BALL_PATTERN_BITS 20
+#define RVK_BALL_PATTERN_COUNT 1048576 /* 2^20 */
+#define RVK_BALL_MAX_BLUR 32          /* capacity of rvk_ball_grid's offset list */
+
+/* Generation was cancelled by the progress callback (the table is unchanged). */
+#define RVK_ERR_CANCELLED (-17)
+
+/* Writes the 20 sample points as x0, y0, z0, x1, ... (60 doubles) into xyz.
+ * Errors: RVK_ERR_NULL_POINTER. */
+RVK_API int32_t rvk_ball_sample_points(double* xyz);
+
+typedef struct rvk_ball_table rvk_ball_table;
+
+/* Allocates an empty table (no pattern; generation parameters "none") into *out.
+ * Errors: RVK_ERR_NULL_POINTER (out), RVK_ERR_OUT_OF_MEMORY (then *out is left unchanged). */
+RVK_API int32_t rvk_ball_table_create(rvk_ball_table** out);
+/* Frees a table; NULL is accepted and ignored. */
+RVK_API void rvk_ball_table_destroy(rvk_ball_table* table);
+/* Removes every pattern and resets the generation parameters to "none". */
+RVK_API int32_t rvk_ball_table_clear(rvk_ball_table* table);
+/* Adds one pattern (for tools and tests); the generation parameters become "edited"
+ * (RVK_BALL_SURFACE_EDITED). Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_PARAM (pattern >= 2^20). */
+RVK_API int32_t rvk_ball_table_insert(rvk_ball_table* table, uint32_t pattern);
+/* Number of patterns in the set. Errors: RVK_ERR_NULL_POINTER (table or count). */
+RVK_API int32_t rvk_ball_table_count(const rvk_ball_table* table, uint32_t* count);
+/* *found = 1 if pattern is in the set, else 0.
+ * Errors: RVK_ERR_NULL_POINTER (table or found), RVK_ERR_BAD_PARAM (pattern >= 2^20). */
+RVK_API int32_t rvk_ball_table_contains(const rvk_ball_table* table, uint32_t pattern,
+                                        int32_t* found);
+/* found[i] = 1 if patterns[i] is in the set, else 0, for i < count. count == 0 is allowed
+ * (nothing read or written; the pointers may then be NULL). patterns and found must not
+ * overlap. Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_SIZE (count < 0), RVK_ERR_BAD_PARAM (some
+ * pattern >= 2^20; nothing written), RVK_ERR_OVERLAP. */
+RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
+                                              const uint32_t* patterns, int32_t count,
+                                              uint8_t* found);
+/* Copies the whole set as 2^20 bits (131072 bytes): bit (p & 7) of byte (p >> 3) is pattern p.
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BUFFER_TOO_SMALL (bytes < 131072; nothing written). */
+RVK_API int32_t rvk_ball_table_bits(const rvk_ball_table* table, uint8_t* bits, int64_t bytes);
+
+/* A caller's ball texture: 8-bit gray, white iff >= 128. */
+typedef struct rvk_ball_texture {
+  uint32_t struct_size; /* sizeof(rvk_ball_texture) */
+  int32_t width;        /* >= 1 */
+  int32_t height;       /* >= 1 */
+  int32_t reserved;     /* 0 */
+  const uint8_t* data;  /* row 0 first */
+  int64_t stride;       /* bytes between rows, >= width */
+} rvk_ball_texture;
+
+/* The rotation grid: every M = Rx(a)·Ry(b)·Rz(c) with, per axis,
+ *   n = floor((max - min) / step + 1e-9) + 1 values, angle_i = min + i·step (degrees, double,
+ *   i = 0 ... n-1, no accumulation), radians = deg · π / 180 (evaluated as (deg · π) / 180).
+ * So -60 ... 60 step 2 has 61 values (-60 ... +60 inclusive), -180 ... 179 step 1 has 360.
+ * Blur: for each grid rotation (a, b, c) with pattern P and each of the blur_count offset pairs
+ * k, N = pattern of Rx(a + blur_da_deg[k])·Ry(b + blur_db_deg[k])·Rz(c) (the angles added in
+ * degrees, then converted); P & N and P | N are inserted and P itself is not (blur_count == 0:
+ * P is inserted). B-Human's 2016 grid uses the 25 pairs (da, db), da, db in {-5,-3,-1,1,3}
+ * (that reproduces the SPEC's 9608 patterns; see rvk_ball_grid_preset).
+ * Limits: every value finite, |angle| <= 3600, step > 0, min <= max, n <= 100000 per axis, the
+ * total number of rotations (1 + blur_count) · na · nb · nc <= 2^40. */
+typedef struct rvk_ball_grid {
+  uint32_t struct_size; /* sizeof(rvk_ball_grid) */
+  int32_t blur_count;   /* 0 ... RVK_BALL_MAX_BLUR */
+  double a_min_deg, a_max_deg, a_step_deg;
+  double b_min_deg, b_max_deg, b_step_deg;
+  double c_min_deg, c_max_deg, c_step_deg;
+  double blur_da_deg[RVK_BALL_MAX_BLUR];
+  double blur_db_deg[RVK_BALL_MAX_BLUR];
+} rvk_ball_grid;
+
+#define RVK_BALL_GRID_FULL_1DEG 1   /* a, b, c: -180 ... 179 step 1, no blur (4604 patterns) */
+#define RVK_BALL_GRID_BHUMAN2016 2  /* a, b, c: -60 ... 60 step 2, 25 blur pairs (9608) */
+
+/* Fills *grid (struct_size included) with a preset above.
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_PARAM (unknown preset). */
+RVK_API int32_t rvk_ball_grid_preset(int32_t preset, rvk_ball_grid* grid);
+
+/* Progress callback: fraction in [0, 1], non-decreasing, called from the calling thread only
+ * (at the start, about every 1% and at the end). Returning non-zero cancels the generation. */
+typedef int32_t (*rvk_progress_fn)(void* user, double fraction);
+
+/* Replaces the table's set with the patterns of `grid` on the surface (texture, or the
+ * procedural model when texture is NULL), and records the parameters. grid NULL = the 1° preset.
+ * threads: worker threads, 0 = all cores (std::thread::hardware_concurrency), 1 = the calling
+ * thread only, at most 256. The result is exactly the set of the straightforward
+ * double-precision generator (M = (Rx·Ry)·Rz as 3×3 products summed in index order, p = M·s_i
+ * summed in index order, the surface rule above with libm sin/cos/atan2), whatever the thread
+ * count or ISA: the fast path decides each sample with a bounded-error approximation and falls
+ * back to that exact arithmetic whenever it is within a safety margin of a cell/edge boundary.
+ * The libm is the one the library is linked with (glibc 2.36 here); only rotations that put
+ * a sample exactly on a cell edge can depend on its last-bit rounding of sin/cos/atan2.
+ * Verified (tests/ball_table_generate_test.cc, bench/ball_table_bench.cc) on B-Human's texture:
+ * the 1° preset gives exactly 4604 patterns, the 2016 preset 9608, both the reference's sets.
+ * Speed: the row kernel runs 2 (portable, SSE2) or 4 (avx2) c values per vector; blur rows of
+ * each distinct (a + da, b + db) pair are computed once and reused when they fit 256 MiB; on a
+ * texture grid without blur that is a full circle on every axis (like the 1° preset) only
+ * |b| <= 90° is generated, since Rx(a+180°)·Ry(180°-b)·Rz(c+180°) is the same rotation: a
+ * rotation's twin is evaluated (exactly) only when one of its samples was near a cell edge or a
+ * pole, where the two matrices' last-bit differences could matter.
+ * Tolerance of blurred tables (procedural 2016 preset, tested on 200 000 random rotations in
+ * [-61°, 61°]^3, i.e. within half a step of the grid): at most 1 in 20 000 such rotations has a
+ * pattern outside the table, and that pattern is one sample from a table pattern. This is a
+ * measured property, not a guarantee: c is not blurred.
+ * Rounding: the function runs in the default floating-point mode whatever the caller's (it
+ * saves and restores MXCSR on x86 in every thread it uses).
+ * This function allocates and starts threads (it is a table builder, not a per-frame kernel).
+ * Errors: RVK_ERR_NULL_POINTER (table), RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_BAD_SIZE (texture
+ * width/height < 1), RVK_ERR_NULL_POINTER (texture data), RVK_ERR_STRIDE_TOO_SMALL,
+ * RVK_ERR_SIZE_OVERFLOW, RVK_ERR_BAD_PARAM (grid outside its limits, threads < 0 or > 256,
+ * texture reserved != 0), RVK_ERR_OUT_OF_MEMORY, RVK_ERR_CANCELLED. On any error the table is
+ * unchanged. */
+RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_texture* texture,
+                                        const rvk_ball_grid* grid, int32_t threads,
+                                        rvk_progress_fn progress, void* user);
+
+/* What a table was made from. */
+#define RVK_BALL_SURFACE_NONE 0       /* empty / cleared */
+#define RVK_BALL_SURFACE_PROCEDURAL 1 /* generated from the procedural model */
+#define RVK_BALL_SURFACE_TEXTURE 2    /* generated from a texture */
+#define RVK_BALL_SURFACE_EDITED 3     /* patterns inserted by hand (after or without generation) */
+
+typedef struct rvk_ball_table_info {
+  uint32_t struct_size;     /* sizeof(rvk_ball_table_info) */
+  int32_t surface;          /* RVK_BALL_SURFACE_* */
+  uint32_t pattern_count;
+  int32_t texture_width;    /* 0 unless surface == TEXTURE */
+  int32_t texture_height;
+  int32_t reserved;
+  uint64_t texture_hash;    /* FNV-1a 64 of the binarised texture (1 byte 0/1 per texel, rows) */
+  uint64_t sample_hash;     /* FNV-1a 64 of the 60 sample doubles (little-endian IEEE bytes) */
+  rvk_ball_grid grid;       /* the grid used (zeros unless generated) */
+} rvk_ball_table_info;
+
+/* Fills *info (info->struct_size is set to sizeof). Errors: RVK_ERR_NULL_POINTER. */
+RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_table_info* info);
+
+/* Serialized format (version 1), all integers little-endian, doubles as IEEE-754 bits:
+ *   0  char[8]  magic "RVKBALL\0"
+ *   8  u32      format version (1)
+ *   12 u32      header bytes (the offset of the bit set)
+ *   16 u32      sample count (20)
+ *   20 u32      bit order (1 = sample 0 in bit 19, bit p&7 of byte p>>3 is pattern p)
+ *   24 u64      sample hash (FNV-1a 64 of the 60 sample doubles)
+ *   32 u32      pattern count
+ *   36 i32      surface kind; 40 i32 texture width; 44 i32 texture height; 48 u64 texture hash
+ *   56 i32      blur_count; 60 u32 reserved (0)
+ *   64 f64[9]   a/b/c min, max, step; 136 f64[32] blur da; 392 f64[32] blur db
+ *   648 u8[131072] the bit set
+ *   131720 u64  FNV-1a 64 of all preceding bytes
+ * Total RVK_BALL_TABLE_BYTES = 131728 bytes.
+ * Load checks, in this order: at least 8 bytes and the magic, then the version
+ * (RVK_ERR_INCOMPATIBLE_DATA: not an rvk ball table, or another format version); exactly
+ * RVK_BALL_TABLE_BYTES bytes, the checksum, the header size (RVK_ERR_CORRUPT_DATA); sample
+ * count, bit order and sample hash (RVK_ERR_INCOMPATIBLE_DATA: a table made for other sample
+ * points); pattern count == population of the set, surface kind, blur count, reserved == 0,
+ * finite grid values, texture fields consistent with the surface kind (RVK_ERR_CORRUPT_DATA).
+ * A buffer shorter than 8 bytes, or shorter than 24 with the right magic, is CORRUPT. On any
+ * error the destination table is unchanged. */
+#define RVK_BALL_TABLE_BYTES 131728
+
+/* Writes the table (RVK_BALL_TABLE_BYTES bytes) into buf and sets *written to that size.
+ * buf NULL (then buf_bytes is ignored): *written = RVK_BALL_TABLE_BYTES, nothing else.
+ * Errors: RVK_ERR_NULL_POINTER (table or written), RVK_ERR_BUFFER_TOO_SMALL (buf_bytes <
+ * RVK_BALL_TABLE_BYTES; *written is then set to the size needed and buf untouched),
+ * RVK_ERR_OVERLAP (buf overlaps the table or *written). */
+RVK_API int32_t rvk_ball_table_save(const rvk_ball_table* table, uint8_t* buf, int64_t buf_bytes,
+                                    int64_t* written);
+/* Replaces the table's set and parameters with the serialized ones.
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_SIZE (bytes < 0), RVK_ERR_OVERLAP (buf inside the
+ * table object), RVK_ERR_CORRUPT_DATA, RVK_ERR_INCOMPATIBLE_DATA (see the format). Extra bytes
+ * after the table are refused (CORRUPT). */
+RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, int64_t bytes);
+/* The same through a file (written whole, via a temporary "<path>.tmp" renamed over path).
+ * Errors: as above, RVK_ERR_IO (cannot open/read/write/rename). */
+RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char* path);
+RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path);
+
+/* (Ball check section: the check helper's declarations go below.) */
+
+/* ---- Ball check (SPEC §5, steps 1-5) ------------------------------------------------------
+ *
+ * Decides whether a candidate circle shows the black/white ball: 20 samples on the cap of the
+ * ball that faces the camera, brightened towards the bottom, split by Otsu, checked for
+ * contrast, and their black/white pattern looked up in a ball-pattern table.
+ *
+ * Step 1, place the samples (s_i = (x_i, y_i, z_i), rvk_ball_sample_points; all arithmetic in
+ * IEEE double, evaluated exactly in the order written, no fused multiply-add):
+ *  - Image model (rvk_ball_candidate: centre cx, cy and radius r in pixels):
+ *      px_i = floor((cx + r*x_i) + 0.5),  py_i = floor((cy + r*y_i) + 0.5),  h_i = -y_i.
+ *  - Camera model (rvk_camera + rvk_ball_candidate_3d: ball centre t = (x, y, z) in camera
+ *    coordinates, x right, y down, z forward, and the ball radius, in the same length unit):
+ *      the cap is turned towards the viewing ray by R = Rx(alpha)·Ry(beta),
+ *      beta = atan2(t.x, t.z), alpha = -atan2(t.y, t.z) (SPEC §5; Rx, Ry right-handed). The
+ *      library evaluates the sines and cosines without trigonometric calls (t.z > 0):
+ *        cb = t.z / sqrt(t.x*t.x + t.z*t.z),  sb = t.x / sqrt(t.x*t.x + t.z*t.z),
+ *        ca = t.z / sqrt(t.y*t.y + t.z*t.z),  sa = -t.y / sqrt(t.y*t.y + t.z*t.z),
+ *        R = [[cb, 0, sb], [sa*sb, ca, -sa*cb], [-ca*sb, sa, ca*cb]]   (= Rx(alpha)·Ry(beta)).
+ *      d_i = R·s_i (each component summed in index order: R[k][0]*x + R[k][1]*y + R[k][2]*z),
+ *      P_i = t + radius*d_i (per component: t.k + radius*d_i.k),
+ *      px_i = floor((fx*(P.x/P.z) + cx) + 0.5),  py_i = floor((fy*(P.y/P.z) + cy) + 0.5),
+ *      h_i = U[6]*d.x + U[7]*d.y + U[8]*d.z: the height of the sample over the ball centre in
+ *      the upright frame, over the radius, where U = cam_to_upright maps camera vectors to
+ *      the upright frame (v_up = U·v_cam, row-major) and the upright frame has z UP (against
+ *      gravity); its x and y (horizontal, e.g. x forward, y left) do not matter here.
+ *      Example: a level camera has U = {0,0,1, -1,0,0, 0,-1,0} (upright x = camera z,
+ *      y = -camera x, z = -camera y), so h_i = -d_i.y; a ball on the optical axis (t.x = t.y =
+ *      0) then has R = I and the same h_i as the image model. (R turns the cap centre exactly
+ *      onto -t when t.x = 0 or t.y = 0, otherwise close to it: within 2.3 degrees for balls
+ *      up to 30 degrees left/right and 24 degrees up/down of the optical axis, 10 degrees at
+ *      45/45. This is SPEC §5's rotation, kept as specified.)
+ *    A sample whose P.z <= 0 (behind the camera) is outside.
+ *  Every sample must lie in the image, 0 <= px_i < width and 0 <= py_i < height, else the
+ *  verdict is RVK_BALL_REJECT_OUTSIDE. (The samples reach 0.71 r left/right, 0.71 r up and
+ *  0.38 r down of the centre, so a ball cut a little by the border is still checked.)
+ * Step 2, brightness with bonus: with I_i = gray[py_i * stride + px_i],
+ *      b_i = min(255, floor(I_i * (1 + (1 - h_i) * bonus)))   (double; order as written).
+ *  bonus 1.5: x1 at the top of the ball, x2.5 at the equator, x4 at the bottom.
+ * Step 3, Otsu over b_0 ... b_19 exactly as rvk_otsu_samples (dark <= t < bright, exact
+ *  comparison, lowest t on ties). Fewer than two distinct values: RVK_BALL_REJECT_NO_THRESHOLD.
+ * Step 4, contrast: mean_dark = floor(sum_dark / n_dark), mean_bright = floor(sum_bright /
+ *  n_bright) (integers); rejected (RVK_BALL_REJECT_LOW_CONTRAST) unless
+ *      (double)(mean_bright - mean_dark) / (double)mean_bright >= min_contrast.
+ *  mean_bright >= 1 always (every bright value is > t >= 0), so there is no division by 0.
+ * Step 5, pattern: bit i is white_i = (b_i > t), bits = (bits << 1) | white_i (sample 0 in bit
+ *  19); accepted iff the pattern is in the table, else RVK_BALL_REJECT_PATTERN.
+ *
+ * Only the 20 bytes at the sample pixels are read from the plane (the plane must still be a
+ * valid plane: stride, size overflow). Portable C++ only (RVK_KERNEL_BALL_CHECK always reports
+ * RVK_ISA_PORTABLE): 20 samples per candidate leave nothing for SIMD lanes to win. No
+ * allocation, no state; safe to call from many threads on one table. A rejection is RVK_OK
+ * with verdict != RVK_BALL_ACCEPTED.
+ */
+
+#define RVK_BALL_ACCEPTED 0
+#define RVK_BALL_REJECT_OUTSIDE 1      /* step 1: a sample outside the image (or behind camera) */
+#define RVK_BALL_REJECT_NO_THRESHOLD 2 /* step 3: fewer than two distinct brightness values */
+#define RVK_BALL_REJECT_LOW_CONTRAST 3 /* step 4: (mean_bright - mean_dark) / mean_bright too low */
+#define RVK_BALL_REJECT_PATTERN 4      /* step 5: the pattern is not in the table */
+
+typedef struct rvk_ball_check_params {
+  uint32_t struct_size;    /* sizeof(rvk_ball_check_params) */
+  double brightness_bonus; /* default 1.5; finite, 0 ... 1000 */
+  double min_contrast;     /* default 0.4; any finite value (<= 0: never rejects, > 1: always) */
+} rvk_ball_check_params;
+
+/* Fills *params with struct_size and the defaults above. Errors: RVK_ERR_NULL_POINTER. */
+RVK_API int32_t rvk_ball_check_params_default(rvk_ball_check_params* params);
+
+/* Image-model candidate, pixels (finite; radius > 0). Pixel centres are at integer coordinates:
+ * pixel (x, y) covers [x - 0.5, x + 0.5) x [y - 0.5, y + 0.5). */
+typedef struct rvk_ball_candidate {
+  double cx, cy;  /* ball centre in the image */
+  double radius;  /* ball radius in pixels */
+} rvk_ball_candidate;
+
+/* Pinhole camera (no distortion): pixel = (fx*X/Z + cx, fy*Y/Z + cy) for a point (X, Y, Z) in
+ * camera coordinates (x right, y down, z forward). struct_size must be sizeof(rvk_camera)
+ * (every field is required). fx, fy finite and > 0; cx, cy finite; cam_to_upright finite and a
+ * rotation: every entry of U·U^T - I within 1e-4 in magnitude and det(U) > 0, else
+ * RVK_ERR_BAD_PARAM. */
+typedef struct rvk_camera {
+  uint32_t struct_size;      /* sizeof(rvk_camera) */
+  uint32_t reserved;         /* 0 */
+  double fx, fy;             /* focal lengths, pixels */
+  double cx, cy;             /* principal point, pixels */
+  double cam_to_upright[9];  /* row-major rotation, camera -> upright frame (z up), see above */
+} rvk_camera;
+
+/* Camera-model candidate: ball centre in camera coordinates (x right, y down, z forward) and
+ * the ball radius in the same unit (e.g. metres). Finite; z > 0; radius > 0. */
+typedef struct rvk_ball_candidate_3d {
+  double x, y, z;
+  double radius;
+} rvk_ball_candidate_3d;
+
+/* The outcome of one check. The caller sets struct_size (a multiple of 4 in
+ * [4, sizeof(rvk_ball_check_result)], else RVK_ERR_BAD_STRUCT_SIZE); the library writes bytes
+ * [4, struct_size) (every field inside; an older, smaller struct gets the fields it has) and
+ * never writes struct_size itself. Fields a rejection did not reach have fixed values:
+ *  - px, py: always written; saturated to the int32 range; INT32_MIN for a sample behind
+ *    the camera.
+ *  - brightness: b_i when every sample is inside, else all 0.
+ *  - threshold: Otsu's t when it exists, else -1. mean_dark, mean_bright: the step-4 means when
+ *    a threshold exists, else -1.
+ *  - pattern: the step-5 pattern whenever a threshold exists (also for a low-contrast
+ *    rejection, for overlays), else 0. */
+typedef struct rvk_ball_check_result {
+  uint32_t struct_size;  /* set by the caller: sizeof(rvk_ball_check_result) */
+  int32_t verdict;       /* RVK_BALL_ACCEPTED or the RVK_BALL_REJECT_* of the rejecting step */
+  uint32_t pattern;      /* 20-bit pattern (sample 0 in bit 19), see above */
+  int32_t threshold;     /* Otsu t over the 20 brightness values, or -1 */
+  int32_t mean_dark;     /* floor mean of the values <= t, or -1 */
+  int32_t mean_bright;   /* floor mean of the values > t, or -1 */
+  uint8_t brightness[RVK_BALL_SAMPLE_COUNT]; /* b_i (step 2) */
+  int32_t px[RVK_BALL_SAMPLE_COUNT];         /* sample pixel columns (step 1) */
+  int32_t py[RVK_BALL_SAMPLE_COUNT];         /* sample pixel rows */
+} rvk_ball_check_result;
+
+/* Checks one image-model candidate on the gray plane (1 byte per pixel). params NULL =
+ * defaults (read by the struct_size rule of this header).
+ * Errors, in this order: RVK_ERR_NULL_POINTER (gray, table, candidate, result), RVK_ERR_BAD_SIZE
+ * (width or height <= 0), RVK_ERR_STRIDE_TOO_SMALL (stride < width), RVK_ERR_SIZE_OVERFLOW,
+ * RVK_ERR_BAD_STRUCT_SIZE (params, result), RVK_ERR_BAD_PARAM (bonus not in [0, 1000] or NaN,
+ * min_contrast not finite, a candidate field not finite, radius <= 0), RVK_ERR_OVERLAP (result
+ * overlaps the plane, the candidate or the params). Nothing is written on an error. */
+RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width,
+                               int32_t height, const struct rvk_ball_table* table,
+                               const rvk_ball_candidate* candidate,
+                               const rvk_ball_check_params* params, rvk_ball_check_result* result);
+
+/* The same for count candidates: results[k] is exactly rvk_ball_check of candidates[k]. The
+ * results array holds count elements of results[0].struct_size bytes each (so an older,
+ * smaller struct works); every element gets bytes [4, struct_size) written, no element's
+ * struct_size is written or read except results[0]'s. count == 0 is OK and touches nothing
+ * (candidates and results may then be NULL). Every candidate is validated before anything is
+ * written. Errors: as rvk_ball_check, plus RVK_ERR_BAD_SIZE (count < 0), RVK_ERR_SIZE_OVERFLOW
+ * (the results array does not fit the address space), RVK_ERR_OVERLAP (results overlap the
+ * plane, the candidates or the params). */
+RVK_API int32_t rvk_ball_check_batch(const uint8_t* gray, int64_t stride, int32_t width,
+                                     int32_t height, const struct rvk_ball_table* table,
+                                     const rvk_ball_candidate* candidates, int32_t count,
+                                     const rvk_ball_check_params* params,
+                                     rvk_ball_check_result* results);
+
+/* Camera model: as rvk_ball_check, with the samples placed by the camera model above.
+ * Errors: as rvk_ball_check, plus RVK_ERR_NULL_POINTER (camera), RVK_ERR_BAD_STRUCT_SIZE
+ * (camera->struct_size != sizeof(rvk_camera)), RVK_ERR_BAD_PARAM (camera fields, see
+ * rvk_camera; candidate not finite, z <= 0, radius <= 0), RVK_ERR_OVERLAP (also the camera). */
+RVK_API int32_t rvk_ball_check_camera(const uint8_t* gray, int64_t stride, int32_t width,
+                                      int32_t height, const struct rvk_ball_table* table,
+                                      const rvk_camera* camera,
+                                      const rvk_ball_candidate_3d* candidate,
+                                      const rvk_ball_check_params* params,
+                                      rvk_ball_check_result* result);
+
+/* Batch of the camera model, with the rules of rvk_ball_check_batch. */
+RVK_API int32_t rvk_ball_check_camera_batch(const uint8_t* gray, int64_t stride, int32_t width,
+                                            int32_t height, const struct rvk_ball_table* table,
+                                            const rvk_camera* camera,
+                                            const rvk_ball_candidate_3d* candidates,
+                                            int32_t count, const rvk_ball_check_params* params,
+                                            rvk_ball_check_result* results);
 
 
 /* ============================================================================================

@@ -23,6 +23,7 @@ RVK_API const char* rvk_status_string(int32_t status) {
     case RVK_ERR_BAD_FORMAT: return "RVK_ERR_BAD_FORMAT: unknown pixel format";
     case RVK_ERR_OUT_OF_MEMORY: return "RVK_ERR_OUT_OF_MEMORY: out of memory";
     case RVK_ERR_IO: return "RVK_ERR_IO: a file could not be read or written";
+    case RVK_ERR_CANCELLED: return "RVK_ERR_CANCELLED: cancelled by the progress callback";
     default: return "unknown rvk status";
   }
 }

@@ -12,6 +12,9 @@ const IsaTable<SplitRowFn>& split_table();
 
 
 // (Histogram and ball: declare their table accessors here.)
+uint32_t ball_table_isa_paths();
+uint32_t histogram_isa_paths();
+uint32_t ball_check_isa_paths();
 
 
 }  // namespace rvk
@@ -29,6 +32,9 @@ RVK_API int32_t rvk_selected_isa(int32_t kernel) {
 
 
       // (Histogram and ball cases here.)
+    case RVK_KERNEL_BALL_TABLE: return rvk::pick_isa(rvk::ball_table_isa_paths());
+    case RVK_KERNEL_HISTOGRAM: return rvk::pick_isa(rvk::histogram_isa_paths());
+    case RVK_KERNEL_BALL_CHECK: return rvk::pick_isa(rvk::ball_check_isa_paths());
 
 
     default: return RVK_ERR_BAD_PARAM;

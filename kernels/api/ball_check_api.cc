@@ -1,0 +1,201 @@
+// rvk_ball_check*: validate everything (nothing written on an error), then run the portable
+// check (kernels/ball/check.cc) per candidate.
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#include "kernels/api/validate.h"
+#include "kernels/ball/check.h"
+#include "kernels/ball/table.h"
+
+namespace rvk {
+
+// Portable only: see rvk.h.
+uint32_t ball_check_isa_paths() { return RVK_ISA_PORTABLE; }
+
+namespace {
+
+struct CheckSetup {
+  double bonus;
+  double min_contrast;
+  uint32_t result_size;
+};
+
+// Pointers, sizes, strides and parameters shared by every entry point (order of rvk.h).
+int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
+                     const rvk_ball_table* table, const void* candidates,
+                     const rvk_ball_check_result* results, int32_t count,
+                     const rvk_ball_check_params* params, CheckSetup* setup) {
+  if (!gray || !table) return RVK_ERR_NULL_POINTER;
+  if (count != 0 && (!candidates || !results)) return RVK_ERR_NULL_POINTER;
+  if (width <= 0 || height <= 0 || count < 0) return RVK_ERR_BAD_SIZE;
+  const PlaneRef plane{gray, stride, width, height, 1};
+  int32_t st = check_plane_layout(plane);
+  if (st != RVK_OK) return st;
+  rvk_ball_check_params p;
+  rvk_ball_check_params_default(&p);
+  if ((st = read_params(params, &p)) != RVK_OK) return st;
+  setup->result_size = 0;
+  if (count != 0) {
+    uint32_t size = 0;
+    std::memcpy(&size, results, sizeof size);
+    if (size < sizeof(uint32_t) || size > sizeof(rvk_ball_check_result) || size % 4 != 0)
+      return RVK_ERR_BAD_STRUCT_SIZE;
+    setup->result_size = size;
+  }
+  if (!(p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0) ||
+      !std::isfinite(p.min_contrast))
+    return RVK_ERR_BAD_PARAM;
+  setup->bonus = p.brightness_bonus;
+  setup->min_contrast = p.min_contrast;
+  return RVK_OK;
+}
+
+int32_t check_camera(const rvk_camera* cam) {
+  uint32_t size = 0;
+  std::memcpy(&size, cam, sizeof size);
+  if (size != sizeof(rvk_camera)) return RVK_ERR_BAD_STRUCT_SIZE;
+  if (cam->reserved != 0) return RVK_ERR_BAD_PARAM;
+  if (!(std::isfinite(cam->fx) && cam->fx > 0.0 && std::isfinite(cam->fy) && cam->fy > 0.0 &&
+        std::isfinite(cam->cx) && std::isfinite(cam->cy)))
+    return RVK_ERR_BAD_PARAM;
+  const double* U = cam->cam_to_upright;
+  for (int k = 0; k < 9; ++k)
+    if (!std::isfinite(U[k])) return RVK_ERR_BAD_PARAM;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double dot = U[3 * i] * U[3 * j] + U[3 * i + 1] * U[3 * j + 1] + U[3 * i + 2] * U[3 * j + 2];
+      if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-4)) return RVK_ERR_BAD_PARAM;
+    }
+  const double det = U[0] * (U[4] * U[8] - U[5] * U[7]) - U[1] * (U[3] * U[8] - U[5] * U[6]) +
+                     U[2] * (U[3] * U[7] - U[4] * U[6]);
+  return det > 0.0 ? RVK_OK : RVK_ERR_BAD_PARAM;
+}
+
+bool valid(const rvk_ball_candidate& c) {
+  return std::isfinite(c.cx) && std::isfinite(c.cy) && std::isfinite(c.radius) && c.radius > 0.0;
+}
+
+bool valid(const rvk_ball_candidate_3d& c) {
+  return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) &&
+         std::isfinite(c.radius) && c.z > 0.0 && c.radius > 0.0;
+}
+
+bool overlaps_range(const void* a, int64_t an, const void* b, int64_t bn) {
+  if (!a || !b || an <= 0 || bn <= 0) return false;
+  const uintptr_t a0 = reinterpret_cast<uintptr_t>(a), b0 = reinterpret_cast<uintptr_t>(b);
+  return a0 < b0 + static_cast<uintptr_t>(bn) && b0 < a0 + static_cast<uintptr_t>(an);
+}
+
+// Results array span, or -1 if it does not fit the address space.
+int64_t results_span(const void* results, uint32_t size, int32_t count) {
+  const int64_t n = static_cast<int64_t>(size) * count;  // < 2^39
+  const uintptr_t start = reinterpret_cast<uintptr_t>(results);
+  if (static_cast<uint64_t>(n) > static_cast<uint64_t>(PTRDIFF_MAX) ||
+      start > UINTPTR_MAX - static_cast<uintptr_t>(n))
+    return -1;
+  return n;
+}
+
+// Copies bytes [4, size) of the full result into the caller's element.
+inline void store(const rvk_ball_check_result& r, void* dst, uint32_t size) {
+  std::memcpy(static_cast<uint8_t*>(dst) + 4, reinterpret_cast<const uint8_t*>(&r) + 4, size - 4);
+}
+
+template <class Cand>
+int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
+            const rvk_ball_table* table, const rvk_camera* camera, const Cand* cands,
+            int32_t count, const rvk_ball_check_params* params, rvk_ball_check_result* results) {
+  using namespace ball;
+  CheckSetup setup;
+  int32_t st = check_common(gray, stride, width, height, table, cands, results, count, params,
+                            &setup);
+  if (st != RVK_OK) return st;
+  if (camera && (st = check_camera(camera)) != RVK_OK) return st;
+  for (int32_t k = 0; k < count; ++k)
+    if (!valid(cands[k])) return RVK_ERR_BAD_PARAM;
+  if (count == 0) return RVK_OK;
+  const int64_t span = results_span(results, setup.result_size, count);
+  if (span < 0) return RVK_ERR_SIZE_OVERFLOW;
+  const PlaneRef plane{gray, stride, width, height, 1};
+  const int64_t gray_span = plane_span(plane);
+  if (overlaps_range(results, span, gray, gray_span) ||
+      overlaps_range(results, span, cands, static_cast<int64_t>(sizeof(Cand)) * count) ||
+      overlaps_range(results, span, params, params ? static_cast<int64_t>(sizeof *params) : 0) ||
+      overlaps_range(results, span, camera, camera ? static_cast<int64_t>(sizeof *camera) : 0) ||
+      overlaps_range(results, span, table, static_cast<int64_t>(sizeof *table)))
+    return RVK_ERR_OVERLAP;
+
+  const PatternSet& set = table->set;
+  uint8_t* out = reinterpret_cast<uint8_t*>(results);
+  rvk_ball_check_result r;
+  if constexpr (std::is_same<Cand, rvk_ball_candidate>::value) {
+    const BonusFactors f = image_bonus_factors(setup.bonus);
+    for (int32_t k = 0; k < count; ++k) {
+      const PlacedSamples s = place_image(cands[k], width, height);
+      check_placed(gray, stride, s, f, setup.min_contrast, set, &r);
+      store(r, out + static_cast<int64_t>(k) * setup.result_size, setup.result_size);
+    }
+  } else {
+    for (int32_t k = 0; k < count; ++k) {
+      BonusFactors f;
+      const PlacedSamples s = place_camera(*camera, cands[k], setup.bonus, width, height, &f);
+      check_placed(gray, stride, s, f, setup.min_contrast, set, &r);
+      store(r, out + static_cast<int64_t>(k) * setup.result_size, setup.result_size);
+    }
+  }
+  return RVK_OK;
+}
+
+}  // namespace
+}  // namespace rvk
+
+extern "C" {
+
+RVK_API int32_t rvk_ball_check_params_default(rvk_ball_check_params* params) {
+  if (!params) return RVK_ERR_NULL_POINTER;
+  params->struct_size = sizeof(rvk_ball_check_params);
+  params->brightness_bonus = 1.5;
+  params->min_contrast = 0.4;
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width,
+                               int32_t height, const struct rvk_ball_table* table,
+                               const rvk_ball_candidate* candidate,
+                               const rvk_ball_check_params* params, rvk_ball_check_result* result) {
+  if (!candidate || !result) return RVK_ERR_NULL_POINTER;
+  return rvk::run(gray, stride, width, height, table, static_cast<const rvk_camera*>(nullptr),
+                  candidate, 1, params, result);
+}
+
+RVK_API int32_t rvk_ball_check_batch(const uint8_t* gray, int64_t stride, int32_t width,
+                                     int32_t height, const struct rvk_ball_table* table,
+                                     const rvk_ball_candidate* candidates, int32_t count,
+                                     const rvk_ball_check_params* params,
+                                     rvk_ball_check_result* results) {
+  return rvk::run(gray, stride, width, height, table, static_cast<const rvk_camera*>(nullptr),
+                  candidates, count, params, results);
+}
+
+RVK_API int32_t rvk_ball_check_camera(const uint8_t* gray, int64_t stride, int32_t width,
+                                      int32_t height, const struct rvk_ball_table* table,
+                                      const rvk_camera* camera,
+                                      const rvk_ball_candidate_3d* candidate,
+                                      const rvk_ball_check_params* params,
+                                      rvk_ball_check_result* result) {
+  if (!camera || !candidate || !result) return RVK_ERR_NULL_POINTER;
+  return rvk::run(gray, stride, width, height, table, camera, candidate, 1, params, result);
+}
+
+RVK_API int32_t rvk_ball_check_camera_batch(const uint8_t* gray, int64_t stride, int32_t width,
+                                            int32_t height, const struct rvk_ball_table* table,
+                                            const rvk_camera* camera,
+                                            const rvk_ball_candidate_3d* candidates,
+                                            int32_t count, const rvk_ball_check_params* params,
+                                            rvk_ball_check_result* results) {
+  if (!camera) return RVK_ERR_NULL_POINTER;
+  return rvk::run(gray, stride, width, height, table, camera, candidates, count, params, results);
+}
+
+}  // extern "C"

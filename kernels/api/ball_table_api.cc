@@ -1,0 +1,315 @@
+// The ball-pattern table ABI (SPEC §5): sample points, set operations, lookups, grid presets.
+// Generation lives in kernels/ball/generate.*, the byte format in kernels/ball/format.*.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <new>
+
+#include <memory>
+#include <thread>
+
+#include "kernels/api/validate.h"
+#include "kernels/ball/format.h"
+#include "kernels/ball/generate.h"
+#include "kernels/ball/samples.h"
+#include "kernels/ball/table.h"
+#include "rvk/rvk.h"
+
+namespace {
+
+void reset_info(rvk_ball_table_info* info) {
+  std::memset(info, 0, sizeof *info);
+  info->struct_size = sizeof *info;
+  info->surface = RVK_BALL_SURFACE_NONE;
+  info->sample_hash = rvk::ball::sample_hash();
+}
+
+bool overlaps(const void* a, size_t na, const void* b, size_t nb) {
+  const uintptr_t a0 = reinterpret_cast<uintptr_t>(a), b0 = reinterpret_cast<uintptr_t>(b);
+  return a0 < b0 + nb && b0 < a0 + na;
+}
+
+// Validates a grid (already read with defaults) and fills the job's axes and blur lists.
+int32_t grid_to_job(const rvk_ball_grid& g, rvk::ball::GenerateJob* job) {
+  const double* axes[3] = {&g.a_min_deg, &g.b_min_deg, &g.c_min_deg};
+  if (g.blur_count < 0 || g.blur_count > RVK_BALL_MAX_BLUR) return RVK_ERR_BAD_PARAM;
+  double total = 1.0 + g.blur_count;
+  std::vector<double>* out[3] = {&job->a, &job->b, &job->c};
+  for (int k = 0; k < 3; ++k) {
+    const double mn = axes[k][0], mx = axes[k][1], step = axes[k][2];
+    if (!std::isfinite(mn) || !std::isfinite(mx) || !std::isfinite(step)) return RVK_ERR_BAD_PARAM;
+    if (std::fabs(mn) > 3600 || std::fabs(mx) > 3600 || !(step > 0) || step > 7200 || mn > mx)
+      return RVK_ERR_BAD_PARAM;
+    const double n = std::floor((mx - mn) / step + 1e-9) + 1;
+    if (n > 100000) return RVK_ERR_BAD_PARAM;
+    total *= n;
+  }
+  if (total > 1099511627776.0) return RVK_ERR_BAD_PARAM;  // 2^40 rotations
+  for (int k = 0; k < g.blur_count; ++k) {
+    if (!std::isfinite(g.blur_da_deg[k]) || !std::isfinite(g.blur_db_deg[k]) ||
+        std::fabs(g.blur_da_deg[k]) > 3600 || std::fabs(g.blur_db_deg[k]) > 3600)
+      return RVK_ERR_BAD_PARAM;
+  }
+  try {
+    for (int k = 0; k < 3; ++k) *out[k] = rvk::ball::grid_axis(axes[k][0], axes[k][1], axes[k][2]);
+    job->blur_da.assign(g.blur_da_deg, g.blur_da_deg + g.blur_count);
+    job->blur_db.assign(g.blur_db_deg, g.blur_db_deg + g.blur_count);
+  } catch (const std::bad_alloc&) {
+    return RVK_ERR_OUT_OF_MEMORY;
+  }
+  return RVK_OK;
+}
+
+}  // namespace
+
+namespace rvk {
+uint32_t ball_table_isa_paths() { return ball::ball_row_table().paths(); }
+}  // namespace rvk
+
+extern "C" {
+
+RVK_API int32_t rvk_ball_sample_points(double* xyz) {
+  if (!xyz) return RVK_ERR_NULL_POINTER;
+  for (int i = 0; i < rvk::ball::kSampleCount; ++i) {
+    xyz[3 * i] = rvk::ball::kSamples[i].x;
+    xyz[3 * i + 1] = rvk::ball::kSamples[i].y;
+    xyz[3 * i + 2] = rvk::ball::kSamples[i].z;
+  }
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_create(rvk_ball_table** out) {
+  if (!out) return RVK_ERR_NULL_POINTER;
+  rvk_ball_table* t = new (std::nothrow) rvk_ball_table;
+  if (!t) return RVK_ERR_OUT_OF_MEMORY;
+  t->set.clear();
+  reset_info(&t->info);
+  *out = t;
+  return RVK_OK;
+}
+
+RVK_API void rvk_ball_table_destroy(rvk_ball_table* table) { delete table; }
+
+RVK_API int32_t rvk_ball_table_clear(rvk_ball_table* table) {
+  if (!table) return RVK_ERR_NULL_POINTER;
+  table->set.clear();
+  reset_info(&table->info);
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_insert(rvk_ball_table* table, uint32_t pattern) {
+  if (!table) return RVK_ERR_NULL_POINTER;
+  if (pattern >= rvk::ball::kPatternCount) return RVK_ERR_BAD_PARAM;
+  table->set.insert(pattern);
+  table->info.surface = RVK_BALL_SURFACE_EDITED;
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_count(const rvk_ball_table* table, uint32_t* count) {
+  if (!table || !count) return RVK_ERR_NULL_POINTER;
+  *count = table->set.count();
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_contains(const rvk_ball_table* table, uint32_t pattern,
+                                        int32_t* found) {
+  if (!table || !found) return RVK_ERR_NULL_POINTER;
+  if (pattern >= rvk::ball::kPatternCount) return RVK_ERR_BAD_PARAM;
+  *found = table->set.contains(pattern) ? 1 : 0;
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
+                                              const uint32_t* patterns, int32_t count,
+                                              uint8_t* found) {
+  if (!table) return RVK_ERR_NULL_POINTER;
+  if (count < 0) return RVK_ERR_BAD_SIZE;
+  if (count == 0) return RVK_OK;
+  if (!patterns || !found) return RVK_ERR_NULL_POINTER;
+  const size_t n = static_cast<size_t>(count);
+  uint32_t any_high = 0;
+  for (size_t i = 0; i < n; ++i) any_high |= patterns[i];
+  if (any_high >= rvk::ball::kPatternCount) return RVK_ERR_BAD_PARAM;
+  if (overlaps(patterns, n * sizeof(uint32_t), found, n)) return RVK_ERR_OVERLAP;
+  const uint64_t* w = table->set.words;
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t p = patterns[i];
+    found[i] = static_cast<uint8_t>((w[p >> 6] >> (p & 63)) & 1u);
+  }
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_bits(const rvk_ball_table* table, uint8_t* bits, int64_t bytes) {
+  if (!table || !bits) return RVK_ERR_NULL_POINTER;
+  if (bytes < static_cast<int64_t>(rvk::ball::kPatternCount / 8)) return RVK_ERR_BUFFER_TOO_SMALL;
+  for (size_t i = 0; i < rvk::ball::kSetWords; ++i)
+    for (int k = 0; k < 8; ++k) bits[8 * i + k] = static_cast<uint8_t>(table->set.words[i] >> (8 * k));
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_table_info* info) {
+  if (!table || !info) return RVK_ERR_NULL_POINTER;
+  *info = table->info;
+  info->struct_size = sizeof *info;
+  info->pattern_count = table->set.count();
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_grid_preset(int32_t preset, rvk_ball_grid* grid) {
+  if (!grid) return RVK_ERR_NULL_POINTER;
+  rvk_ball_grid g;
+  std::memset(&g, 0, sizeof g);
+  g.struct_size = sizeof g;
+  if (preset == RVK_BALL_GRID_FULL_1DEG) {
+    g.a_min_deg = g.b_min_deg = g.c_min_deg = -180;
+    g.a_max_deg = g.b_max_deg = g.c_max_deg = 179;
+    g.a_step_deg = g.b_step_deg = g.c_step_deg = 1;
+  } else if (preset == RVK_BALL_GRID_BHUMAN2016) {
+    g.a_min_deg = g.b_min_deg = g.c_min_deg = -60;
+    g.a_max_deg = g.b_max_deg = g.c_max_deg = 60;
+    g.a_step_deg = g.b_step_deg = g.c_step_deg = 2;
+    static const double offs[5] = {-5, -3, -1, 1, 3};
+    g.blur_count = 25;
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) {
+        g.blur_da_deg[5 * i + j] = offs[i];
+        g.blur_db_deg[5 * i + j] = offs[j];
+      }
+  } else {
+    return RVK_ERR_BAD_PARAM;
+  }
+  *grid = g;
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_texture* texture,
+                                        const rvk_ball_grid* grid, int32_t threads,
+                                        rvk_progress_fn progress, void* user) {
+  using namespace rvk;
+  if (!table) return RVK_ERR_NULL_POINTER;
+  rvk_ball_texture tex;
+  std::memset(&tex, 0, sizeof tex);
+  tex.struct_size = sizeof tex;
+  if (texture) {
+    int32_t st = read_params(texture, &tex);
+    if (st != RVK_OK) return st;
+    if (!tex.data) return RVK_ERR_NULL_POINTER;
+    if (tex.width < 1 || tex.height < 1 || tex.width > (1 << 24) || tex.height > (1 << 24))
+      return RVK_ERR_BAD_SIZE;
+    const PlaneRef plane = {tex.data, tex.stride, tex.width, tex.height, 1};
+    if ((st = check_plane_layout(plane)) != RVK_OK) return st;
+    if (tex.reserved != 0) return RVK_ERR_BAD_PARAM;
+  }
+  rvk_ball_grid g;
+  rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
+  int32_t st = read_params(grid, &g);
+  if (st != RVK_OK) return st;
+  if (threads < 0 || threads > 256) return RVK_ERR_BAD_PARAM;
+  ball::GenerateJob job;
+  if ((st = grid_to_job(g, &job)) != RVK_OK) return st;
+  for (int k = g.blur_count; k < RVK_BALL_MAX_BLUR; ++k) g.blur_da_deg[k] = g.blur_db_deg[k] = 0;
+  if (threads == 0) {
+    const unsigned hc = std::thread::hardware_concurrency();
+    threads = hc == 0 ? 1 : static_cast<int32_t>(hc > 256 ? 256 : hc);
+  }
+  job.threads = threads;
+  job.progress = progress;
+  job.user = user;
+  std::unique_ptr<ball::TextureSurface> surface;
+  std::unique_ptr<ball::PatternSet> set;
+  try {
+    set.reset(new ball::PatternSet);
+    if (texture) {
+      surface.reset(new ball::TextureSurface);
+      surface->width = tex.width;
+      surface->height = tex.height;
+      surface->white.resize(static_cast<size_t>(tex.width) * static_cast<size_t>(tex.height));
+      for (int32_t r = 0; r < tex.height; ++r)
+        for (int32_t c = 0; c < tex.width; ++c)
+          surface->white[static_cast<size_t>(r) * tex.width + c] =
+              tex.data[r * tex.stride + c] >= 128 ? 1 : 0;
+      surface->hash = ball::fnv1a(surface->white.data(), surface->white.size());
+      job.texture = surface.get();
+    }
+  } catch (const std::bad_alloc&) {
+    return RVK_ERR_OUT_OF_MEMORY;
+  }
+  if ((st = ball::generate(job, set.get())) != RVK_OK) return st;
+  table->set = *set;
+  reset_info(&table->info);
+  table->info.surface = texture ? RVK_BALL_SURFACE_TEXTURE : RVK_BALL_SURFACE_PROCEDURAL;
+  if (texture) {
+    table->info.texture_width = tex.width;
+    table->info.texture_height = tex.height;
+    table->info.texture_hash = surface->hash;
+  }
+  table->info.grid = g;
+  table->info.grid.struct_size = sizeof g;
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_save(const rvk_ball_table* table, uint8_t* buf, int64_t buf_bytes,
+                                    int64_t* written) {
+  if (!table || !written) return RVK_ERR_NULL_POINTER;
+  if (!buf) {
+    *written = rvk::ball::kTableBytes;
+    return RVK_OK;
+  }
+  if (buf_bytes < rvk::ball::kTableBytes) {
+    *written = rvk::ball::kTableBytes;
+    return RVK_ERR_BUFFER_TOO_SMALL;
+  }
+  if (overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), table, sizeof *table) ||
+      overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), written, sizeof *written))
+    return RVK_ERR_OVERLAP;
+  rvk::ball::serialize(*table, buf);
+  *written = rvk::ball::kTableBytes;
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, int64_t bytes) {
+  if (!table || !buf) return RVK_ERR_NULL_POINTER;
+  if (bytes < 0) return RVK_ERR_BAD_SIZE;
+  if (overlaps(buf, static_cast<size_t>(bytes), table, sizeof *table)) return RVK_ERR_OVERLAP;
+  return rvk::ball::deserialize(buf, bytes, table);
+}
+
+RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char* path) {
+  if (!table || !path) return RVK_ERR_NULL_POINTER;
+  std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[rvk::ball::kTableBytes]);
+  if (!buf) return RVK_ERR_OUT_OF_MEMORY;
+  rvk::ball::serialize(*table, buf.get());
+  std::string tmp;
+  try {
+    tmp = std::string(path) + ".tmp";
+  } catch (const std::bad_alloc&) {
+    return RVK_ERR_OUT_OF_MEMORY;
+  }
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) return RVK_ERR_IO;
+  const size_t n = static_cast<size_t>(rvk::ball::kTableBytes);
+  const bool ok = std::fwrite(buf.get(), 1, n, f) == n;
+  if ((std::fclose(f) != 0) | !ok || std::rename(tmp.c_str(), path) != 0) {
+    std::remove(tmp.c_str());
+    return RVK_ERR_IO;
+  }
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path) {
+  if (!table || !path) return RVK_ERR_NULL_POINTER;
+  const size_t cap = static_cast<size_t>(rvk::ball::kTableBytes) + 1;  // +1: detect longer files
+  std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[cap]);
+  if (!buf) return RVK_ERR_OUT_OF_MEMORY;
+  std::FILE* f = std::fopen(path, "rb");
+  if (!f) return RVK_ERR_IO;
+  const size_t n = std::fread(buf.get(), 1, cap, f);
+  const bool err = std::ferror(f) != 0;
+  std::fclose(f);
+  if (err) return RVK_ERR_IO;
+  return rvk::ball::deserialize(buf.get(), static_cast<int64_t>(n), table);
+}
+
+}  // extern "C"

@@ -1,0 +1,164 @@
+// rvk_histogram and the Otsu entry points (SPEC §4): validate, pick the histogram path once,
+// loop the row kernel over the region, then the exact Otsu rule of kernels/common/otsu.cc.
+#include <cstring>
+
+#include "kernels/api/validate.h"
+#include "kernels/common/histogram.h"
+#include "kernels/common/otsu.h"
+
+namespace rvk {
+
+const IsaTable<HistogramRowFn>& histogram_table() {
+  static const IsaTable<HistogramRowFn> table = RVK_ISA_TABLE(histogram_row);
+  return table;
+}
+
+uint32_t histogram_isa_paths() { return histogram_table().paths(); }
+
+void histogram_region(HistogramRowFn row, const uint8_t* src, int64_t stride, int32_t width,
+                      int32_t height, uint32_t hist[256]) {
+  HistogramBanks banks;
+  std::memset(&banks, 0, sizeof banks);
+  if (width > 0)
+    for (int32_t y = 0; y < height; ++y) row(src + y * stride, width, &banks);
+  for (int v = 0; v < 256; ++v) {
+    uint32_t s = 0;
+    for (int k = 0; k < kHistogramBanks; ++k) s += banks.bin[k][v];
+    hist[v] = s;
+  }
+}
+
+namespace {
+
+bool ranges_overlap(const void* a, size_t na, const void* b, size_t nb) {
+  const uintptr_t a0 = reinterpret_cast<uintptr_t>(a), b0 = reinterpret_cast<uintptr_t>(b);
+  return na && nb && a0 < b0 + nb && b0 < a0 + na;
+}
+
+// The region of a plane that rvk_histogram / rvk_otsu_plane count, after validation.
+struct Region {
+  const uint8_t* data;
+  int64_t stride;
+  int32_t width, height;
+};
+
+// Checks plane and rect (pointers already checked) in the documented order and returns the
+// region to count.
+int32_t check_region(const uint8_t* src, int64_t stride, int32_t width, int32_t height,
+                     const rvk_rect* rect, Region* out) {
+  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
+  const int32_t st = check_plane_layout(PlaneRef{src, stride, width, height, 1});
+  if (st != RVK_OK) return st;
+  Region r{src, stride, width, height};
+  if (rect) {
+    const int64_t x = rect->x, y = rect->y, w = rect->width, h = rect->height;
+    if (x < 0 || y < 0 || w < 0 || h < 0 || x + w > width || y + h > height)
+      return RVK_ERR_BAD_PARAM;
+    r.data = src + y * stride + x;
+    r.width = rect->width;
+    r.height = rect->height;
+  }
+  if (static_cast<uint64_t>(r.width) * static_cast<uint64_t>(r.height) > UINT32_MAX)
+    return RVK_ERR_SIZE_OVERFLOW;
+  *out = r;
+  return RVK_OK;
+}
+
+// struct_size of a caller's result struct: a multiple of 4 in [4, sizeof(rvk_otsu_result)].
+int32_t result_size(const rvk_otsu_result* out, uint32_t* size) {
+  std::memcpy(size, out, sizeof *size);
+  if (*size < 4 || *size > sizeof(rvk_otsu_result) || *size % 4 != 0)
+    return RVK_ERR_BAD_STRUCT_SIZE;
+  return RVK_OK;
+}
+
+// Writes the fields of `r` that lie wholly inside the caller's struct_size.
+void write_result(const OtsuResult& r, rvk_otsu_result* out, uint32_t size) {
+  rvk_otsu_result full;
+  std::memset(&full, 0, sizeof full);
+  full.found = r.found;
+  full.threshold = r.threshold;
+  full.count_dark = r.count_dark;
+  full.count_bright = r.count_bright;
+  full.mean_dark = r.mean_dark;
+  full.mean_bright = r.mean_bright;
+  static const size_t field_end[] = {
+      offsetof(rvk_otsu_result, found) + sizeof full.found,
+      offsetof(rvk_otsu_result, threshold) + sizeof full.threshold,
+      offsetof(rvk_otsu_result, count_dark) + sizeof full.count_dark,
+      offsetof(rvk_otsu_result, count_bright) + sizeof full.count_bright,
+      offsetof(rvk_otsu_result, mean_dark) + sizeof full.mean_dark,
+      offsetof(rvk_otsu_result, mean_bright) + sizeof full.mean_bright};
+  size_t end = sizeof(uint32_t);
+  for (size_t e : field_end)
+    if (e <= size) end = e;
+  const size_t begin = sizeof(uint32_t);  // struct_size itself is never written
+  if (end > begin)
+    std::memcpy(reinterpret_cast<uint8_t*>(out) + begin,
+                reinterpret_cast<const uint8_t*>(&full) + begin, end - begin);
+}
+
+}  // namespace
+}  // namespace rvk
+
+extern "C" {
+
+RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t width,
+                              int32_t height, const rvk_rect* rect, uint32_t hist[256]) {
+  using namespace rvk;
+  if (!src || !hist) return RVK_ERR_NULL_POINTER;
+  Region r;
+  const int32_t st = check_region(src, src_stride, width, height, rect, &r);
+  if (st != RVK_OK) return st;
+  if (planes_overlap(PlaneRef{src, src_stride, width, height, 1},
+                     PlaneRef{hist, 1024, 1024, 1, 1}))
+    return RVK_ERR_OVERLAP;
+  histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* result) {
+  using namespace rvk;
+  if (!hist || !result) return RVK_ERR_NULL_POINTER;
+  uint64_t total = 0;
+  for (int v = 0; v < 256; ++v) total += hist[v];
+  if (total > UINT32_MAX) return RVK_ERR_SIZE_OVERFLOW;
+  uint32_t size;
+  int32_t st = result_size(result, &size);
+  if (st != RVK_OK) return st;
+  if (ranges_overlap(hist, 1024, result, size)) return RVK_ERR_OVERLAP;
+  write_result(otsu_from_histogram(hist), result, size);
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t width,
+                               int32_t height, const rvk_rect* rect, rvk_otsu_result* result) {
+  using namespace rvk;
+  if (!src || !result) return RVK_ERR_NULL_POINTER;
+  Region r;
+  int32_t st = check_region(src, src_stride, width, height, rect, &r);
+  if (st != RVK_OK) return st;
+  uint32_t size;
+  if ((st = result_size(result, &size)) != RVK_OK) return st;
+  if (planes_overlap(PlaneRef{src, src_stride, width, height, 1},
+                     PlaneRef{result, size, static_cast<int32_t>(size), 1, 1}))
+    return RVK_ERR_OVERLAP;
+  uint32_t hist[256];
+  histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
+  write_result(otsu_from_histogram(hist), result, size);
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu_result* result) {
+  using namespace rvk;
+  if (!result || (!samples && count != 0)) return RVK_ERR_NULL_POINTER;
+  if (count < 0) return RVK_ERR_BAD_SIZE;
+  uint32_t size;
+  const int32_t st = result_size(result, &size);
+  if (st != RVK_OK) return st;
+  if (ranges_overlap(samples, static_cast<size_t>(count), result, size)) return RVK_ERR_OVERLAP;
+  write_result(otsu_from_samples(samples, count), result, size);
+  return RVK_OK;
+}
+
+}  // extern "C"

@@ -1,0 +1,127 @@
+// Ball-table serialization: little-endian fields, the bit set, an FNV-1a 64 checksum.
+#include "kernels/ball/format.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace rvk {
+namespace ball {
+
+namespace {
+
+constexpr char kMagic[8] = {'R', 'V', 'K', 'B', 'A', 'L', 'L', '\0'};
+constexpr size_t kBitsOffset = kHeaderBytes;
+constexpr size_t kSumOffset = kHeaderBytes + kPatternCount / 8;
+
+void put32(uint8_t* p, uint32_t v) {
+  for (int k = 0; k < 4; ++k) p[k] = static_cast<uint8_t>(v >> (8 * k));
+}
+void put64(uint8_t* p, uint64_t v) {
+  for (int k = 0; k < 8; ++k) p[k] = static_cast<uint8_t>(v >> (8 * k));
+}
+void putf64(uint8_t* p, double d) {
+  uint64_t v;
+  std::memcpy(&v, &d, sizeof v);
+  put64(p, v);
+}
+uint32_t get32(const uint8_t* p) {
+  uint32_t v = 0;
+  for (int k = 0; k < 4; ++k) v |= static_cast<uint32_t>(p[k]) << (8 * k);
+  return v;
+}
+uint64_t get64(const uint8_t* p) {
+  uint64_t v = 0;
+  for (int k = 0; k < 8; ++k) v |= static_cast<uint64_t>(p[k]) << (8 * k);
+  return v;
+}
+double getf64(const uint8_t* p) {
+  const uint64_t v = get64(p);
+  double d;
+  std::memcpy(&d, &v, sizeof d);
+  return d;
+}
+
+}  // namespace
+
+void serialize(const rvk_ball_table& t, uint8_t* buf) {
+  std::memset(buf, 0, kHeaderBytes);
+  std::memcpy(buf, kMagic, 8);
+  put32(buf + 8, kFormatVersion);
+  put32(buf + 12, kHeaderBytes);
+  put32(buf + 16, kSampleCount);
+  put32(buf + 20, kBitOrder);
+  put64(buf + 24, sample_hash());
+  put32(buf + 32, t.set.count());
+  const rvk_ball_table_info& in = t.info;
+  put32(buf + 36, static_cast<uint32_t>(in.surface));
+  put32(buf + 40, static_cast<uint32_t>(in.texture_width));
+  put32(buf + 44, static_cast<uint32_t>(in.texture_height));
+  put64(buf + 48, in.texture_hash);
+  put32(buf + 56, static_cast<uint32_t>(in.grid.blur_count));
+  const rvk_ball_grid& g = in.grid;
+  const double axes[9] = {g.a_min_deg, g.a_max_deg, g.a_step_deg, g.b_min_deg, g.b_max_deg,
+                          g.b_step_deg, g.c_min_deg, g.c_max_deg, g.c_step_deg};
+  for (int k = 0; k < 9; ++k) putf64(buf + 64 + 8 * k, axes[k]);
+  for (int k = 0; k < RVK_BALL_MAX_BLUR; ++k) {
+    putf64(buf + 136 + 8 * k, g.blur_da_deg[k]);
+    putf64(buf + 392 + 8 * k, g.blur_db_deg[k]);
+  }
+  for (size_t i = 0; i < kSetWords; ++i) put64(buf + kBitsOffset + 8 * i, t.set.words[i]);
+  put64(buf + kSumOffset, fnv1a(buf, kSumOffset));
+}
+
+int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
+  // Identity first (a foreign file is "incompatible", not "corrupt"), then integrity.
+  if (bytes < 24) return bytes >= 8 && std::memcmp(buf, kMagic, 8) != 0 ? RVK_ERR_INCOMPATIBLE_DATA
+                                                                        : RVK_ERR_CORRUPT_DATA;
+  if (std::memcmp(buf, kMagic, 8) != 0) return RVK_ERR_INCOMPATIBLE_DATA;
+  if (get32(buf + 8) != kFormatVersion) return RVK_ERR_INCOMPATIBLE_DATA;
+  if (bytes != kTableBytes) return RVK_ERR_CORRUPT_DATA;
+  if (get64(buf + kSumOffset) != fnv1a(buf, kSumOffset)) return RVK_ERR_CORRUPT_DATA;
+  if (get32(buf + 12) != kHeaderBytes) return RVK_ERR_CORRUPT_DATA;
+  if (get32(buf + 16) != kSampleCount || get32(buf + 20) != kBitOrder ||
+      get64(buf + 24) != sample_hash())
+    return RVK_ERR_INCOMPATIBLE_DATA;
+  uint32_t count = 0;
+  for (size_t i = 0; i < kSetWords; ++i)
+    count += static_cast<uint32_t>(__builtin_popcountll(get64(buf + kBitsOffset + 8 * i)));
+  if (get32(buf + 32) != count) return RVK_ERR_CORRUPT_DATA;
+  rvk_ball_table_info in;
+  std::memset(&in, 0, sizeof in);
+  in.struct_size = sizeof in;
+  in.sample_hash = sample_hash();
+  in.surface = static_cast<int32_t>(get32(buf + 36));
+  in.texture_width = static_cast<int32_t>(get32(buf + 40));
+  in.texture_height = static_cast<int32_t>(get32(buf + 44));
+  in.texture_hash = get64(buf + 48);
+  rvk_ball_grid& g = in.grid;
+  g.struct_size = sizeof g;
+  g.blur_count = static_cast<int32_t>(get32(buf + 56));
+  double* axes[9] = {&g.a_min_deg, &g.a_max_deg, &g.a_step_deg, &g.b_min_deg, &g.b_max_deg,
+                     &g.b_step_deg, &g.c_min_deg, &g.c_max_deg, &g.c_step_deg};
+  for (int k = 0; k < 9; ++k) *axes[k] = getf64(buf + 64 + 8 * k);
+  for (int k = 0; k < RVK_BALL_MAX_BLUR; ++k) {
+    g.blur_da_deg[k] = getf64(buf + 136 + 8 * k);
+    g.blur_db_deg[k] = getf64(buf + 392 + 8 * k);
+  }
+  // Consistency of the recorded parameters (a valid checksum over nonsense is still refused).
+  if (in.surface < RVK_BALL_SURFACE_NONE || in.surface > RVK_BALL_SURFACE_EDITED ||
+      g.blur_count < 0 || g.blur_count > RVK_BALL_MAX_BLUR || get32(buf + 60) != 0)
+    return RVK_ERR_CORRUPT_DATA;
+  if (in.surface == RVK_BALL_SURFACE_TEXTURE && (in.texture_width < 1 || in.texture_height < 1))
+    return RVK_ERR_CORRUPT_DATA;
+  if ((in.surface == RVK_BALL_SURFACE_NONE || in.surface == RVK_BALL_SURFACE_PROCEDURAL) &&
+      (in.texture_width != 0 || in.texture_height != 0 || in.texture_hash != 0))
+    return RVK_ERR_CORRUPT_DATA;
+  for (int k = 0; k < 9; ++k)
+    if (!std::isfinite(*axes[k])) return RVK_ERR_CORRUPT_DATA;
+  for (int k = 0; k < RVK_BALL_MAX_BLUR; ++k)
+    if (!std::isfinite(g.blur_da_deg[k]) || !std::isfinite(g.blur_db_deg[k]))
+      return RVK_ERR_CORRUPT_DATA;
+  for (size_t i = 0; i < kSetWords; ++i) out->set.words[i] = get64(buf + kBitsOffset + 8 * i);
+  out->info = in;
+  return RVK_OK;
+}
+
+}  // namespace ball
+}  // namespace rvk

@@ -1,0 +1,49 @@
+// The histogram family (SPEC §4): the row-kernel signature every ISA implements.
+//
+// A row kernel adds the `width` bytes of one row to a set of sub-histograms ("banks"): bytes
+// that are close together go to different banks, so a run of equal pixels does not make every
+// increment wait for the previous store to the same counter. Which byte goes to which bank is
+// up to each path; only the sum over the banks is defined, and it is exact (counts are counts:
+// every path gives the same histogram by construction, unsigned wrap-around included).
+#ifndef RVK_KERNELS_COMMON_HISTOGRAM_H
+#define RVK_KERNELS_COMMON_HISTOGRAM_H
+
+#include <cstdint>
+
+#include "kernels/dispatch/dispatch.h"
+
+namespace rvk {
+
+// 8 banks of uint32: measured on the development machine (AMD EPYC with AVX-512, Zen 4 class)
+// against 1, 2, 4 and 16 banks, uint16 banks, byte loads and SIMD-staged indices; 8 banks fed
+// from 64-bit words were best or near-best on real, random and flat content (flat: 1.5x over
+// one bank). Every variant ends near one increment per ~0.25 ns: the loads and stores of the
+// increments are the limit, not the byte extraction.
+// uint32 needs no flushing: the ABI limits a region to UINT32_MAX pixels.
+constexpr int kHistogramBanks = 8;
+// Banks lie 272 counters (1088 bytes, 17 cache lines) apart, not 256: with 1024-byte banks,
+// bin v of bank j and of bank j + 4 are 4096 bytes apart, and the CPU's 4K-aliasing check
+// makes a load wait for an unrelated store ("nearly flat" content: 0.93 -> 0.79, two-level
+// random: 0.69 -> 0.54, real frames 0.52 -> 0.49 TSC ticks per pixel).
+constexpr int kHistogramBankStride = 272;
+
+struct HistogramBanks {
+  alignas(64) uint32_t bin[kHistogramBanks][kHistogramBankStride];  // [k][v], v < 256 used
+};
+
+// Adds the `width` (>= 1) bytes at src to `banks`. Reads exactly those bytes.
+using HistogramRowFn = void (*)(const uint8_t* src, int32_t width, HistogramBanks* banks);
+
+RVK_DECLARE_ALL_ISAS(void histogram_row(const uint8_t* src, int32_t width,
+                                        HistogramBanks* banks))
+
+const IsaTable<HistogramRowFn>& histogram_table();
+
+// Histogram of a validated region (width, height >= 0, at most UINT32_MAX pixels) with the
+// path `row`: zeroes banks, runs `row` over each row, sums the banks into hist.
+void histogram_region(HistogramRowFn row, const uint8_t* src, int64_t stride, int32_t width,
+                      int32_t height, uint32_t hist[256]);
+
+}  // namespace rvk
+
+#endif  // RVK_KERNELS_COMMON_HISTOGRAM_H
