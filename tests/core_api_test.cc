@@ -21,13 +21,13 @@ TEST(CoreApi, Version) {
 
 TEST(CoreApi, EveryStatusHasItsOwnName) {
   std::set<std::string> names;
-  for (int32_t s = 0; s >= RVK_ERR_IO; --s) {
+  for (int32_t s = 0; s >= RVK_ERR_CANCELLED; --s) {
     const std::string name = rvk_status_string(s);
     EXPECT_NE(name, "unknown rvk status") << s;
     EXPECT_EQ(name.rfind("RVK_", 0), 0u) << name;
     names.insert(name);
   }
-  EXPECT_EQ(names.size(), static_cast<size_t>(1 - RVK_ERR_IO));
+  EXPECT_EQ(names.size(), static_cast<size_t>(1 - RVK_ERR_CANCELLED));
   EXPECT_STREQ(rvk_status_string(1), "unknown rvk status");
   EXPECT_STREQ(rvk_status_string(-1000), "unknown rvk status");
 }

@@ -71,6 +71,7 @@ extern "C" {
 #define RVK_ERR_BAD_FORMAT (-14)        /* unknown pixel format constant */
 #define RVK_ERR_OUT_OF_MEMORY (-15)     /* an allocating (non per-frame) function ran out of memory */
 #define RVK_ERR_IO (-16)                /* a file could not be read or written */
+#define RVK_ERR_CANCELLED (-17)         /* a long operation was cancelled by its progress callback */
 
 /* A short, static, English name of a status code ("RVK_ERR_ODD_WIDTH: width must be even").
  * Never NULL; unknown codes give "unknown rvk status". */
@@ -128,6 +129,19 @@ RVK_API int32_t rvk_get_isa(void);
 
 /* The ISA path (one RVK_ISA_* bit) that `kernel` would use now, or RVK_ERR_BAD_PARAM. */
 RVK_API int32_t rvk_selected_isa(int32_t kernel);
+
+/* ============================================================================================
+ * Common types
+ * ============================================================================================ */
+
+/* A rectangle of pixels: columns [x, x + width), rows [y, y + height). Whether a rectangle is
+ * clipped to the image or must lie inside it is said by each function that takes one. */
+typedef struct rvk_rect {
+  int32_t x;      /* left column */
+  int32_t y;      /* top row */
+  int32_t width;  /* columns */
+  int32_t height; /* rows */
+} rvk_rect;
 
 /* ============================================================================================
  * §1 YUV 4:2:2 split: gray + colour class (+ saturation, hue) — B-Human's "YHS2"
@@ -347,7 +361,6 @@ RVK_API int32_t rvk_hcl_table_load(const uint8_t* buf, int64_t bytes, rvk_hcl_cl
  * §3 Contrast-normalised Sobel (CNS)
  * ============================================================================================ */
 
-/* (CNS section: declarations go here.) */
 /*
  * Input: gray plane I (1 byte per pixel). Output: 2 bytes per pixel, interleaved
  * (gx + 128, gy + 128): byte 2x of an output row is gx + 128, byte 2x + 1 is gy + 128.
@@ -376,14 +389,6 @@ typedef struct rvk_cns_params {
   uint32_t struct_size; /* sizeof(rvk_cns_params) */
   int32_t min_contrast; /* sigma, 0 ... 255, default 10 (gray levels) */
 } rvk_cns_params;
-
-/* A rectangle of pixels: columns [x, x + width), rows [y, y + height). */
-typedef struct rvk_rect {
-  int32_t x;
-  int32_t y;
-  int32_t width;
-  int32_t height;
-} rvk_rect;
 
 /* Fills *params with struct_size = sizeof(rvk_cns_params) and min_contrast = 10.
  * RVK_ERR_NULL_POINTER if params is NULL. */
@@ -419,20 +424,6 @@ RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t wid
 /* ============================================================================================
  * §4 Histogram and Otsu threshold
  * ============================================================================================ */
-
-/* (Histogram/Otsu section: declarations go here.) */
-
-/* A rectangle of a plane, in pixels. (The same struct may also be declared by another section;
- * the guard keeps one definition.) */
-#ifndef RVK_RECT_DEFINED
-#define RVK_RECT_DEFINED
-typedef struct rvk_rect {
-  int32_t x;      /* left column */
-  int32_t y;      /* top row */
-  int32_t width;  /* columns */
-  int32_t height; /* rows */
-} rvk_rect;
-#endif
 
 /* Histogram of a gray plane, or of the rectangle `rect` of it (NULL = the whole plane):
  * hist[v] = number of pixels of value v, v = 0 ... 255. Every entry of hist is written.
@@ -502,8 +493,6 @@ RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu
  * §5 Ball-pattern table and ball check
  * ============================================================================================ */
 
-/* (Ball section: declarations go here.) */
-
 /* ---- Ball-pattern table (SPEC §5) ---------------------------------------------------------
  *
  * Sample points: rvk_ball_sample_points() returns the 20 unit vectors of SPEC §5 (camera axes:
@@ -539,9 +528,6 @@ RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu
 #define RVK_BALL_PATTERN_BITS 20
 #define RVK_BALL_PATTERN_COUNT 1048576 /* 2^20 */
 #define RVK_BALL_MAX_BLUR 32          /* capacity of rvk_ball_grid's offset list */
-
-/* Generation was cancelled by the progress callback (the table is unchanged). */
-#define RVK_ERR_CANCELLED (-17)
 
 /* Writes the 20 sample points as x0, y0, z0, x1, ... (60 doubles) into xyz.
  * Errors: RVK_ERR_NULL_POINTER. */
@@ -713,8 +699,6 @@ RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, i
  * Errors: as above, RVK_ERR_IO (cannot open/read/write/rename). */
 RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char* path);
 RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path);
-
-/* (Ball check section: the check helper's declarations go below.) */
 
 /* ---- Ball check (SPEC §5, steps 1-5) ------------------------------------------------------
  *

@@ -9,7 +9,7 @@
 namespace rvk {
 
 const IsaTable<CnsRowFn>& cns_table() {
-  static const IsaTable<CnsRowFn> table = RVK_ISA_TABLE_X86(cns_row);
+  static const IsaTable<CnsRowFn> table = RVK_ISA_TABLE(cns_row);
   return table;
 }
 
