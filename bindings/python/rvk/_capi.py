@@ -42,6 +42,7 @@ RVK_ERR_OVERLAP = -13
 RVK_ERR_BAD_FORMAT = -14
 RVK_ERR_OUT_OF_MEMORY = -15
 RVK_ERR_IO = -16
+RVK_ERR_CANCELLED = -17
 
 RVK_ISA_AUTO = 0
 RVK_ISA_PORTABLE = 1
@@ -73,6 +74,24 @@ RVK_HCL_CLASS_BLACK = 2
 RVK_HCL_CLASS_FIELD = 3
 RVK_HCL_CLASS_ORANGE = 4
 RVK_HCL_CLASS_YELLOW = 5
+
+# §5 ball-pattern table and ball check
+RVK_BALL_SAMPLE_COUNT = 20
+RVK_BALL_PATTERN_BITS = 20
+RVK_BALL_PATTERN_COUNT = 1048576
+RVK_BALL_MAX_BLUR = 32
+RVK_BALL_GRID_FULL_1DEG = 1
+RVK_BALL_GRID_BHUMAN2016 = 2
+RVK_BALL_SURFACE_NONE = 0
+RVK_BALL_SURFACE_PROCEDURAL = 1
+RVK_BALL_SURFACE_TEXTURE = 2
+RVK_BALL_SURFACE_EDITED = 3
+RVK_BALL_TABLE_BYTES = 131728
+RVK_BALL_ACCEPTED = 0
+RVK_BALL_REJECT_OUTSIDE = 1
+RVK_BALL_REJECT_NO_THRESHOLD = 2
+RVK_BALL_REJECT_LOW_CONTRAST = 3
+RVK_BALL_REJECT_PATTERN = 4
 
 
 def constants():
@@ -289,7 +308,147 @@ class HclClasses(ParamStruct):
                 "classes": [c.as_tuple() for c in self.entries()]}
 
 
-STRUCTS = (SplitParams, CnsParams, Rect, HclClass, HclClasses)
+# ---- §4 Otsu, §5 ball (rvk/otsu.py and rvk/ball.py wrap them) ------------------------------
+
+c_uint8 = ctypes.c_uint8
+
+
+class OtsuResult(ctypes.Structure):
+    """rvk_otsu_result (the caller sets struct_size; OtsuResult() does)."""
+
+    _c_name_ = "rvk_otsu_result"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("found", c_int32),
+        ("threshold", c_int32),
+        ("count_dark", c_uint32),
+        ("count_bright", c_uint32),
+        ("mean_dark", c_double),
+        ("mean_bright", c_double),
+    ]
+
+    def __init__(self):
+        super().__init__(struct_size=ctypes.sizeof(OtsuResult))
+
+
+class BallTexture(ctypes.Structure):
+    """rvk_ball_texture: a caller's 8-bit equirectangular ball texture (white iff >= 128)."""
+
+    _c_name_ = "rvk_ball_texture"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("width", c_int32),
+        ("height", c_int32),
+        ("reserved", c_int32),
+        ("data", c_void_p),
+        ("stride", c_int64),
+    ]
+
+
+class BallGrid(ctypes.Structure):
+    """rvk_ball_grid: the rotation grid of a ball-table generation (degrees) and its blur
+    offsets. BallGrid() is all zeros with struct_size set; rvk.ball.grid() builds filled ones."""
+
+    _c_name_ = "rvk_ball_grid"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("blur_count", c_int32),
+        ("a_min_deg", c_double), ("a_max_deg", c_double), ("a_step_deg", c_double),
+        ("b_min_deg", c_double), ("b_max_deg", c_double), ("b_step_deg", c_double),
+        ("c_min_deg", c_double), ("c_max_deg", c_double), ("c_step_deg", c_double),
+        ("blur_da_deg", c_double * RVK_BALL_MAX_BLUR),
+        ("blur_db_deg", c_double * RVK_BALL_MAX_BLUR),
+    ]
+
+    def __init__(self, **fields):
+        super().__init__(struct_size=ctypes.sizeof(BallGrid), **fields)
+
+
+class BallTableInfo(ctypes.Structure):
+    """rvk_ball_table_info (rvk_ball_table_info_get sets struct_size)."""
+
+    _c_name_ = "rvk_ball_table_info"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("surface", c_int32),
+        ("pattern_count", c_uint32),
+        ("texture_width", c_int32),
+        ("texture_height", c_int32),
+        ("reserved", c_int32),
+        ("texture_hash", c_uint64),
+        ("sample_hash", c_uint64),
+        ("grid", BallGrid),
+    ]
+
+
+class BallCheckParams(ParamStruct):
+    """rvk_ball_check_params: brightness_bonus (default 1.5, 0 ... 1000) and min_contrast
+    (default 0.4, any finite value) of the ball check (SPEC §5 steps 2 and 4)."""
+
+    _c_name_ = "rvk_ball_check_params"
+    _defaults_ = "rvk_ball_check_params_default"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("brightness_bonus", c_double),
+        ("min_contrast", c_double),
+    ]
+
+
+class BallCandidate(ctypes.Structure):
+    """rvk_ball_candidate: image-model candidate (centre cx, cy and radius, pixels)."""
+
+    _c_name_ = "rvk_ball_candidate"
+    _fields_ = [("cx", c_double), ("cy", c_double), ("radius", c_double)]
+
+
+class Camera(ctypes.Structure):
+    """rvk_camera: pinhole intrinsics and the row-major camera-to-upright rotation (z up)."""
+
+    _c_name_ = "rvk_camera"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("reserved", c_uint32),
+        ("fx", c_double), ("fy", c_double),
+        ("cx", c_double), ("cy", c_double),
+        ("cam_to_upright", c_double * 9),
+    ]
+
+
+class BallCandidate3d(ctypes.Structure):
+    """rvk_ball_candidate_3d: ball centre in camera coordinates and the ball radius."""
+
+    _c_name_ = "rvk_ball_candidate_3d"
+    _fields_ = [("x", c_double), ("y", c_double), ("z", c_double), ("radius", c_double)]
+
+
+class BallCheckResult(ctypes.Structure):
+    """rvk_ball_check_result (the caller sets struct_size; BallCheckResult() does)."""
+
+    _c_name_ = "rvk_ball_check_result"
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("verdict", c_int32),
+        ("pattern", c_uint32),
+        ("threshold", c_int32),
+        ("mean_dark", c_int32),
+        ("mean_bright", c_int32),
+        ("brightness", c_uint8 * RVK_BALL_SAMPLE_COUNT),
+        ("px", c_int32 * RVK_BALL_SAMPLE_COUNT),
+        ("py", c_int32 * RVK_BALL_SAMPLE_COUNT),
+    ]
+
+    def __init__(self):
+        super().__init__(struct_size=ctypes.sizeof(BallCheckResult))
+
+
+# rvk_progress_fn: int32_t (*)(void* user, double fraction)
+ProgressFn = ctypes.CFUNCTYPE(c_int32, c_void_p, c_double)
+CALLBACK_TYPES = {"rvk_progress_fn": ProgressFn}  # function-pointer typedefs (test_header.py)
+
+
+STRUCTS = (SplitParams, CnsParams, Rect, HclClass, HclClasses,
+           OtsuResult, BallTexture, BallGrid, BallTableInfo, BallCheckParams, BallCandidate,
+           Camera, BallCandidate3d, BallCheckResult)
 
 # ---- functions: (name, restype, argtypes), one line per RVK_API function -------------------
 
@@ -297,6 +456,8 @@ i32, i64, u32, u64, f64, u8p, cstr = c_int32, c_int64, c_uint32, c_uint64, c_dou
 _SPLIT_P = POINTER(SplitParams)
 _CNS_P, _RECT_P = POINTER(CnsParams), POINTER(Rect)
 _HCLS_P = POINTER(HclClasses)
+_OTSU_P, _GRID_P = POINTER(OtsuResult), POINTER(BallGrid)
+_BCP_P, _BCR_P = POINTER(BallCheckParams), POINTER(BallCheckResult)
 
 FUNCTIONS = (
     ("rvk_status_string", cstr, (i32,)),
@@ -325,7 +486,39 @@ FUNCTIONS = (
     ("rvk_hcl_table_save", i32, (_HCLS_P, i32, i32, i32, u8p, i64, u8p, i64, POINTER(i64))),
     ("rvk_hcl_table_load", i32, (u8p, i64, _HCLS_P, POINTER(i32), POINTER(i32), POINTER(i32),
                                  u8p, i64)),
-    # §4 histogram/Otsu, §5 ball: add their lines here.
+    # §4 histogram/Otsu
+    ("rvk_histogram", i32, (u8p, i64, i32, i32, _RECT_P, c_void_p)),
+    ("rvk_otsu_histogram", i32, (c_void_p, _OTSU_P)),
+    ("rvk_otsu_plane", i32, (u8p, i64, i32, i32, _RECT_P, _OTSU_P)),
+    ("rvk_otsu_samples", i32, (u8p, i32, _OTSU_P)),
+    # §5 ball-pattern table
+    ("rvk_ball_sample_points", i32, (c_void_p,)),
+    ("rvk_ball_table_create", i32, (POINTER(c_void_p),)),
+    ("rvk_ball_table_destroy", None, (c_void_p,)),
+    ("rvk_ball_table_clear", i32, (c_void_p,)),
+    ("rvk_ball_table_insert", i32, (c_void_p, u32)),
+    ("rvk_ball_table_count", i32, (c_void_p, POINTER(u32))),
+    ("rvk_ball_table_contains", i32, (c_void_p, u32, POINTER(i32))),
+    ("rvk_ball_table_contains_batch", i32, (c_void_p, c_void_p, i32, u8p)),
+    ("rvk_ball_table_bits", i32, (c_void_p, u8p, i64)),
+    ("rvk_ball_grid_preset", i32, (i32, _GRID_P)),
+    ("rvk_ball_table_generate", i32, (c_void_p, POINTER(BallTexture), _GRID_P, i32, ProgressFn,
+                                      c_void_p)),
+    ("rvk_ball_table_info_get", i32, (c_void_p, POINTER(BallTableInfo))),
+    ("rvk_ball_table_save", i32, (c_void_p, u8p, i64, POINTER(i64))),
+    ("rvk_ball_table_load", i32, (c_void_p, u8p, i64)),
+    ("rvk_ball_table_save_file", i32, (c_void_p, cstr)),
+    ("rvk_ball_table_load_file", i32, (c_void_p, cstr)),
+    # §5 ball check
+    ("rvk_ball_check_params_default", i32, (_BCP_P,)),
+    ("rvk_ball_check", i32, (u8p, i64, i32, i32, c_void_p, POINTER(BallCandidate), _BCP_P,
+                             _BCR_P)),
+    ("rvk_ball_check_batch", i32, (u8p, i64, i32, i32, c_void_p, POINTER(BallCandidate), i32,
+                                   _BCP_P, _BCR_P)),
+    ("rvk_ball_check_camera", i32, (u8p, i64, i32, i32, c_void_p, POINTER(Camera),
+                                    POINTER(BallCandidate3d), _BCP_P, _BCR_P)),
+    ("rvk_ball_check_camera_batch", i32, (u8p, i64, i32, i32, c_void_p, POINTER(Camera),
+                                          POINTER(BallCandidate3d), i32, _BCP_P, _BCR_P)),
     # Demo support
     ("rvk_render_demo_frame", i32, (i32, i32, u8p, i64)),
 )

@@ -12,7 +12,9 @@ CNS colours of the pixels rvk_cns_rois wrote inside them), and the HCL pictures 
 with the same pixels: _hcl_class.png (the default class set's 8/8/8 table applied, each id in
 the colour HCL_CLASS_COLOURS gives it: FIELD green, WHITE white, BLACK black, ORANGE orange,
 YELLOW yellow, 0 mid grey), _hcl_h.png (the hue as a rainbow whose brightness is
-min(255, 2 * C)), _hcl_c.png and _hcl_l.png (the C and L planes as 8-bit gray).
+min(255, 2 * C)), _hcl_c.png and _hcl_l.png (the C and L planes as 8-bit gray), and for frames
+with a known ball (the built-in frame, the five README frames with one) ball_demo.cc's
+_ball.png (ball_picture below: the checked candidate's circle and its 20 samples).
 """
 
 import math
@@ -167,6 +169,7 @@ def write_demo_pngs(frame, name, out_dir, width, height, fmt="yuyv", params=None
         paths.append(path)
     paths += write_cns_pngs(_plane_bytes(planes["gray"]), name, out_dir, width, height)
     paths += write_hcl_pngs(frame, name, out_dir, width, height, fmt)
+    paths += write_ball_pngs(_plane_bytes(planes["gray"]), name, out_dir, width, height)
     return paths, ms, class_shares(cls)
 
 
@@ -312,3 +315,106 @@ def write_hcl_pngs(frame, name, out_dir, width, height, fmt="yuyv"):
         write_png(path, data, width, height, channels)
         paths.append(path)
     return paths
+
+
+# ---- ball pictures (tools/rvk-demo/ball_demo.cc, pixel for pixel) ----------------------------
+
+# ../shared/data/real/README.md: the approximate balls of the five frames that show one.
+KNOWN_BALLS = {
+    "htwk_ChinaTest2015GAB03B_AnyBallTest3_00049806_U_640x480": (22, 217, 22),
+    "htwk_ChinaTest2015GAB03B_AnyBallTest3_00070111_U_640x480": (543, 295, 17),
+    "htwk_GO2018G5C_MrBurns_00312222_U_640x480": (285, 85, 16),
+    "naoth_OUTDOOR5-bottom_18795_640x480": (194.15, 117.9, 40.4),  # COCO box [152.9, 78.4, 82.5, 79.0]
+    "runswift2019_Image1_640x480": (348, 230, 58),
+}
+_BALL_TABLE = []
+
+
+def ball_candidates(name, width, height):
+    """The demo's ball candidates (cx, cy, r) of a frame: KNOWN_BALLS by name, or for the built-in
+    frame ("demo_...") the ball rvk_render_demo_frame draws (canvas centre (130, 420), radius 40
+    on 640 x 480: pixel (130 W / 640 - 0.5, 420 H / 480 - 0.5), r = 40 min(W / 640, H / 480))."""
+    if name.startswith("demo_"):
+        sx, sy = width / 640.0, height / 480.0
+        return [(130 * sx - 0.5, 420 * sy - 0.5, 40 * min(sx, sy))]
+    return [KNOWN_BALLS[name]] if name in KNOWN_BALLS else []
+
+
+def ball_demo_table():
+    """The demo's table, once per process: $RVK_DEMO_BALL_TABLE (a saved table) if set, else
+    the procedural ball on B-Human's 2016 grid."""
+    from .ball import BallTable
+    if not _BALL_TABLE:
+        path = os.environ.get("RVK_DEMO_BALL_TABLE")
+        _BALL_TABLE.append(BallTable.load_file(path) if path else BallTable.generate(grid="2016"))
+    return _BALL_TABLE[0]
+
+
+def ball_checks(gray, name, width, height, table=None):
+    """[(candidate drawn, BallCheck, nominal BallCheck, accepted in the search)] per known ball:
+    the nominal candidate, or when it is rejected the first accepted one of the local search
+    (centre +-3 px, radius x 0.85 ... 1.15: 343 candidates), else the nominal one."""
+    from .ball import ball_check, ball_check_batch
+    table = table or ball_demo_table()
+    out = []
+    for c in ball_candidates(name, width, height):
+        r = ball_check(gray, table, *c, width=width, height=height)
+        shown, shown_r, n_acc = c, r, None
+        if not r.accepted:
+            s = [(c[0] + dx, c[1] + dy, c[2] * (1.0 + 0.05 * k))
+                 for dy in range(-3, 4) for dx in range(-3, 4) for k in range(-3, 4)]
+            rs = ball_check_batch(gray, table, s, width=width, height=height)
+            acc = [k for k, x in enumerate(rs) if x.accepted]
+            n_acc = len(acc)
+            if acc:
+                shown, shown_r = s[acc[0]], rs[acc[0]]
+        out.append((shown, shown_r, r, n_acc))
+    return out
+
+
+def ball_picture(gray, width, height, checks):
+    """Packed RGB bytes: the gray plane, each drawn candidate's circle (pixel centres within
+    0.5 px of it) green if accepted, red if not, and its 20 samples as 3x3 dots (white/black by
+    the pattern bit, grey without a threshold) in 5x5 rings (blue inside, red outside the image,
+    drawn clamped to the border)."""
+    g = bytes(gray)
+    rgb = bytearray(3 * width * height)
+    for c in range(3):
+        rgb[c::3] = g
+
+    def put(x, y, col):
+        if 0 <= x < width and 0 <= y < height:
+            i = 3 * (y * width + x)
+            rgb[i:i + 3] = bytes(col)
+
+    for (cx, cy, r), res, _, _ in checks:
+        col = (0, 255, 0) if res.accepted else (255, 0, 0)
+        lo, hi = max(0.0, r - 0.5), r + 0.5
+        for y in range(max(0, math.floor(cy - hi)), min(height - 1, math.ceil(cy + hi)) + 1):
+            for x in range(max(0, math.floor(cx - hi)), min(width - 1, math.ceil(cx + hi)) + 1):
+                dx, dy = x - cx, y - cy
+                d2 = dx * dx + dy * dy
+                if lo * lo <= d2 < hi * hi:
+                    put(x, y, col)
+        for i in range(20):
+            px, py = res.px[i], res.py[i]
+            inside = 0 <= px < width and 0 <= py < height
+            x, y = min(max(px, 0), width - 1), min(max(py, 0), height - 1)
+            dot = (128, 128, 128)
+            if res.threshold is not None:
+                dot = (255, 255, 255) if (res.pattern >> (19 - i)) & 1 else (0, 0, 0)
+            ring = (0, 128, 255) if inside else (255, 0, 0)
+            for ddy in range(-2, 3):
+                for ddx in range(-2, 3):
+                    put(x + ddx, y + ddy, ring if abs(ddx) == 2 or abs(ddy) == 2 else dot)
+    return bytes(rgb)
+
+
+def write_ball_pngs(gray, name, out_dir, width, height):
+    """Writes <name>_ball.png when the frame has a known ball; its paths ([] otherwise)."""
+    checks = ball_checks(gray, name, width, height)
+    if not checks:
+        return []
+    path = os.path.join(out_dir, "%s_ball.png" % name)
+    write_png(path, ball_picture(gray, width, height, checks), width, height, 3)
+    return [path]

@@ -224,7 +224,7 @@ def test_demo_builtin_frame(tmp_path):
     frame = plane_bytes(rvk.render_demo_frame(640, 480))
     gray = rvk.split(frame, outputs=("gray",), width=640, height=480)["gray"]
     assert read_png(tmp_path / "demo_640x480_gray.png") == (640, 480, "gray", plane_bytes(gray))
-    assert len(os.listdir(tmp_path)) == len(DEMO_SUFFIXES)
+    assert len(os.listdir(tmp_path)) == len(DEMO_SUFFIXES) + 1  # + demo_640x480_ball.png (its ball)
     full, rois = ref_cns_pictures(plane_bytes(gray), 640, 480)
     assert read_png(tmp_path / "demo_640x480_cns.png") == (640, 480, "rgb", full)
     assert read_png(tmp_path / "demo_640x480_cns_rois.png") == (640, 480, "rgb", rois)
@@ -256,6 +256,75 @@ def test_same_pngs_as_the_c_demo(tmp_path, builtin, w, h):
     r_py = run_rvk("demo", *args, "--out", str(tmp_path / "py"))
     assert r_py.returncode == 0, r_py.stderr
     py_files = sorted(os.listdir(tmp_path / "py"))
-    assert len(py_files) == len(DEMO_SUFFIXES) and set(py_files) <= set(os.listdir(tmp_path / "c"))
+    # The built-in frame has a ball: + <name>_ball.png (test_ball_picture below).
+    assert len(py_files) == len(DEMO_SUFFIXES) + builtin and set(py_files) <= set(os.listdir(tmp_path / "c"))
     for f in py_files:
         assert read_png(tmp_path / "py" / f) == read_png(tmp_path / "c" / f), f
+
+
+# ---- the ball picture (ball_demo.cc; the check itself is tested in test_ball.py) -------------
+
+
+def ref_ball_picture(gray, w, h, checks):
+    """RGB of _ball.png restated from ball_demo.cc's documentation: gray; the circle (pixel
+    centres within 0.5 px of it: (r - 0.5)^2 <= d^2 < (r + 0.5)^2) green if accepted, else red;
+    per sample a 5x5 ring (blue inside the image, red outside, clamped to the border) around a
+    3x3 dot, white/black by its pattern bit (sample i = bit 19 - i), grey without threshold."""
+    pic = [[(gray[y * w + x],) * 3 for x in range(w)] for y in range(h)]
+    for (cx, cy, r), res, _, _ in checks:
+        for y in range(h):
+            for x in range(w):
+                d2 = (x - cx) ** 2 + (y - cy) ** 2
+                if max(0.0, r - 0.5) ** 2 <= d2 < (r + 0.5) ** 2:
+                    pic[y][x] = (0, 255, 0) if res.verdict == rvk.BALL_ACCEPTED else (255, 0, 0)
+        for i in range(20):
+            px, py = res.px[i], res.py[i]
+            ring = (0, 128, 255) if 0 <= px < w and 0 <= py < h else (255, 0, 0)
+            bit = (res.pattern >> (19 - i)) & 1
+            dot = (128,) * 3 if res.threshold is None else (255,) * 3 if bit else (0,) * 3
+            px, py = min(max(px, 0), w - 1), min(max(py, 0), h - 1)
+            for y in range(py - 2, py + 3):
+                for x in range(px - 2, px + 3):
+                    if 0 <= x < w and 0 <= y < h:
+                        pic[y][x] = ring if abs(x - px) == 2 or abs(y - py) == 2 else dot
+    return b"".join(bytes(c) for row in pic for c in row)
+
+
+@needs_demo_frame
+def test_ball_picture():
+    w, h = 160, 120  # the built-in frame, small: its ball at (32, 104.5), r 10
+    frame = plane_bytes(rvk.render_demo_frame(w, h))
+    gray = plane_bytes(rvk.split(frame, outputs=("gray",), width=w, height=h)["gray"])
+    assert demo.ball_candidates("demo_160x120", w, h) == [(32.0, 104.5, 10.0)]
+    assert demo.ball_candidates("naoth_tests_4602_640x480", 640, 480) == []
+    checks = demo.ball_checks(gray, "demo_160x120", w, h)
+    (shown, res, nominal, n_acc), = checks
+    assert nominal == rvk.ball_check(gray, demo.ball_demo_table(), 32.0, 104.5, 10.0, width=w, height=h)
+    if nominal.accepted:
+        assert (shown, res, n_acc) == ((32.0, 104.5, 10.0), nominal, None)
+    else:  # the first accepted candidate of the 343-candidate search, or the nominal one
+        assert res.accepted == (n_acc > 0) and (n_acc > 0 or (shown, res) == ((32.0, 104.5, 10.0), nominal))
+    assert demo.ball_picture(gray, w, h, checks) == ref_ball_picture(gray, w, h, checks)
+    # Every verdict colour and an outside sample (a ball cut by the border, with an empty table).
+    cut = [((5.0, 60.0, 12.0), rvk.ball_check(gray, rvk.BallTable(), 5.0, 60.0, 12.0, width=w, height=h),
+            None, None)]
+    assert cut[0][1].verdict_name == "outside"
+    assert demo.ball_picture(gray, w, h, cut) == ref_ball_picture(gray, w, h, cut)
+
+
+@NEEDS_LIBPNG
+@pytest.mark.parametrize("name", ["runswift2019_Image1_640x480.yuyv"])  # rejected: search path
+def test_ball_picture_same_as_the_c_demo_on_real_frames(tmp_path, name):
+    from conftest import shared_real_dir
+    exe = c_demo_binary()
+    if exe is None or shared_real_dir() is None or not (shared_real_dir() / name).is_file():
+        pytest.skip("needs tools/rvk-demo and ../shared/data/real")
+    frame = str(shared_real_dir() / name)
+    r_c = subprocess.run([exe, frame, "--out", str(tmp_path / "c"), "--repeat", "1"],
+                         capture_output=True, text=True)
+    assert r_c.returncode == 0, r_c.stderr
+    assert "legend: circle green = accepted" in r_c.stdout
+    r_py = run_rvk("demo", frame, "--out", str(tmp_path / "py"), "--repeat", "1")
+    assert r_py.returncode == 0, r_py.stderr
+    png = name.replace(".yuyv", "_ball.png")
+    assert read_png(tmp_path / "py" / png) == read_png(tmp_path / "c" / png)

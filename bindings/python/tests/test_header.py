@@ -56,7 +56,7 @@ def parse_functions(text):
 def _norm(c_type):
     """'const uint8_t *' -> 'uint8_t*' (const does not exist in ctypes)."""
     t = " ".join(c_type.replace("*", " * ").split())
-    t = re.sub(r"\bconst\b", "", t)
+    t = re.sub(r"\b(?:const|struct)\b", "", t)  # "const struct rvk_x*" is "rvk_x*"
     return re.sub(r"\s+", "", t.replace(" * ", "*").replace(" *", "*"))
 
 
@@ -95,10 +95,26 @@ def parse_defines(text):
     return out
 
 
+def parse_callbacks(text):
+    """{typedef name: (return type, [arg types])} of the function-pointer typedefs
+    (`typedef int32_t (*rvk_progress_fn)(void* user, double fraction);`)."""
+    out = {}
+    for m in re.finditer(r"typedef\s+([^;(]*?)\(\s*\*\s*(rvk_\w+)\s*\)\s*\(([^)]*)\)\s*;", _strip(text)):
+        args = [a.strip() for a in m.group(3).split(",") if a.strip() and a.strip() != "void"]
+        types = []
+        for a in args:
+            am = re.fullmatch(r"(.*?)\s*\b(\w+)", " ".join(a.replace("*", " * ").split()))
+            types.append(_norm(am.group(1)))
+        out[m.group(2)] = (_norm(m.group(1)), types)
+    return out
+
+
 def allowed_ctypes(c_type, structs):
     """The ctypes types a C type may be declared with."""
     if c_type == "void":
         return [None]
+    if c_type in getattr(_capi, "CALLBACK_TYPES", {}):  # a function-pointer typedef
+        return [_capi.CALLBACK_TYPES[c_type]]
     if c_type in SCALARS:
         return [SCALARS[c_type]]
     if c_type == "char*":
@@ -177,6 +193,19 @@ def test_loaded_functions_carry_the_declarations():
         if not fn:
             continue  # not exported by this build (see test_demo for rvk_render_demo_frame)
         assert fn.restype is restype and tuple(fn.argtypes) == tuple(argtypes), name
+
+
+def test_callback_typedefs_match_their_cfunctypes():
+    text = header_text()
+    callbacks, structs = parse_callbacks(text), parse_structs(text)
+    declared = getattr(_capi, "CALLBACK_TYPES", {})
+    assert sorted(callbacks) == sorted(declared)
+    for name, (ret, args) in callbacks.items():
+        fn = declared[name]
+        assert fn._restype_ in allowed_ctypes(ret, structs), name
+        assert len(fn._argtypes_) == len(args), name
+        for t, c_t in zip(fn._argtypes_, args):
+            assert t in allowed_ctypes(c_t, structs), (name, c_t)
 
 
 def test_every_struct_is_declared_with_the_same_fields():

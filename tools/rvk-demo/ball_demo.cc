@@ -1,0 +1,217 @@
+// The ball demo (SPEC §5): the ball check of the frame's known balls, drawn over the gray frame.
+//
+// Table: built once per run on B-Human's 2016 grid from the procedural ball model (about 0.1 s
+// on all cores), or loaded from the file named by the environment variable RVK_DEMO_BALL_TABLE
+// (e.g. a texture table written by `rvk-demo make-ball-table --texture ...`).
+// Candidates: the balls this demo knows by frame name (kKnownBalls: the approximate centres and
+// radii of ../shared/data/real/README.md), or for the built-in frame the ball
+// rvk_render_demo_frame draws. Each is checked as given ("nominal"); if that is rejected, a
+// small local search (centre +-3 px in 1 px steps, radius x 0.85 ... 1.15 in 0.05 steps, 343
+// candidates, as tests/ball_check_real_test.cc) is tried and its first accepted candidate, if
+// any, is the one drawn. Frames without a known ball write no picture.
+//
+// Picture <name>_ball.png: the gray frame as RGB; per candidate its circle (pixels whose centre
+// lies within 0.5 px of the circle) in green if accepted, red if rejected; each of its 20
+// samples as a 3x3 dot, white or black by its pattern bit (b_i > t), mid grey when no
+// threshold exists, inside a 5x5 ring: blue for a sample inside the image, red for one outside
+// (drawn clamped to the border).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "tools/rvk-demo/demo.h"
+
+namespace {
+
+using namespace rvk_demo;
+
+struct KnownBall {
+  const char* frame;  // file stem
+  double cx, cy, r;   // README: "approx." by eye, or the centre of the COCO box
+};
+
+// ../shared/data/real/README.md, the five frames with a ball.
+const KnownBall kKnownBalls[] = {
+    {"htwk_ChinaTest2015GAB03B_AnyBallTest3_00049806_U_640x480", 22, 217, 22},
+    {"htwk_ChinaTest2015GAB03B_AnyBallTest3_00070111_U_640x480", 543, 295, 17},
+    {"htwk_GO2018G5C_MrBurns_00312222_U_640x480", 285, 85, 16},
+    {"naoth_OUTDOOR5-bottom_18795_640x480", 194.15, 117.9, 40.4},  // box [152.9, 78.4, 82.5, 79.0]
+    {"runswift2019_Image1_640x480", 348, 230, 58},
+};
+
+const char* verdict_name(int32_t v) {
+  static const char* const n[5] = {"accepted", "outside", "no_threshold", "low_contrast", "pattern"};
+  return v >= 0 && v < 5 ? n[v] : "?";
+}
+
+std::vector<rvk_ball_candidate> known_candidates(const DemoInput& in) {
+  std::vector<rvk_ball_candidate> c;
+  if (in.name.rfind("demo_", 0) == 0) {
+    // rvk_render_demo_frame draws the ball on a 640 x 480 canvas at centre (130, 420), radius
+    // 40, and pixel (x, y) samples the canvas at ((x + 0.5) * 640 / W, (y + 0.5) * 480 / H):
+    // the centre is at pixel (130 * W / 640 - 0.5, 420 * H / 480 - 0.5).
+    const double sx = in.width / 640.0, sy = in.height / 480.0;
+    c.push_back({130 * sx - 0.5, 420 * sy - 0.5, 40 * std::min(sx, sy)});
+    return c;
+  }
+  for (const KnownBall& b : kKnownBalls)
+    if (in.name == b.frame) c.push_back({b.cx, b.cy, b.r});
+  return c;
+}
+
+// The table, once per run.
+const rvk_ball_table* demo_table(int32_t* status) {
+  static rvk_ball_table* table = nullptr;
+  static int32_t st = RVK_OK;
+  static bool done = false;
+  if (done) {
+    *status = st;
+    return table;
+  }
+  done = true;
+  if ((st = rvk_ball_table_create(&table)) != RVK_OK) {
+    *status = st;
+    return table = nullptr;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const char* file = std::getenv("RVK_DEMO_BALL_TABLE");
+  if (file && *file) {
+    st = rvk_ball_table_load_file(table, file);
+  } else {
+    rvk_ball_grid grid;
+    st = rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid);
+    if (st == RVK_OK) st = rvk_ball_table_generate(table, nullptr, &grid, 0, nullptr, nullptr);
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  uint32_t count = 0;
+  if (st == RVK_OK) st = rvk_ball_table_count(table, &count);
+  if (st == RVK_OK)
+    std::printf("  table: %s, %u patterns (%.1f ms)\n",
+                file && *file ? file : "procedural ball, B-Human 2016 grid (-60...60 step 2, 25 blur pairs)",
+                count, ms);
+  *status = st;
+  return table;
+}
+
+void put(std::vector<uint8_t>* rgb, int32_t w, int32_t h, int32_t x, int32_t y, Rgb8 c) {
+  if (x < 0 || y < 0 || x >= w || y >= h) return;
+  uint8_t* p = rgb->data() + 3 * (static_cast<size_t>(y) * w + x);
+  p[0] = c.r;
+  p[1] = c.g;
+  p[2] = c.b;
+}
+
+void draw_circle(std::vector<uint8_t>* rgb, int32_t w, int32_t h, const rvk_ball_candidate& c, Rgb8 col) {
+  const double lo = std::max(0.0, c.radius - 0.5), hi = c.radius + 0.5;
+  const int32_t x0 = static_cast<int32_t>(std::floor(c.cx - hi)), x1 = static_cast<int32_t>(std::ceil(c.cx + hi));
+  const int32_t y0 = static_cast<int32_t>(std::floor(c.cy - hi)), y1 = static_cast<int32_t>(std::ceil(c.cy + hi));
+  for (int32_t y = std::max(0, y0); y <= std::min(h - 1, y1); ++y)
+    for (int32_t x = std::max(0, x0); x <= std::min(w - 1, x1); ++x) {
+      const double dx = x - c.cx, dy = y - c.cy, d2 = dx * dx + dy * dy;
+      if (d2 >= lo * lo && d2 < hi * hi) put(rgb, w, h, x, y, col);
+    }
+}
+
+void draw_samples(std::vector<uint8_t>* rgb, int32_t w, int32_t h, const rvk_ball_check_result& r) {
+  for (int i = 0; i < RVK_BALL_SAMPLE_COUNT; ++i) {
+    const bool inside = r.px[i] >= 0 && r.px[i] < w && r.py[i] >= 0 && r.py[i] < h;
+    const int32_t x = std::clamp(r.px[i], 0, w - 1), y = std::clamp(r.py[i], 0, h - 1);
+    Rgb8 dot{128, 128, 128};
+    if (r.threshold >= 0) {
+      const bool white = (r.pattern >> (RVK_BALL_SAMPLE_COUNT - 1 - i)) & 1u;
+      dot = white ? Rgb8{255, 255, 255} : Rgb8{0, 0, 0};
+    }
+    const Rgb8 ring = inside ? Rgb8{0, 128, 255} : Rgb8{255, 0, 0};
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        put(rgb, w, h, x + dx, y + dy, (std::abs(dx) == 2 || std::abs(dy) == 2) ? ring : dot);
+  }
+}
+
+void print_result(const char* label, const rvk_ball_candidate& c, const rvk_ball_check_result& r) {
+  std::printf("  %s (%.2f, %.2f, r %.2f): %s", label, c.cx, c.cy, c.radius, verdict_name(r.verdict));
+  if (r.threshold >= 0)
+    std::printf(" (t %d, mean dark %d, bright %d, pattern 0x%05x)", r.threshold, r.mean_dark,
+                r.mean_bright, r.pattern);
+  std::printf("\n");
+}
+
+int run_ball(const DemoInput& in, const DemoOptions& opt) {
+  const int32_t w = in.width, h = in.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<uint8_t> gray(n);
+  int32_t st = rvk_yuv422_split(in.yuyv.data(), 2 * static_cast<int64_t>(w), w, h, RVK_FORMAT_YUYV,
+                                nullptr, gray.data(), w, nullptr, 0, nullptr, 0, nullptr, 0);
+  if (st != RVK_OK) return st;
+  const std::vector<rvk_ball_candidate> nominal = known_candidates(in);
+  if (nominal.empty()) {
+    std::printf("  no known ball in this frame: no picture\n");
+    return RVK_OK;
+  }
+  const rvk_ball_table* table = demo_table(&st);
+  if (st != RVK_OK) return st;
+
+  rvk_ball_check_result init{};
+  init.struct_size = sizeof init;
+  std::vector<rvk_ball_candidate> shown;
+  std::vector<rvk_ball_check_result> shown_r;
+  for (const rvk_ball_candidate& c : nominal) {
+    rvk_ball_check_result r = init;
+    if ((st = rvk_ball_check(gray.data(), w, w, h, table, &c, nullptr, &r)) != RVK_OK) return st;
+    print_result("ball", c, r);
+    rvk_ball_candidate best = c;
+    rvk_ball_check_result best_r = r;
+    if (r.verdict != RVK_BALL_ACCEPTED) {
+      std::vector<rvk_ball_candidate> s;
+      for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx)
+          for (int k = -3; k <= 3; ++k) s.push_back({c.cx + dx, c.cy + dy, c.radius * (1.0 + 0.05 * k)});
+      std::vector<rvk_ball_check_result> rs(s.size(), init);
+      if ((st = rvk_ball_check_batch(gray.data(), w, w, h, table, s.data(), static_cast<int32_t>(s.size()),
+                                     nullptr, rs.data())) != RVK_OK)
+        return st;
+      int accepted = 0;
+      for (size_t k = 0; k < s.size(); ++k)
+        if (rs[k].verdict == RVK_BALL_ACCEPTED && accepted++ == 0) {
+          best = s[k];
+          best_r = rs[k];
+        }
+      std::printf("    local search: %d / %zu candidates accepted%s\n", accepted, s.size(),
+                  accepted ? "; drawn: the first" : "; drawn: the nominal one");
+      if (accepted) print_result("drawn", best, best_r);
+    }
+    shown.push_back(best);
+    shown_r.push_back(best_r);
+  }
+  std::printf("  legend: circle green = accepted, red = rejected; sample dots white/black = pattern bit "
+              "(b_i > t), grey = no threshold; dot ring blue = inside the image, red = outside\n");
+
+  std::vector<uint8_t> rgb(3 * n);
+  for (size_t i = 0; i < n; ++i) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
+  for (size_t k = 0; k < shown.size(); ++k) {
+    const bool ok = shown_r[k].verdict == RVK_BALL_ACCEPTED;
+    draw_circle(&rgb, w, h, shown[k], ok ? Rgb8{0, 255, 0} : Rgb8{255, 0, 0});
+    draw_samples(&rgb, w, h, shown_r[k]);
+  }
+  if ((st = save_rgb(opt, in, "ball", rgb, w, h)) != RVK_OK) return st;
+
+  // Timed: the local search around the first ball, 343 candidates in one batch call.
+  std::vector<rvk_ball_candidate> s;
+  for (int k = 0; k < 343; ++k)
+    s.push_back({nominal[0].cx + k % 7 - 3, nominal[0].cy + (k / 7) % 7 - 3,
+                 nominal[0].radius * (1.0 + 0.05 * (k / 49 - 3))});
+  std::vector<rvk_ball_check_result> rs(s.size(), init);
+  print_timing_header();
+  return time_per_isa("ball check, 343 candidates", RVK_KERNEL_BALL_CHECK, opt.repeat, [&]() {
+    return rvk_ball_check_batch(gray.data(), w, w, h, table, s.data(), static_cast<int32_t>(s.size()),
+                                nullptr, rs.data());
+  });
+}
+
+DemoRegistrar ball_demo("ball", 40, run_ball);
+
+}  // namespace
