@@ -4,6 +4,8 @@
 // all 2^24 (Y, U, V) triples. Bytes outside the written rows must stay untouched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -319,6 +321,120 @@ TEST_P(SplitParity, ExhaustiveFieldArcs) {
                     "field " + std::to_string(lo) + "+" + std::to_string(span));
       if (HasFatalFailure()) return;
     }
+}
+
+// Near-ties of the exact decisions the SIMD paths make with floats and integer corrections,
+// each at every position of a block (both pixels of a pair, every pair of a 32-pixel block).
+// For every threshold T = 1 ... 255 (D = 2T - 1): the triples (Y, U, V) where (D Y)^2 is
+// closest to 524288 r from above and from below, i.e. where the real W = 524288 r / D^2 is
+// closest to Y^2. They decide "s >= T" (the class without the saturation plane compares Y^2
+// with floor(W), so for |W - Y^2| < 1 an off-by-one floor flips the class) and are the
+// boundaries between saturation T - 1 and T (the saturation plane's float quotient plus a
+// small offset, floored). Also the
+// 64 (U, V) whose exact hue lies closest to a half-integer (the hue polynomial's margin).
+struct NearTie {
+  int y, u, v;  // U, V as bytes
+};
+
+// The n triples with the smallest |W - Y^2| = |(D Y)^2 - 524288 r| / D^2 on each side, r > 0.
+std::vector<NearTie> colour_near_ties(int t, int n) {
+  // One (U, V) for every representable r = u^2 + v^2.
+  static const std::vector<int> uv_of_r = [] {
+    std::vector<int> m(32769, -1);
+    for (int U = 0; U < 256; ++U)
+      for (int V = 0; V < 256; ++V) {
+        const int r = (U - 128) * (U - 128) + (V - 128) * (V - 128);
+        if (m[r] < 0) m[r] = U * 256 + V;
+      }
+    return m;
+  }();
+  const double d = 2.0 * t - 1.0;
+  std::vector<std::pair<double, NearTie>> above, below;
+  for (int y = 1; y < 256; ++y) {
+    const double x = d * d * y * y / 524288.0;  // r at the tie
+    for (int r = static_cast<int>(x) - 3; r <= static_cast<int>(x) + 3; ++r) {
+      if (r <= 0 || r > 32768 || uv_of_r[r] < 0) continue;
+      const double g = (d * y) * (d * y) - 524288.0 * r;  // exact in double (< 2^53)
+      const NearTie nt{y, uv_of_r[r] >> 8, uv_of_r[r] & 255};
+      (g > 0 ? above : below).push_back({std::fabs(g) / (d * d), nt});
+    }
+  }
+  auto by_gap = [](const auto& a, const auto& b) { return a.first < b.first; };
+  std::sort(above.begin(), above.end(), by_gap);
+  std::sort(below.begin(), below.end(), by_gap);
+  std::vector<NearTie> out;
+  for (int i = 0; i < n && i < static_cast<int>(above.size()); ++i) out.push_back(above[i].second);
+  for (int i = 0; i < n && i < static_cast<int>(below.size()); ++i) out.push_back(below[i].second);
+  return out;
+}
+
+// Rows of 64 pairs; pair j of row k holds triple (j + k) mod n in slot (k / n) & 1 (the other
+// pixel gets a random Y), so over 2 * n * ceil(16 / n) rows every triple meets every pair
+// position mod 16 in both slots.
+std::vector<uint8_t> near_tie_rows(const std::vector<NearTie>& ties, int32_t format, int* rows) {
+  const int n = static_cast<int>(ties.size()), w = 128;
+  *rows = 2 * n * ((16 + n - 1) / n);
+  std::vector<uint8_t> src(static_cast<size_t>(2 * w) * *rows);
+  std::mt19937 rng(n);
+  for (int k = 0; k < *rows; ++k)
+    for (int j = 0; j < w / 2; ++j) {
+      const NearTie& nt = ties[(j + k) % n];
+      const int other = static_cast<int>(rng() & 255), slot = (k / n) & 1;
+      put_pair(&src[static_cast<size_t>(2 * w) * k + 4 * j], format, slot ? other : nt.y, nt.u,
+               slot ? nt.y : other, nt.v);
+    }
+  return src;
+}
+
+TEST_P(SplitParity, NearTiesAtEveryLane) {
+  int tight = 0;  // thresholds whose closest triple has |W - Y^2| < 1
+  for (int t = 1; t <= 255; ++t) {
+    const std::vector<NearTie> ties = colour_near_ties(t, 4);
+    // Small T has ties on one side only (for T = 1 every r >= 1 is coloured for every Y).
+    ASSERT_GE(ties.size(), 4u) << "T=" << t;
+    double closest = 1e30;
+    for (const NearTie& nt : ties) {
+      const double d = 2.0 * t - 1.0;
+      const double r = (nt.u - 128.0) * (nt.u - 128.0) + (nt.v - 128.0) * (nt.v - 128.0);
+      closest = std::min(closest, std::fabs((d * nt.y) * (d * nt.y) - 524288.0 * r) / (d * d));
+    }
+    tight += closest < 1;
+    int rows = 0;
+    for (int32_t f : kFormats) {
+      const std::vector<uint8_t> src = near_tie_rows(ties, f, &rows);
+      const rvk_split_params p = make_params(t, 128, 140, 215);
+      for (unsigned mask : {kClass, kGray | kClass, kSat, kClass | kSat, kAll}) {
+        expect_parity(isa(), src.data(), 2 * 128, 128, rows, f, p, mask, 128, 0,
+                      "near ties T=" + std::to_string(t));
+        if (HasFatalFailure()) return;
+      }
+    }
+  }
+  // The search finds real ties: 226 of the 255 thresholds have a triple with |W - Y^2| < 1.
+  EXPECT_GE(tight, 200);
+  // Hue: the 64 (U, V) closest to a half-integer hue, every field range boundary near them.
+  std::vector<std::pair<double, NearTie>> hue_ties;
+  for (int U = 0; U < 256; ++U)
+    for (int V = 0; V < 256; ++V) {
+      if (U == 128 && V == 128) continue;
+      const double h = std::atan2(V - 128.0, U - 128.0) * 128.0 / M_PI;
+      hue_ties.push_back({std::fabs(h - std::floor(h) - 0.5), NearTie{(U * 7 + V) & 255, U, V}});
+    }
+  std::partial_sort(hue_ties.begin(), hue_ties.begin() + 64, hue_ties.end(),
+                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<NearTie> ties;
+  for (int i = 0; i < 64; ++i) ties.push_back(hue_ties[i].second);
+  EXPECT_LT(hue_ties[63].first, 0.01);
+  int rows = 0;
+  const std::vector<uint8_t> src = near_tie_rows(ties, RVK_FORMAT_YUYV, &rows);
+  for (int lo : {0, 37, 140, 201}) {
+    const rvk_split_params p = make_params(0, 128, lo, (lo + 75) & 255);
+    for (unsigned mask : {kHue, kClass, kAll}) {
+      expect_parity(isa(), src.data(), 2 * 128, 128, rows, RVK_FORMAT_YUYV, p, mask, 128, 0,
+                    "hue near ties");
+      if (HasFatalFailure()) return;
+    }
+  }
 }
 
 // The real NAO frames (skipped without ../shared).

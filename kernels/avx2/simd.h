@@ -58,6 +58,11 @@ inline V le_u8(V a, V b) {
 // mask ? a : b per byte (mask bytes all ones or zero).
 inline V select(V mask, V a, V b) { return _mm256_blendv_epi8(b, a, mask); }
 
+// Unsigned 16-bit a >= b per lane (all ones / zero): a saturating b - a is zero exactly then.
+inline V ge_u16(V a, V b) {
+  return _mm256_cmpeq_epi16(_mm256_subs_epu16(b, a), _mm256_setzero_si256());
+}
+
 }  // namespace simd
 }  // namespace avx2
 }  // namespace rvk

@@ -56,15 +56,78 @@ inline uint8_t hue(int u, int v) {
 }
 
 inline bool hue_in_field(int h, const SplitRowParams& p) {
-  return p.field_hue_min <= p.field_hue_max
-             ? (h >= p.field_hue_min && h <= p.field_hue_max)
-             : (h >= p.field_hue_min || h <= p.field_hue_max);
+  return p.field_hue_min <= p.field_hue_max ? (h >= p.field_hue_min && h <= p.field_hue_max)
+                                            : (h >= p.field_hue_min || h <= p.field_hue_max);
 }
 
 inline uint8_t classify(int y, int s, bool field_hue, const SplitRowParams& p) {
   if (s < p.max_non_color_saturation)
     return static_cast<uint8_t>(y >= p.black_white_delimiter ? RVK_CLASS_WHITE : RVK_CLASS_BLACK);
   return static_cast<uint8_t>(field_hue ? RVK_CLASS_FIELD : RVK_CLASS_NONE);
+}
+
+// ---- Shared by the SIMD paths (exact integer forms of the tests above) ----
+
+// Integer direction vectors (C, S) of the 256 hue boundaries: boundary i lies between hue i - 1
+// and hue i, at angle (i - 1/2) * 360/256 degrees from +U towards +V. For every (u, v) != (0, 0)
+// with u, v in [-128, 127], the integer cross product C * v - S * u is never 0 and has the sign
+// of cos(b) * v - sin(b) * u for the true boundary angle b, so "which side of boundary i" is an
+// exact 16 x 16 -> 32-bit multiply-add (pmaddwd). Found offline: around each boundary direction
+// and its opposite, the nearest lattice directions of +-(u, v) on either side, and their sum
+// (reduced), which lies strictly between them; components are at most 218 in magnitude.
+// Checked for every boundary as both ends of a field range by SplitParity.ExhaustiveFieldArcs.
+// clang-format off
+constexpr int16_t kHueBoundary[256][2] = {
+    {163, -2}, {163, 2}, {136, 5}, {179, 11}, {151, 13}, {136, 15}, {184, 25}, {143, 23}, {145, 27},
+    {137, 29}, {139, 33}, {129, 34}, {169, 49}, {161, 51}, {218, 75}, {191, 71}, {133, 53},
+    {135, 58}, {131, 60}, {209, 102}, {133, 69}, {129, 71}, {139, 81}, {185, 114}, {186, 121},
+    {137, 94}, {184, 133}, {163, 124}, {131, 105}, {145, 122}, {216, 191}, {141, 131}, {165, 161},
+    {161, 165}, {131, 141}, {191, 216}, {122, 145}, {105, 131}, {124, 163}, {133, 184}, {94, 137},
+    {121, 186}, {114, 185}, {81, 139}, {71, 129}, {69, 133}, {102, 209}, {60, 131}, {58, 135},
+    {53, 133}, {71, 191}, {75, 218}, {51, 161}, {49, 169}, {34, 129}, {33, 139}, {29, 137},
+    {27, 145}, {23, 143}, {25, 184}, {15, 136}, {13, 151}, {11, 179}, {5, 136}, {2, 163}, {-2, 163},
+    {-5, 136}, {-11, 179}, {-13, 151}, {-15, 136}, {-25, 184}, {-23, 143}, {-27, 145}, {-29, 137},
+    {-33, 139}, {-34, 129}, {-49, 169}, {-51, 161}, {-75, 218}, {-71, 191}, {-53, 133}, {-58, 135},
+    {-60, 131}, {-102, 209}, {-69, 133}, {-71, 129}, {-81, 139}, {-114, 185}, {-121, 186},
+    {-94, 137}, {-133, 184}, {-124, 163}, {-105, 131}, {-122, 145}, {-191, 216}, {-131, 141},
+    {-161, 165}, {-165, 161}, {-141, 131}, {-216, 191}, {-145, 122}, {-131, 105}, {-163, 124},
+    {-184, 133}, {-137, 94}, {-186, 121}, {-185, 114}, {-139, 81}, {-129, 71}, {-133, 69},
+    {-209, 102}, {-131, 60}, {-135, 58}, {-133, 53}, {-191, 71}, {-218, 75}, {-161, 51}, {-169, 49},
+    {-129, 34}, {-139, 33}, {-137, 29}, {-145, 27}, {-143, 23}, {-184, 25}, {-136, 15}, {-151, 13},
+    {-179, 11}, {-136, 5}, {-163, 2}, {-163, -2}, {-136, -5}, {-179, -11}, {-151, -13}, {-136, -15},
+    {-184, -25}, {-143, -23}, {-145, -27}, {-137, -29}, {-139, -33}, {-129, -34}, {-169, -49},
+    {-161, -51}, {-218, -75}, {-191, -71}, {-133, -53}, {-135, -58}, {-131, -60}, {-209, -102},
+    {-133, -69}, {-129, -71}, {-139, -81}, {-185, -114}, {-186, -121}, {-137, -94}, {-184, -133},
+    {-163, -124}, {-131, -105}, {-145, -122}, {-216, -191}, {-141, -131}, {-165, -161},
+    {-161, -165}, {-131, -141}, {-191, -216}, {-122, -145}, {-105, -131}, {-124, -163},
+    {-133, -184}, {-94, -137}, {-121, -186}, {-114, -185}, {-81, -139}, {-71, -129}, {-69, -133},
+    {-102, -209}, {-60, -131}, {-58, -135}, {-53, -133}, {-71, -191}, {-75, -218}, {-51, -161},
+    {-49, -169}, {-34, -129}, {-33, -139}, {-29, -137}, {-27, -145}, {-23, -143}, {-25, -184},
+    {-15, -136}, {-13, -151}, {-11, -179}, {-5, -136}, {-2, -163}, {2, -163}, {5, -136}, {11, -179},
+    {13, -151}, {15, -136}, {25, -184}, {23, -143}, {27, -145}, {29, -137}, {33, -139}, {34, -129},
+    {49, -169}, {51, -161}, {75, -218}, {71, -191}, {53, -133}, {58, -135}, {60, -131}, {102, -209},
+    {69, -133}, {71, -129}, {81, -139}, {114, -185}, {121, -186}, {94, -137}, {133, -184},
+    {124, -163}, {105, -131}, {122, -145}, {191, -216}, {131, -141}, {161, -165}, {165, -161},
+    {141, -131}, {216, -191}, {145, -122}, {131, -105}, {163, -124}, {184, -133}, {137, -94},
+    {186, -121}, {185, -114}, {139, -81}, {129, -71}, {133, -69}, {209, -102}, {131, -60},
+    {135, -58}, {133, -53}, {191, -71}, {218, -75}, {161, -51}, {169, -49}, {129, -34}, {139, -33},
+    {137, -29}, {145, -27}, {143, -23}, {184, -25}, {136, -15}, {151, -13}, {179, -11}, {136, -5},
+};
+// clang-format on
+
+// Class without the saturation plane: for 1 <= T <= 255 and D = 2T - 1, a pixel is coloured
+// (s >= T) iff Y >= 1 and (D Y)^2 <= 524288 r, i.e. iff Y >= 1 and Y^2 <= W with
+// W = floor(524288 r / D^2). colour_w_factor(T) is c = the correctly rounded 524288 / D^2
+// (D^2 is exact) times (1 + 2^-52), i.e. one or two ulps above it: 524288 / D^2 < c <
+// (1 + 2^-50) 524288 / D^2. Then floor(fl(r * c)) = W for every r in 0 ... 32768: r * c >= the
+// true quotient and fl is monotone, so the product never falls below an integer the quotient
+// reaches; and it exceeds the quotient (<= 2^34 / D^2) by less than 2^-49 * 2^34 / D^2 < 1 / D^2,
+// while a non-integer quotient r * 524288 / D^2 is at least 1 / D^2 below the next integer.
+// T = 256 gives c = 0 (W = 0: nothing with Y >= 1 has Y^2 <= 0).
+inline double colour_w_factor(int t) {
+  if (t <= 0 || t >= 256) return 0.0;
+  const double d = 2.0 * t - 1.0;
+  return 524288.0 / (d * d) * (1.0 + 0x1p-52);
 }
 
 }  // namespace split_math

@@ -59,6 +59,22 @@ inline V select(V mask, V a, V b) {
   return _mm_or_si128(_mm_and_si128(mask, a), _mm_andnot_si128(mask, b));
 }
 
+// mask ? a : b per bit, for float lanes.
+inline F select_ps(F mask, F a, F b) {
+  return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+}
+
+// 1/d with one Newton step from rcpps: r1 = r0 (2 - d r0). rcpps has relative error at most
+// 1.5 * 2^-12 (Intel and AMD manuals); r1's relative error is at most e0^2 plus three float
+// roundings, below 5.3 * 2^-24. d = 0 gives NaN (0 * inf).
+inline F rcp_nr(F d) {
+  const F r0 = _mm_rcp_ps(d);
+  return _mm_mul_ps(r0, _mm_sub_ps(_mm_set1_ps(2.0f), _mm_mul_ps(d, r0)));
+}
+
+// Unsigned 16-bit a >= b per lane (all ones / zero): a saturating b - a is zero exactly then.
+inline V ge_u16(V a, V b) { return _mm_cmpeq_epi16(_mm_subs_epu16(b, a), _mm_setzero_si128()); }
+
 }  // namespace simd
 }  // namespace ssse3
 }  // namespace rvk

@@ -1,27 +1,47 @@
 // SSSE3 YUV 4:2:2 split (SPEC §1), bit-identical to the portable path. One block is 32 input
 // bytes = 16 pixels = 8 pixel pairs; the last partial block is staged through stack buffers.
+// SSSE3 only (no SSE4.1): no packusdw, pminsd, pblendvb; 16-bit and double-precision SSE2 ops.
 //
-// Exact math (same operation sequence as kernels/avx2/split.cc):
-//  * Q = floor(sqrt(524288 r)) per pair: q0 = trunc(512 * sqrtps(2r)) is within 1 of Q (the
-//    float root is correctly rounded, 512 * 256 * 2^-24 < 1); the integer residual
-//    e = (2r << 18) - q0^2, computed mod 2^32 (its true value is within +-2^19), moves q0 to Q.
-//  * saturation = min(255, floor((Q + Y) / 2Y)) (kernels/common/split.h): Q + Y < 2^24 and 2Y
-//    are exact floats; a non-integer quotient below 256 is at least 1/510 below the next
-//    integer, far more than the division's rounding error (< 256 * 2^-24), so truncating
-//    divps is the floor, and a quotient >= 256 stays >= 256. Y = 0 gives NaN/inf, converted
-//    to INT32_MIN, which the saturating pack turns into 0.
-//  * hue: k = round(atan(min/max) * 128/pi), the polynomial evaluated in float, then the
-//    octant, half quadrant and half plane of (u, v) applied in integers (mirror_octant). The
-//    float error is below 1.6e-5 units and no exact value lies within 2e-4 of a half-integer
-//    (SPEC §1), so k is exact; tests/split_parity_test.cc checks all 65536 (U, V) pairs.
-//  * class: coloured iff s >= T; without the saturation plane, iff Y >= 1 and
-//    Y <= floor(Q / (2T - 1)) (see colour_limit): one division per pair, not per pixel, and
-//    the rest is byte compares. Without the hue plane, "hue in the field range" is an exact
-//    test of (u, v) against the two boundary directions of the range (field_of), cheaper than
-//    the hue itself.
+// Exact math (the same as kernels/avx2/split.cc except where noted): no division and no square
+// root at all (divps / sqrtps cost ~37-70 cycles per vector on the NAO's Atom, rcpps / rsqrtps
+// a few):
+//  * Q = floor(sqrt(524288 r)) per pair (saturation plane only): q0 = trunc(z), z = 512 sqrt(2r)
+//    by rsqrtps and one Newton step (saturation_root): rsqrtps' relative error is at most
+//    1.5 * 2^-12 (Intel and AMD manuals), the exact Newton step leaves below 2.1e-7, its four
+//    float roundings add below 4 * 2^-24: z is within 4.5e-7 * 131072 < 0.06 of the real root,
+//    so q0 is within 1 of Q; the integer residual e = (2r << 18) - q0^2, computed mod 2^32
+//    (its true value is within +-2^19), moves q0 to Q. r = 0: rsqrt(0) = inf, 0 * inf = NaN,
+//    masked to q0 = 0.
+//  * saturation = min(255, floor(x)), x = (Q + Y) / 2Y = Q/2 / Y + 1/2 (kernels/common/split.h),
+//    as trunc(fl(Q/2 * rcp_nr(Y)) + (1/2 + 2^-10)): Q/2 is exact, rcp_nr's relative error is
+//    below 5.3 * 2^-24 (simd.h), the product adds one rounding, so for x <= 257 the quotient is
+//    within 6.3 * 2^-24 * 256.5 < 9.7e-5 of Q/2Y; the sum (< 512) rounds by at most 2^-15:
+//    x'' lies in [x + 8.5e-4, x + 1.2e-3]. A non-integer x (denominator 2Y <= 510) is at least
+//    1/510 = 1.96e-3 below the next integer, so trunc(x'') = floor(x); x > 257 gives x'' > 256,
+//    which saturates to 255 like floor(x). Y = 0: rcp_nr(0) = 0 * inf = NaN, converted to
+//    INT32_MIN, which the saturating pack turns into 0.
+//  * hue: with x = u, y = v, atan2(y, x) = atan(y / x) (+ 180 degrees if x < 0) where |y| <= |x|,
+//    and +-90 degrees - atan(x / y) (+ for y > 0) where |y| > |x| ("steep"): hue =
+//    trunc(base + K atan(num / den)) & 255, K = 128/pi, |num / den| <= 1, base = 256.5 plus 0,
+//    128, 64 or 192 (positive: trunc = floor; the 0.5 rounds). atan by a degree-11 odd polynomial
+//    in float (Horner). Error budget in hue units: approximation below 6.8e-5 on [-1, 1]; the
+//    quotient's relative error (num * rcp_nr(den): < 6.3 * 2^-24;
+//    the AVX2 path's vdivps: 2^-24) moves atan by at most 40.75 * 6.3 * 2^-24 < 1.6e-5; the
+//    polynomial's float evaluation adds below 1e-5 and the sum with base (< 512) at most
+//    2^-16 < 1.6e-5. An emulation of this float sequence over all 65536 (u, v), with the
+//    quotient perturbed by +-4e-7, stays below 9.3e-5 in total. No exact value lies within
+//    2.0e-4 of a half-integer (SPEC §1; tests/split_exact_test.cc), so the hue is exact.
+//    (0, 0): den = 0 makes the quotient NaN, converted to INT32_MIN, whose low byte is 0, the
+//    hue of (0, 0).
+//  * class: coloured iff s >= T. With the saturation plane at hand, a byte compare. Without it,
+//    per pair W = min(65025, floor(524288 r / (2T - 1)^2)) in double with a rounded-up factor
+//    (exact: split_math::colour_w_factor), and per pixel the exact 16-bit test Y^2 - 1 >= W
+//    (mod 2^16) for "uncoloured": Y >= 1 and Y^2 > W, or Y = 0 (65535 >= every W).
+//  * field without the hue plane: which side of the range's two boundaries (u, v) lies on, as
+//    exact integer cross products with split_math::kHueBoundary (one pmaddwd each; see
+//    field_mask).
 #include "kernels/common/split.h"
 
-#include <cmath>
 #include <cstring>
 
 #include "kernels/ssse3/simd.h"
@@ -36,14 +56,15 @@ constexpr int kBlockBytes = 32;  // input bytes per block (16 pixels)
 
 // atan(a) * 128/pi ~= a * P(a^2) on [0, 1], P's coefficients from the constant term up (the
 // same numbers as in kernels/avx2/split.cc). Found by an iteratively reweighted least-squares
-// fit (towards minimax) of a * P(a^2) to atan on Chebyshev nodes of [0, 1], rounded to float;
-// evaluated in float as in hue_of, the error stays below 1.6e-5 units on [0, 1].
-constexpr int kAtanTerms = 7;
-constexpr float kAtanPoly[kAtanTerms] = {
-    40.743507385253906f, -13.574716567993164f, 8.070429801940918f,  -5.39174747467041f,
-    3.244157314300537f,  -1.3691562414169312f, 0.27753642201423645f};
+// fit (towards minimax) of a * P(a^2) to atan on Chebyshev nodes of [0, 1], rounded to float:
+// approximation error below 6.8e-5 units on [0, 1] (see the top comment for the whole budget).
+constexpr int kAtanTerms = 6;
+constexpr float kAtanPoly[kAtanTerms] = {40.74273681640625f,  -13.55227279663086f,
+                                         7.8855438232421875f, -4.7436394691467285f,
+                                         2.1450438499450684f, -0.47747957706451416f};
 
-// pshufb masks for 16 input bytes (4 pairs), per format. 0x80 (-128) bytes give zero.
+// pshufb masks for 16 input bytes (4 pairs; applied to each 128-bit lane), per format.
+// 0x80 (-128) bytes give zero.
 struct alignas(16) Masks {
   int8_t y[16];       // Y of pixels 0-7 into bytes 0-7
   int8_t uv[16];      // (U, V) of pairs 0-3 as zero-extended 16-bit pairs
@@ -73,52 +94,35 @@ constexpr Masks make_masks(int iy0, int iu, int iy1, int iv) {
 constexpr Masks kYuyvMasks = make_masks(0, 1, 2, 3);
 constexpr Masks kUyvyMasks = make_masks(1, 0, 3, 2);
 
-// Bytes 0-7 / 8-15 each twice: per-pair bytes to the two pixels of the pair.
+// Bytes 0-7 each twice: per-pair bytes to the two pixels of the pair.
 alignas(16) constexpr int8_t kDupLo[16] = {0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7};
-alignas(16) constexpr int8_t kDupHi[16] = {8,  8,  9,  9,  10, 10, 11, 11,
-                                           12, 12, 13, 13, 14, 14, 15, 15};
+// The low 16 bits of each 32-bit lane into bytes 0-7.
+alignas(16) constexpr int8_t kLo16[16] = {0,    1,    4,    5,    8,    9,    12,   13,
+                                          -128, -128, -128, -128, -128, -128, -128, -128};
 
 struct Consts {
-  V shuf_y, shuf_uv, shuf_y32_lo, shuf_y32_hi, dup_lo, dup_hi;
-  F colour_div;  // 2T - 1 (see colour_limit)
+  V shuf_y, shuf_uv, shuf_y32_lo, shuf_y32_hi, dup_lo, lo16;
+  __m128d w_factor, w_max;  // see colour_w
   V sat_tm1, sat_keep, bw_dm1, bw_keep, hue_min, hue_width;
-  F lo_cos, lo_sin, hi_cos, hi_sin;  // field arc boundaries (see field_of)
-  V wide_arc, zero_hue_field;        // int32 masks: arc > 180 degrees; hue 0 is field
+  V arc_lo, arc_hi, arc_lo_t, arc_hi_t, arc_t;  // see field_mask
 };
 
-// Unit vectors at hue (i - 1/2) * 360/256 degrees, i = 0 ... 255, as floats: the boundaries
-// between hue i - 1 and hue i. Computed once (thread-safe static initialisation).
-struct HueBoundaries {
-  float cos[256], sin[256];
-};
-
-const HueBoundaries& hue_boundaries() {
-  static const HueBoundaries b = [] {
-    HueBoundaries t{};
-    for (int i = 0; i < 256; ++i) {
-      const double a = (i - 0.5) * M_PI / 128.0;
-      t.cos[i] = static_cast<float>(std::cos(a));
-      t.sin[i] = static_cast<float>(std::sin(a));
-    }
-    return t;
-  }();
-  return b;
-}
-
+// The constants of a row; the gray-only path needs nothing but its shuffle.
+template <bool kSat, bool kHue, bool kCls>
 Consts make_consts(const SplitRowParams& p) {
   const Masks& m = p.format == RVK_FORMAT_YUYV ? kYuyvMasks : kUyvyMasks;
-  Consts c;
+  Consts c{};
   c.shuf_y = load_table(m.y);
+  if (!kSat && !kHue && !kCls) return c;
   c.shuf_uv = load_table(m.uv);
   c.shuf_y32_lo = load_table(m.y32_lo);
   c.shuf_y32_hi = load_table(m.y32_hi);
   c.dup_lo = load_table(kDupLo);
-  c.dup_hi = load_table(kDupHi);
+  c.lo16 = load_table(kLo16);
   const int t = p.max_non_color_saturation, d = p.black_white_delimiter;
-  // T = 256: a divisor so large that the limit is 0 (nothing coloured); T = 0: sat_keep = 0
-  // (nothing uncoloured).
-  c.colour_div = _mm_set1_ps(t == 256 ? 1073741824.0f : static_cast<float>(t > 0 ? 2 * t - 1 : 1));
-  // With the saturation at hand: s < T  <=>  s <= T - 1 (nothing is below T = 0).
+  c.w_factor = _mm_set1_pd(split_math::colour_w_factor(t));
+  c.w_max = _mm_set1_pd(65025.0);
+  // s < T  <=>  s <= T - 1; T = 0: sat_keep = 0 (nothing uncoloured).
   c.sat_tm1 = _mm_set1_epi8(static_cast<char>(t > 0 ? t - 1 : 0));
   c.sat_keep = _mm_set1_epi8(static_cast<char>(t > 0 ? -1 : 0));
   // Y < D  <=>  Y <= D - 1 (nothing is below D = 0).
@@ -127,94 +131,112 @@ Consts make_consts(const SplitRowParams& p) {
   // hue in [min, max], wrapping or not  <=>  (hue - min) mod 256 <= (max - min) mod 256.
   c.hue_min = _mm_set1_epi8(static_cast<char>(p.field_hue_min));
   c.hue_width = _mm_set1_epi8(static_cast<char>((p.field_hue_max - p.field_hue_min) & 255));
-  // The field arc runs counter-clockwise from boundary min to boundary max + 1; it spans
-  // width + 1 hue units.
-  const HueBoundaries& hb = hue_boundaries();
-  const int lo = p.field_hue_min, hi = (p.field_hue_max + 1) & 255;
-  c.lo_cos = _mm_set1_ps(hb.cos[lo]);
-  c.lo_sin = _mm_set1_ps(hb.sin[lo]);
-  c.hi_cos = _mm_set1_ps(hb.cos[hi]);
-  c.hi_sin = _mm_set1_ps(hb.sin[hi]);
-  c.wide_arc = _mm_set1_epi32(((p.field_hue_max - p.field_hue_min) & 255) + 1 > 128 ? -1 : 0);
-  c.zero_hue_field = _mm_set1_epi32(split_math::hue_in_field(0, p) ? -1 : 0);
+  // The field arc runs counter-clockwise from boundary min to boundary max + 1 (width + 1
+  // units). Multipliers for pmaddwd on (u, v): cross(lo, P) = C v - S u -> (-S, C);
+  // cross(P, hi) = S u - C v -> (S, -C).
+  const int16_t* lo = split_math::kHueBoundary[p.field_hue_min];
+  const int16_t* hi = split_math::kHueBoundary[(p.field_hue_max + 1) & 255];
+  auto pair16 = [](int lo16, int hi16) {
+    return _mm_set1_epi32(static_cast<int32_t>((static_cast<uint32_t>(hi16 & 0xFFFF) << 16) |
+                                               static_cast<uint32_t>(lo16 & 0xFFFF)));
+  };
+  c.arc_lo = pair16(-lo[1], lo[0]);
+  c.arc_hi = pair16(hi[1], -hi[0]);
+  // (u, v) = 0 has hue 0, the hue of (1, 0): its cross products are 0, those of (1, 0) are
+  // -S_lo and S_hi; comparing with -1 instead of 0 where those are positive gives (0, 0) the
+  // side of (1, 0), and changes nothing else (no other cross product is 0).
+  c.arc_lo_t = _mm_set1_epi16(static_cast<int16_t>(-lo[1] > 0 ? -1 : 0));
+  c.arc_hi_t = _mm_set1_epi16(static_cast<int16_t>(hi[1] > 0 ? -1 : 0));
+  c.arc_t = _mm_set1_epi16(
+      static_cast<int16_t>(((p.field_hue_max - p.field_hue_min) & 255) + 1 > 128 ? 0 : -1));
   return c;
 }
 
 // Q = floor(sqrt(524288 r)) from r = u^2 + v^2 (int32 lanes).
 inline V saturation_root(V r) {
   const V m = _mm_slli_epi32(r, 1);
-  const V q = _mm_cvttps_epi32(_mm_mul_ps(_mm_sqrt_ps(_mm_cvtepi32_ps(m)), _mm_set1_ps(512.0f)));
+  // 512 sqrt(m) = 256 t (3 - t y0) with y0 = rsqrt(m), t = m y0 (one Newton step); m = 0 gives
+  // NaN (0 * inf), masked to q = 0.
+  const F mf = _mm_cvtepi32_ps(m), y0 = _mm_rsqrt_ps(mf), t = _mm_mul_ps(mf, y0);
+  const F z = _mm_mul_ps(_mm_mul_ps(t, _mm_set1_ps(256.0f)),
+                         _mm_sub_ps(_mm_set1_ps(3.0f), _mm_mul_ps(t, y0)));
+  const V q = _mm_andnot_si128(_mm_cmpeq_epi32(m, _mm_setzero_si128()), _mm_cvttps_epi32(z));
   const V e = _mm_sub_epi32(_mm_slli_epi32(m, 18), mullo32(q, q));
   const V too_big = sign_mask32(e);                             // q^2 > 2r * 2^18
   const V too_small = _mm_cmpgt_epi32(e, _mm_add_epi32(q, q));  // (q + 1)^2 <= 2r * 2^18
   return _mm_sub_epi32(_mm_add_epi32(q, too_big), too_small);
 }
 
-// floor((Q + Y) / 2Y) per pixel (int32 lanes; Y = 0 gives INT32_MIN, see the top comment).
-inline V saturation(V q, V y) {
-  return div_trunc(_mm_cvtepi32_ps(_mm_add_epi32(q, y)), _mm_cvtepi32_ps(_mm_add_epi32(y, y)));
+// floor(Q / 2Y + 1/2) = floor((Q + Y) / 2Y) per pixel from qh = Q / 2 (float, exact) and Y
+// (int32 lanes); Y = 0 gives INT32_MIN (see the top comment).
+inline V saturation(F qh, V y) {
+  const F x = _mm_mul_ps(qh, rcp_nr(_mm_cvtepi32_ps(y)));
+  return _mm_cvttps_epi32(_mm_add_ps(x, _mm_set1_ps(0.5f + 0x1p-10f)));
 }
 
-// Per pair, the largest Y that is still coloured: for 1 <= T <= 255, saturation >= T  <=>
-// Y >= 1 and (Q + Y) >= 2YT  <=>  Y >= 1 and Y <= floor(Q / (2T - 1)). The quotient is exact
-// like the saturation's (Q < 2^24, 2T - 1 <= 509); values >= 256 saturate to 255 in the pack.
-inline V colour_limit(V q, F div) { return div_trunc(_mm_cvtepi32_ps(q), div); }
-
-// Per pair, 255 if the hue is in the field range, else 0, without computing the hue: the hues
-// in [min, max] are exactly the directions in the open arc from boundary lo (hue min - 1/2) to
-// boundary hi (hue max + 1/2). With A = "(u, v) is less than 180 degrees counter-clockwise of
-// lo" (cross(lo, P) > 0) and B = "less than 180 degrees clockwise of hi" (cross(P, hi) > 0),
-// the arc is A & B when it spans <= 180 degrees, else A | B (the complement of the shorter
-// arc). Exact: no (u, v) != 0 lies within 2e-4 hue units (4.9e-6 rad) of a boundary (SPEC
-// §1), so |cross| >= 4.9e-6 |P|, while the float error of the cross products, boundaries
-// rounded to float included, is below 4e-7 |P|. u = v = 0 has hue 0.
-inline V field_of(V uv, V r, const Consts& c) {
-  const F u = _mm_cvtepi32_ps(lo16_to_32(uv)), v = _mm_cvtepi32_ps(hi16_to_32(uv));
-  const F cross_lo = _mm_sub_ps(_mm_mul_ps(c.lo_cos, v), _mm_mul_ps(c.lo_sin, u));
-  const F cross_hi = _mm_sub_ps(_mm_mul_ps(c.hi_sin, u), _mm_mul_ps(c.hi_cos, v));
-  const V a = _mm_castps_si128(_mm_cmpgt_ps(cross_lo, _mm_setzero_ps())),
-          b = _mm_castps_si128(_mm_cmpgt_ps(cross_hi, _mm_setzero_ps()));
-  const V in_arc = _mm_or_si128(_mm_and_si128(a, b), _mm_and_si128(_mm_or_si128(a, b), c.wide_arc));
-  const V zero = _mm_cmpeq_epi32(r, _mm_setzero_si128());
-  return _mm_srli_epi32(select(zero, c.zero_hue_field, in_arc), 24);
-}
-
-// The hue from k = round(atan(min(|u|, |v|) / max(|u|, |v|)) * 128/pi) in 0 ... 32 and the
-// octant masks (all ones: |v| > |u|, u < 0, v < 0). Exactly, mod 256, as the rounding commutes
-// with the mirrors (no tie): steep gives 64 - k, then u < 0 gives 128 - that, then v < 0 its
-// negation; composed, +-k plus 64 * steep + 128 * (u_neg ^ (steep & (u_neg ^ v_neg))), with
-// the sign negative iff an odd number of mirrors apply.
-inline V mirror_octant(V k, V steep, V u_neg, V v_neg) {
-  const V odd_uv = _mm_xor_si128(u_neg, v_neg);
-  const V negate = _mm_xor_si128(steep, odd_uv);
-  const V c = _mm_or_si128(
-      _mm_and_si128(steep, _mm_set1_epi32(64)),
-      _mm_and_si128(_mm_xor_si128(u_neg, _mm_and_si128(steep, odd_uv)), _mm_set1_epi32(128)));
-  const V signed_k = _mm_sub_epi32(_mm_xor_si128(k, negate), negate);
-  return _mm_and_si128(_mm_add_epi32(signed_k, c), _mm_set1_epi32(255));
-}
-
-// Hue per pair from (u, v) as int16 pairs in each 32-bit lane, in 0 ... 255.
-inline V hue_of(V uv) {
-  const V u = lo16_to_32(uv), v = hi16_to_32(uv);
-  const F ax = _mm_cvtepi32_ps(abs32(u)), ay = _mm_cvtepi32_ps(abs32(v));
-  // u = v = 0: dividing by 0.5 instead of 0 gives a = 0, k = 0 and no mirror: the hue is 0.
-  const F mx = _mm_max_ps(_mm_max_ps(ax, ay), _mm_set1_ps(0.5f));
-  const F a = _mm_div_ps(_mm_min_ps(ax, ay), mx);
-  // a * P(a^2) by Estrin's scheme (a short dependency chain); the float error bound above is
-  // for exactly this operation order.
-  const F t = _mm_mul_ps(a, a), t2 = _mm_mul_ps(t, t), t4 = _mm_mul_ps(t2, t2);
-  auto lin = [t](float c0, float c1) {
-    return _mm_add_ps(_mm_set1_ps(c0), _mm_mul_ps(_mm_set1_ps(c1), t));
+// Per pair (int32 lanes) W = min(65025, floor(524288 r / (2T - 1)^2)), exactly (see
+// split_math::colour_w_factor); W >= 65025 = 255^2 already makes every Y >= 1 coloured.
+inline V colour_w(V r, const Consts& c) {
+  auto half = [&c](V x) {  // lanes 0 and 1 of x into lanes 0 and 1
+    return _mm_cvttpd_epi32(_mm_min_pd(_mm_mul_pd(_mm_cvtepi32_pd(x), c.w_factor), c.w_max));
   };
-  const F e0 = lin(kAtanPoly[0], kAtanPoly[1]), e1 = lin(kAtanPoly[2], kAtanPoly[3]);
-  const F e2 = lin(kAtanPoly[4], kAtanPoly[5]);
-  const F f0 = _mm_add_ps(e0, _mm_mul_ps(e1, t2));
-  const F f1 = _mm_add_ps(e2, _mm_mul_ps(_mm_set1_ps(kAtanPoly[6]), t2));
-  const F p = _mm_mul_ps(_mm_add_ps(f0, _mm_mul_ps(f1, t4)), a);
-  // p >= 0: trunc = floor.
-  const V k = _mm_cvttps_epi32(_mm_add_ps(p, _mm_set1_ps(0.5f)));
-  return mirror_octant(k, _mm_castps_si128(_mm_cmpgt_ps(ay, ax)), sign_mask32(u), sign_mask32(v));
+  return _mm_unpacklo_epi64(half(r), half(_mm_shuffle_epi32(r, _MM_SHUFFLE(3, 2, 3, 2))));
+}
+
+// Per pixel, all ones where the pixel is uncoloured (s < T; T >= 1 assumed, the caller masks
+// T = 0): Y^2 - 1 >= W in unsigned 16 bits, which is Y^2 > W for Y >= 1 and always true for
+// Y = 0 (65535 >= W). r_a / r_b: pairs 0-3 and 4-7; y: pixels 0-15.
+inline V uncoloured_of(V r_a, V r_b, V y, const Consts& c) {
+  // W < 2^16: the low 16 bits of each lane are W (no packusdw before SSE4.1).
+  const V w = _mm_unpacklo_epi64(_mm_shuffle_epi8(colour_w(r_a, c), c.lo16),
+                                 _mm_shuffle_epi8(colour_w(r_b, c), c.lo16));  // pairs 0-7
+  const V zero = _mm_setzero_si128(), one = _mm_set1_epi16(1);
+  const V y_lo = _mm_unpacklo_epi8(y, zero), y_hi = _mm_unpackhi_epi8(y, zero);
+  const V x_lo = _mm_sub_epi16(_mm_mullo_epi16(y_lo, y_lo), one);  // pixels 0-7
+  const V x_hi = _mm_sub_epi16(_mm_mullo_epi16(y_hi, y_hi), one);  // pixels 8-15
+  return _mm_packs_epi16(ge_u16(x_lo, _mm_unpacklo_epi16(w, w)),
+                         ge_u16(x_hi, _mm_unpackhi_epi16(w, w)));
+}
+
+// Per pair (int16 lanes, pairs 0-7), all ones if the hue is in the field range, without
+// computing the hue: the hues in [min, max] are exactly the directions in the open arc from
+// boundary lo (hue min - 1/2) to boundary hi (hue max + 1/2). With A = "(u, v) is less than
+// 180 degrees counter-clockwise of lo" (cross(lo, P) > 0) and B = "less than 180 degrees
+// clockwise of hi" (cross(P, hi) > 0), the arc is A & B when it spans <= 180 degrees, else
+// A | B (the complement of the shorter arc); with A, B = -1 / 0 that is A + B < -1, resp. < 0.
+// The cross products are exact integers (kHueBoundary), never 0 but for (0, 0) (see
+// make_consts); packing them to 16 bits saturates but keeps their signs.
+inline V field_mask(V uv_a, V uv_b, const Consts& c) {
+  const V lo = _mm_packs_epi32(_mm_madd_epi16(uv_a, c.arc_lo), _mm_madd_epi16(uv_b, c.arc_lo));
+  const V hi = _mm_packs_epi32(_mm_madd_epi16(uv_a, c.arc_hi), _mm_madd_epi16(uv_b, c.arc_hi));
+  const V a = _mm_cmpgt_epi16(lo, c.arc_lo_t), b = _mm_cmpgt_epi16(hi, c.arc_hi_t);
+  return _mm_cmpgt_epi16(c.arc_t, _mm_add_epi16(a, b));
+}
+
+// Hue per pair from (u, v) as int16 pairs in each 32-bit lane, in 0 ... 255: with x = u, y = v,
+// atan2(y, x) is atan(y / x) (+ 180 degrees if x < 0) where |y| <= |x|, and +-90 degrees -
+// atan(x / y) (+ for y > 0) where |y| > |x| ("steep"); so hue = round(base + K atan(num / den))
+// mod 256 with |num / den| <= 1, K = 128/pi, base 0, 128, 64 or 192, plus 256.5 to make the
+// sum positive (trunc = floor) and to round. (0, 0): den = 0, rcp_nr(0) = NaN, so the sum is
+// NaN, converted to INT32_MIN, whose low byte is 0: the hue of (0, 0).
+inline V hue_of(V uv) {
+  const V ui = lo16_to_32(uv), vi = hi16_to_32(uv);
+  const F x = _mm_cvtepi32_ps(ui), y = _mm_cvtepi32_ps(vi), sign = _mm_set1_ps(-0.0f);
+  const F steep = _mm_cmpgt_ps(_mm_andnot_ps(sign, y), _mm_andnot_ps(sign, x));
+  const F num = select_ps(steep, _mm_xor_ps(x, sign), y);
+  const F den = select_ps(steep, y, x);
+  const F q = _mm_mul_ps(num, rcp_nr(den));
+  // q * P(q^2) by Horner's scheme; the error budget (top comment) is for this operation order.
+  const F t = _mm_mul_ps(q, q);
+  F p = _mm_set1_ps(kAtanPoly[kAtanTerms - 1]);
+  for (int j = kAtanTerms - 2; j >= 0; --j)
+    p = _mm_add_ps(_mm_mul_ps(p, t), _mm_set1_ps(kAtanPoly[j]));
+  p = _mm_mul_ps(p, q);
+  const F c128 = _mm_set1_ps(128.0f);
+  const F base = select_ps(
+      steep, _mm_add_ps(_mm_set1_ps(320.5f), _mm_and_ps(_mm_castsi128_ps(sign_mask32(vi)), c128)),
+      _mm_add_ps(_mm_set1_ps(256.5f), _mm_and_ps(_mm_castsi128_ps(sign_mask32(ui)), c128)));
+  return _mm_and_si128(_mm_cvttps_epi32(_mm_add_ps(base, p)), _mm_set1_epi32(255));
 }
 
 struct Out {
@@ -231,43 +253,44 @@ template <bool kSat, bool kHue, bool kCls>
 inline void block(const uint8_t* in, const Consts& c, const Out& o) {
   const V a = load(in), b = load(in + 16);
   const V y = _mm_unpacklo_epi64(_mm_shuffle_epi8(a, c.shuf_y), _mm_shuffle_epi8(b, c.shuf_y));
-  if (o.gray) store(o.gray, y);
-  if (!kSat && !kHue && !kCls) return;
+  // Gray only: gray is non-null (split_row), no test.
+  constexpr bool kGrayOnly = !kSat && !kHue && !kCls;
+  if (kGrayOnly || o.gray) store(o.gray, y);
+  if (kGrayOnly) return;
   const V bias = _mm_set1_epi16(128);
   const V uv_a = _mm_sub_epi16(_mm_shuffle_epi8(a, c.shuf_uv), bias);  // pairs 0-3
   const V uv_b = _mm_sub_epi16(_mm_shuffle_epi8(b, c.shuf_uv), bias);  // pairs 4-7
-  V r_a = _mm_setzero_si128(), r_b = r_a, q_a = r_a, q_b = r_a;
+  V r_a = _mm_setzero_si128(), r_b = r_a;
   if (kSat || kCls) {
     r_a = _mm_madd_epi16(uv_a, uv_a);
     r_b = _mm_madd_epi16(uv_b, uv_b);
-    q_a = saturation_root(r_a);
-    q_b = saturation_root(r_b);
   }
   V sat = _mm_setzero_si128();
   if (kSat) {
-    sat = pack_u8(saturation(dup_lo32(q_a), _mm_shuffle_epi8(a, c.shuf_y32_lo)),
-                  saturation(dup_hi32(q_a), _mm_shuffle_epi8(a, c.shuf_y32_hi)),
-                  saturation(dup_lo32(q_b), _mm_shuffle_epi8(b, c.shuf_y32_lo)),
-                  saturation(dup_hi32(q_b), _mm_shuffle_epi8(b, c.shuf_y32_hi)));
+    const F half = _mm_set1_ps(0.5f);
+    const F qh_a = _mm_mul_ps(_mm_cvtepi32_ps(saturation_root(r_a)), half);
+    const F qh_b = _mm_mul_ps(_mm_cvtepi32_ps(saturation_root(r_b)), half);
+    sat = pack_u8(saturation(_mm_unpacklo_ps(qh_a, qh_a), _mm_shuffle_epi8(a, c.shuf_y32_lo)),
+                  saturation(_mm_unpackhi_ps(qh_a, qh_a), _mm_shuffle_epi8(a, c.shuf_y32_hi)),
+                  saturation(_mm_unpacklo_ps(qh_b, qh_b), _mm_shuffle_epi8(b, c.shuf_y32_lo)),
+                  saturation(_mm_unpackhi_ps(qh_b, qh_b), _mm_shuffle_epi8(b, c.shuf_y32_hi)));
     store(o.sat, sat);
   }
   if (!kHue && !kCls) return;
-  // Per-pair bytes: colour limits of pairs 0-7 (class without saturation), then their
-  // hues or, without the hue plane, their field masks; then each byte to its two pixels.
-  const V limit = kCls && !kSat ? _mm_packs_epi32(colour_limit(q_a, c.colour_div),
-                                                  colour_limit(q_b, c.colour_div))
-                                : _mm_setzero_si128();
-  const V second = kHue ? _mm_packs_epi32(hue_of(uv_a), hue_of(uv_b))
-                        : _mm_packs_epi32(field_of(uv_a, r_a, c), field_of(uv_b, r_b, c));
-  const V pairs = _mm_packus_epi16(limit, second);
-  const V h = _mm_shuffle_epi8(pairs, c.dup_hi);  // hue, or field mask
-  if (kHue) store(o.hue, h);
+  // Per pair (pairs 0-7): the hue, or without the hue plane the field mask;
+  // then each byte to its two pixels.
+  V h;
+  if (kHue) {
+    const V h16 = _mm_packs_epi32(hue_of(uv_a), hue_of(uv_b));
+    h = _mm_shuffle_epi8(_mm_packus_epi16(h16, h16), c.dup_lo);
+    store(o.hue, h);
+  } else {
+    const V f16 = field_mask(uv_a, uv_b, c);
+    h = _mm_shuffle_epi8(_mm_packs_epi16(f16, f16), c.dup_lo);
+  }
   if (!kCls) return;
-  // Uncoloured: s < T, or without s at hand Y = 0 or Y > limit  <=>  limit <= (Y - 1) mod 256.
-  const V uncoloured = _mm_and_si128(
-      kSat ? le_u8(sat, c.sat_tm1)
-           : le_u8(_mm_shuffle_epi8(pairs, c.dup_lo), _mm_sub_epi8(y, _mm_set1_epi8(1))),
-      c.sat_keep);
+  const V uncoloured =
+      _mm_and_si128(kSat ? le_u8(sat, c.sat_tm1) : uncoloured_of(r_a, r_b, y, c), c.sat_keep);
   const V black = _mm_and_si128(le_u8(y, c.bw_dm1), c.bw_keep);
   const V field = kHue ? le_u8(_mm_sub_epi8(h, c.hue_min), c.hue_width) : h;
   const V white_black = _mm_sub_epi8(_mm_set1_epi8(RVK_CLASS_WHITE), black);  // 1 or 2
@@ -276,12 +299,13 @@ inline void block(const uint8_t* in, const Consts& c, const Out& o) {
 }
 
 template <bool kSat, bool kHue, bool kCls>
-void row(const uint8_t* src, int32_t width, const Consts& c, Out o) {
+void row(const uint8_t* src, int32_t width, const SplitRowParams& p, Out o) {
+  const Consts c = make_consts<kSat, kHue, kCls>(p);
   const int64_t bytes = 2 * static_cast<int64_t>(width);
   int64_t i = 0;
   for (; i + kBlockBytes <= bytes; i += kBlockBytes) {
     block<kSat, kHue, kCls>(src + i, c, o);
-    if (o.gray) o.gray += kBlockBytes / 2;
+    if ((!kSat && !kHue && !kCls) || o.gray) o.gray += kBlockBytes / 2;
     if (kCls) o.cls += kBlockBytes / 2;
     if (kSat) o.sat += kBlockBytes / 2;
     if (kHue) o.hue += kBlockBytes / 2;
@@ -305,20 +329,19 @@ void row(const uint8_t* src, int32_t width, const Consts& c, Out o) {
 
 void split_row(const uint8_t* src, int32_t width, const SplitRowParams& p, uint8_t* gray,
                uint8_t* cls, uint8_t* sat, uint8_t* hue) {
-  const Consts c = make_consts(p);
   const Out o{gray, cls, sat, hue};
   // The output set is tested once per row; gray only runs nothing but the shuffle-and-store.
   // kHue only when the hue plane is wanted: the class alone tests the field arc directly.
   if (cls && sat)
-    return hue ? row<true, true, true>(src, width, c, o) : row<true, false, true>(src, width, c, o);
+    return hue ? row<true, true, true>(src, width, p, o) : row<true, false, true>(src, width, p, o);
   if (cls)
-    return hue ? row<false, true, true>(src, width, c, o)
-               : row<false, false, true>(src, width, c, o);
+    return hue ? row<false, true, true>(src, width, p, o)
+               : row<false, false, true>(src, width, p, o);
   if (sat)
-    return hue ? row<true, true, false>(src, width, c, o)
-               : row<true, false, false>(src, width, c, o);
-  if (hue) return row<false, true, false>(src, width, c, o);
-  row<false, false, false>(src, width, c, o);
+    return hue ? row<true, true, false>(src, width, p, o)
+               : row<true, false, false>(src, width, p, o);
+  if (hue) return row<false, true, false>(src, width, p, o);
+  if (gray) row<false, false, false>(src, width, p, o);
 }
 
 }  // namespace ssse3
