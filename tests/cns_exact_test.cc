@@ -124,9 +124,14 @@ TEST(CnsG, ExhaustiveDefinitionEqualsRoundedSqrt) {
 // Scalar model of the SIMD scheme of kernels/common/cns.h with the rsqrt result replaced by
 // (1 + e) / sqrt(x), e anywhere in the architectural bound |e| <= 1.5 * 2^-12: the exact
 // correction must absorb any such approximation (this is the argument that makes the SIMD
-// paths give the same bytes on every vendor's rsqrtps).
+// paths give the same bytes on every vendor's rsqrtps). Both fraction widths the SIMD paths use
+// (J = 8: SSSE3, J = 9: AVX2) are modelled.
+template <int J>
 int model_g(int s, int32_t v, double e) {
-  using namespace rvk::cns_math;
+  using Scheme = rvk::cns_math::G<J>;
+  constexpr float kRScale = Scheme::kRScale, kUBias = Scheme::kUBias;
+  constexpr int kJ = Scheme::kJ;
+  constexpr int32_t kFracMask = Scheme::kFracMask, kUMax = Scheme::kUMax;
   const int32_t a = std::abs(s);
   const float vf = static_cast<float>(v > 1 ? v : 1);
   const float y0 = static_cast<float>((1.0 + e) / std::sqrt(static_cast<double>(vf)));
@@ -137,16 +142,15 @@ int model_g(int s, int32_t v, double e) {
   r = r * ee;
   volatile float tf = static_cast<float>(a) * r;
   tf = tf + kUBias;
-  const int32_t u = static_cast<int32_t>(tf);
+  int32_t u = static_cast<int32_t>(tf);
+  u = u > kUMax ? kUMax : u;  // the narrowing saturation
   int32_t m = u >> kJ;
-  if ((u & kAmbMask) == 0) {
-    m = m > 128 ? 128 : m;
+  if ((u & kFracMask) == 0) {
     const uint32_t d = static_cast<uint32_t>(2 * m - 1);
     const uint32_t rr = 131072u * static_cast<uint32_t>(a * a) - d * d * static_cast<uint32_t>(v);
     if (static_cast<int32_t>(rr) < 0) --m;
   }
   if (v == 0) return 0;
-  m = m > 127 ? 127 : m;
   return s < 0 ? -m : m;
 }
 
@@ -155,9 +159,11 @@ TEST(CnsG, ExhaustiveSimdSchemeExactForAnyRsqrtWithinItsBound) {
   for (double e : {-b, -0.5 * b, 0.0, 0.5 * b, b}) {
     int errors = 0;
     for (const auto& p : boundary_cases()) {
-      const int got = model_g(p.first, p.second, e), expect = spec_g(p.first, p.second);
-      if (got != expect && ++errors <= 5)
-        ADD_FAILURE() << "e=" << e << " s=" << p.first << " V=" << p.second << " got " << got;
+      const int expect = spec_g(p.first, p.second);
+      const int got8 = model_g<8>(p.first, p.second, e), got9 = model_g<9>(p.first, p.second, e);
+      if ((got8 != expect || got9 != expect) && ++errors <= 5)
+        ADD_FAILURE() << "e=" << e << " s=" << p.first << " V=" << p.second << " got " << got8
+                      << " (J=8), " << got9 << " (J=9)";
     }
   }
 }

@@ -4,11 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 #include <vector>
 
+#include "kernels/common/cns.h"
 #include "tests/cns_test_util.h"
 #include "tests/support/isa.h"
 #include "tests/support/page_buffer.h"
+
+namespace rvk {
+namespace {
+const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE_X86(cns_row);
+}  // namespace
+}  // namespace rvk
 
 namespace {
 
@@ -86,6 +94,81 @@ TEST_P(CnsParity, PageGuardedRows) {
             RVK_OK);
         for (int y = 0; y < h; ++y)
           ASSERT_EQ(0, std::memcmp(dst.row(y), ref.data() + 2 * w * y, 2 * w)) << "w=" << w;
+      }
+}
+
+// The row kernels directly, on column ranges [x0, x1) of every length up to 3 chunks' worth of
+// boundaries (lengths around every multiple of the SIMD chunk and of the vector widths, several
+// start columns as in ROI calls): the input rows hold exactly the bytes [x0-1, x1+1) and the
+// output exactly [2*x0, 2*x1), each ending at (or starting after) an inaccessible page, so one
+// byte read or written outside faults; the result equals the portable row kernel.
+TEST_P(CnsParity, RowKernelChunkBoundariesGuarded) {
+  const rvk::CnsRowFn ref_fn = rvk::kRowTable.get(RVK_ISA_PORTABLE), fn = rvk::kRowTable.get(isa());
+  ASSERT_NE(fn, nullptr);
+  const int32_t c = rvk::cns_math::kSimdChunk;
+  std::vector<int32_t> lengths;
+  for (int32_t n = 1; n <= 40; ++n) lengths.push_back(n);
+  for (int32_t k = 1; k <= 3; ++k)
+    for (int32_t n = k * c - 18; n <= k * c + 18; ++n) lengths.push_back(n);
+  std::mt19937 rng(17);
+  for (int32_t n : lengths)
+    for (int32_t x0 : {1, 2, 9, 200})
+      for (bool at_end : {true, false}) {
+        const int32_t x1 = x0 + n;
+        const size_t in_bytes = static_cast<size_t>(n) + 2, out_bytes = 2 * static_cast<size_t>(n);
+        rvk_test::GuardedRow a(in_bytes, at_end), b(in_bytes, at_end), d(in_bytes, at_end);
+        rvk_test::GuardedRow out(out_bytes, at_end);
+        for (size_t i = 0; i < in_bytes; ++i) {
+          // mostly smooth with noise and steps, so g covers its whole range
+          const int base = static_cast<int>((i * 7) % 256);
+          a.data()[i] = static_cast<uint8_t>(base + rng() % 5);
+          b.data()[i] = static_cast<uint8_t>((i / 13) % 2 ? 250 : rng() % 256);
+          d.data()[i] = static_cast<uint8_t>(rng() % 3 == 0 ? rng() : base);
+        }
+        // pixel 0 of each row lies before the accessible bytes (never dereferenced)
+        const uint8_t *r0 = a.data() - (x0 - 1), *r1 = b.data() - (x0 - 1),
+                      *r2 = d.data() - (x0 - 1);
+        for (int32_t bias : {0, 25600, 256 * 255 * 255}) {
+          const rvk::CnsRowParams p{bias};
+          std::vector<uint8_t> want(2 * static_cast<size_t>(x1));
+          ref_fn(r0, r1, r2, x0, x1, p, want.data());
+          std::memset(out.data(), 0x77, out_bytes);
+          fn(r0, r1, r2, x0, x1, p, out.data() - 2 * x0);
+          ASSERT_EQ(0, std::memcmp(out.data(), want.data() + 2 * x0, out_bytes))
+              << "n=" << n << " x0=" << x0 << " bias=" << bias << " at_end=" << at_end;
+        }
+      }
+}
+
+// Whole frames whose interior widths straddle chunk boundaries, and ROIs crossing them.
+TEST_P(CnsParity, WidthsAndRoisAroundChunkBoundaries) {
+  const int32_t c = rvk::cns_math::kSimdChunk;
+  for (int w : {c, c + 1, c + 2, c + 3, c + 17, 2 * c + 2, 2 * c + 5, 3 * c - 7})
+    for (int pat : {kRandom, kNoisyRamp, kStepX})
+      for (int sigma : {0, 10}) {
+        const int h = 4;
+        std::vector<uint8_t> src(static_cast<size_t>(w) * h), a(2 * src.size()), b(2 * src.size());
+        fill(src.data(), w, w, h, pat, 5 + w + sigma);
+        run_cns(RVK_ISA_PORTABLE, src.data(), w, w, h, sigma, a.data(), 2 * w);
+        run_cns(isa(), src.data(), w, w, h, sigma, b.data(), 2 * w);
+        ASSERT_EQ(a, b) << w << " " << pattern_name(pat) << " sigma=" << sigma;
+        rvk_cns_params prm;
+        rvk_cns_params_default(&prm);
+        prm.min_contrast = sigma;
+        const rvk_rect rects[4] = {
+            {c - 5, 0, 11, h}, {3, 1, c + 1, 2}, {c / 2, 0, c, h}, {w - 20, 0, 40, h}};
+        std::vector<uint8_t> r(b.size(), 0x3C);
+        rvk_test::ScopedIsa scoped(isa());
+        ASSERT_EQ(rvk_cns_rois(src.data(), w, w, h, &prm, rects, 4, r.data(), 2 * w), RVK_OK);
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) {
+            bool inside = false;
+            for (const rvk_rect& t : rects)
+              inside |= x >= t.x && x < t.x + t.width && y >= t.y && y < t.y + t.height;
+            for (int k = 0; k < 2; ++k)
+              ASSERT_EQ(r[2 * (y * w + x) + k], inside ? a[2 * (y * w + x) + k] : 0x3C)
+                  << "w=" << w << " x=" << x << " y=" << y;
+          }
       }
 }
 

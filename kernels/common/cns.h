@@ -1,6 +1,7 @@
 // The contrast-normalised Sobel family (SPEC §3): the row-kernel signature every ISA implements,
-// the exact scalar math of the portable path, and the constants of the SIMD float-candidate +
-// exact-correction scheme (the argument that makes it exact is written out below).
+// the exact scalar math of the portable path, and the separable sums and the float-candidate +
+// exact-correction scheme of the SIMD paths (the argument that makes it exact is written out
+// below).
 #ifndef RVK_KERNELS_COMMON_CNS_H
 #define RVK_KERNELS_COMMON_CNS_H
 
@@ -52,36 +53,61 @@ inline int g(int s, int32_t v) {
   return static_cast<int>(s < 0 ? -k : k);
 }
 
-// The SIMD paths (ssse3, avx2) compute g in float and then correct it exactly:
+// The SIMD paths (ssse3, avx2) compute the sums separably and g in float, then correct g
+// exactly where the float could be on the wrong side of a rounding boundary.
 //
+// Sums. Column transforms of the three input rows u, m, d (per column, 16 bits):
+//   v0 = u + 2m + d,  v1 = d - u,  v2 = u - 2m + d,
+// then the same three filters across each of them, h0 = (1 2 1), h1 = (-1 0 1), h2 = (1 -2 1):
+// p_ij = h_i(v_j) (h_i horizontal, on columns x-1, x, x+1). sx = p10, sy = p01. The functions
+// e0 = (1,1,1), e1 = (-1,0,1), e2 = (1,-1,1) are orthogonal under the weights (1,2,1) (norms^2
+// 4, 2, 4) and w_i * e_i are exactly h_i, so p_ij = <I, e_i x e_j>_w and, by Parseval,
+// 16*S2 - S1^2 = sum over (i,j) != (0,0) of 16 / (|e_i|^2 |e_j|^2) * p_ij^2:
+//   V - bias = 2 (sx^2 + p21^2 + sy^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2,
+// every p within +-2040 (16 bits), four pmaddwd per 32-bit vector, no cancellation.
+//
+// g, with J fraction bits (G<J> below: J = 8 where u is narrowed with signed saturation, SSSE3;
+// J = 9 with unsigned saturation, AVX2's vpackusdw; umax = 2^(J+7) - 1, the 16-bit maximum):
 //   vf = float(max(v, 1));  y0 = rsqrt_approx(vf);  y1 = y0 * (3 - vf * y0 * y0)  (one
-//   Newton step without its 1/2, folded into kRScale);  r = y1 * kRScale;
-//   u  = trunc(float(|s|) * r + kUBias)      (u ~ (t + 1/2 + 2^-J) * 2^J, t = |s|*sqrt(32768/v))
-//   m  = u >> J;  ambiguous = (u & (2^J - 2)) == 0  (t + 1/2 + 2^-J lies in [m, m + 2^(1-J)))
+//   Newton step without its 1/2, folded into kRScale);  f = y1 * kRScale  (~ 2^J sqrt(32768/v));
+//   u = min(trunc(float(|s|) * f + kUBias), umax)  (int32 -> 16 bits with saturation)
+//   m = u >> J;  ambiguous = (u & (2^J - 1)) == 0
 //   if ambiguous and (131072*s^2 - (2m-1)^2 * v) mod 2^32, read as int32, is < 0:  m -= 1
-//   g = v == 0 ? 0 : sign(s) * min(m, 127)
+//   g = v == 0 ? 0 : sign(s) * m                                                (m <= 127)
 //
-// Why this is exact. Let k = floor(t + 1/2) (the SPEC's k before the clamp) and e the absolute
-// error of the float t. rsqrtps has |relative error| <= 1.5 * 2^-12 on every x86 CPU (Intel
+// Why this is exact. Let t = |s| sqrt(32768/v), k = floor(t + 1/2) (the SPEC's k before the
+// clamp) and t' the value the float arithmetic represents, u = floor((t' + 1/2 + 2^-(J+1)) 2^J)
+// before the saturation. rsqrtps has |relative error| <= 1.5 * 2^-12 on every x86 CPU (Intel
 // SDM; AMD meets the same bound), so after the Newton step the relative error is <= 1.5 *
-// (1.5 * 2^-12)^2 ~ 2.0e-7; float(v) (v < 2^25), the five float operations and the rounded
-// constant add < 4e-7. For t < 130 (the only range where the result is not clamped anyway)
-// e < 1e-4 < 2^-J = 2.4e-4 (J = 12; the final add rounds by < 8e-6 more). Hence:
-//  * not ambiguous: t + 1/2 + 2^-J in [m + 2^(1-J), m + 1), so t + 1/2 in (m, m + 1): k = m;
-//  * ambiguous: t + 1/2 in (m - 1, m + 1): k is m or m - 1, and k = m iff (2m-1)^2 v <=
-//    131072 s^2, i.e. iff R = 131072 s^2 - (2m-1)^2 v >= 0. There |2t - (2m-1)| <=
-//    2 * (2^-J + e) < 0.0007 and 2t + 2m - 1 < 512, so |R| = v * |2t-(2m-1)| * (2t+2m-1) <
-//    2.1e7 * 0.0007 * 512 < 7.6e6 < 2^31: the wrapped 32-bit difference has the right sign.
-//  * m >= 128 (clamped to 128 before the check): k >= m - 1 >= 127, the result is 127 either
-//    way, so the clamp may make R meaningless there. m = 0 is never ambiguous (t >= 0 gives
-//    u >= 2^(J-1) + 1).
+// (1.5 * 2^-12)^2 ~ 2.0e-7; float(v) (v < 2^25), the six float multiplies and subtractions and
+// the rounded constant add < 6e-7. Where t < 128 that is an absolute error e < 1e-4; the final
+// add (a result < 2^17 there, so it rounds by <= 2^-8 of the scaled value, <= 2^-16 of t) adds
+// next to nothing: together far below 2^-(J+1) (J <= 9: 2^-10 ~ 9.8e-4).
+//  * u >= umax = 127 * 2^J + 2^J - 1 (saturated or not): t' + 1/2 >= 128 - 2^-J - 2^-(J+1),
+//    so t + 1/2 > 127, k >= 127 and the result is m = 127; that fraction is not ambiguous.
+//  * not ambiguous: t' + 1/2 + 2^-(J+1) in [m + 2^-J, m + 1), so t + 1/2 in
+//    [m + 2^-(J+1) - e, m + 1 - 2^-(J+1) + e), inside (m, m + 1): k = m (<= 127).
+//  * ambiguous: t + 1/2 in (m - 2^-(J+1) - e, m + 2^-(J+1) + e): k is m or m - 1, and k = m
+//    iff (2m-1)^2 v <= 131072 s^2, i.e. iff R = 131072 s^2 - (2m-1)^2 v >= 0. There
+//    |2t - (2m-1)| < 2^-J + 2e < 0.0042 and 2t + 2m - 1 < 512, so |R| = v * |2t-(2m-1)| *
+//    (2t+2m-1) < 2.1e7 * 0.0042 * 512 < 4.6e7 < 2^31: the wrapped 32-bit difference has the
+//    right sign. m = 0 is never ambiguous (t >= 0 gives a fraction >= 2^(J-1)).
 // tests/cns_exact_test.cc sweeps every |s| against every v up to 2^16 and every v within 3 of
 // each rounding boundary v = 131072 s^2 / (2k-1)^2 for every ISA, and runs this scheme in
-// scalar with y0 at both ends (and inside) of the rsqrt error bound.
-constexpr int kJ = 12;  // u < 1020 * sqrt(32768) * 2^12 < 2^30
-constexpr float kRScale = 0.5f * 181.01933598375617f * 4096.0f;  // sqrt(32768) / 2 * 2^J
-constexpr float kUBias = 2049.0f;                                // (1/2 + 2^-J) * 2^J
-constexpr int32_t kAmbMask = (1 << kJ) - 2;
+// scalar (both J) with y0 at both ends (and inside) of the rsqrt error bound.
+template <int J>
+struct G {
+  static_assert(J == 8 || J == 9, "16-bit u: 7 integer bits + J fraction bits, signed or not");
+  static constexpr int kJ = J;
+  static constexpr float kRScale = 0.5f * 181.01933598375617f * (1 << J);  // sqrt(32768)/2 * 2^J
+  static constexpr float kUBias = (1 << (J - 1)) + 0.5f;                   // (1/2 + 2^-(J+1)) 2^J
+  static constexpr int32_t kUMax = (128 << J) - 1;
+  static constexpr int32_t kFracMask = (1 << J) - 1;
+};
+
+// The SIMD row kernels work on chunks of this many output pixels (column transforms of the
+// chunk in a stack buffer, then the horizontal pass); a multiple of every vector width.
+constexpr int32_t kSimdChunk = 256;
 
 }  // namespace cns_math
 }  // namespace rvk

@@ -18,49 +18,36 @@ constexpr int kPixels = 8;  // pixels per block
 struct V32 {  // a 32-bit quantity of one block: pixels 0-3 and 4-7
   __m128i lo, hi;
 };
+struct F32 {  // a float quantity of one block, V32 layout
+  __m128 lo, hi;
+};
 
 // 8 bytes at p, zero-extended to 16 bits.
 inline V16 load_u8(const uint8_t* p) {
   return _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)),
                            _mm_setzero_si128());
 }
-inline void store_u16(uint8_t* p, V16 v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
+inline V16 load16(const int16_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
+inline void store16(int16_t* p, V16 v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
 
 inline V16 add(V16 a, V16 b) { return _mm_add_epi16(a, b); }
 inline V16 sub(V16 a, V16 b) { return _mm_sub_epi16(a, b); }
 inline V16 twice(V16 a) { return _mm_add_epi16(a, a); }
-// a + 2b + c: the [1 2 1] smoothing tap.
-inline V16 tap121(V16 a, V16 b, V16 c) { return _mm_add_epi16(_mm_add_epi16(a, c), twice(b)); }
 
 // x*x + y*y per pixel, 32-bit (|x|, |y| < 2^15, pmaddwd on the interleaved pair).
 inline V32 sum_sq(V16 x, V16 y) {
   const __m128i l = _mm_unpacklo_epi16(x, y), h = _mm_unpackhi_epi16(x, y);
   return {_mm_madd_epi16(l, l), _mm_madd_epi16(h, h)};
 }
-// x*x - y*y per pixel, 32-bit.
-inline V32 diff_sq(V16 x, V16 y) {
-  const __m128i ny = _mm_sub_epi16(_mm_setzero_si128(), y);
-  return {_mm_madd_epi16(_mm_unpacklo_epi16(x, y), _mm_unpacklo_epi16(x, ny)),
-          _mm_madd_epi16(_mm_unpackhi_epi16(x, y), _mm_unpackhi_epi16(x, ny))};
-}
 inline V32 add32(V32 a, V32 b) { return {_mm_add_epi32(a.lo, b.lo), _mm_add_epi32(a.hi, b.hi)}; }
-template <int n>
-inline V32 shl32(V32 a) {
-  return {_mm_slli_epi32(a.lo, n), _mm_slli_epi32(a.hi, n)};
-}
+inline V32 twice32(V32 a) { return {_mm_add_epi32(a.lo, a.lo), _mm_add_epi32(a.hi, a.hi)}; }
 inline V32 add32(V32 a, int32_t k) {
   const __m128i kk = _mm_set1_epi32(k);
   return {_mm_add_epi32(a.lo, kk), _mm_add_epi32(a.hi, kk)};
 }
-// Zero-extends 16-bit lanes (values < 2^15) to the V32 layout.
-inline V32 widen(V16 a) {
-  return {_mm_unpacklo_epi16(a, _mm_setzero_si128()), _mm_unpackhi_epi16(a, _mm_setzero_si128())};
-}
 // Narrows with signed saturation (int32 -> int16), back to pixel order.
 inline V16 narrow(V32 a) { return _mm_packs_epi32(a.lo, a.hi); }
 
-// Float helpers, 4 lanes.
-inline __m128 to_float(__m128i a) { return _mm_cvtepi32_ps(a); }
 // Approximate 1/sqrt(x), one Newton step without the 1/2 (folded into `scale`), times scale.
 // x >= 1. rsqrtps differs between CPU vendors; the caller corrects the result exactly.
 inline __m128 rsqrt_nr(__m128 x, __m128 scale) {
@@ -68,9 +55,19 @@ inline __m128 rsqrt_nr(__m128 x, __m128 scale) {
   const __m128 e = _mm_sub_ps(_mm_set1_ps(3.0f), _mm_mul_ps(_mm_mul_ps(x, y0), y0));
   return _mm_mul_ps(_mm_mul_ps(y0, scale), e);
 }
-// trunc(a * r + bias) for a >= 0 (the result fits int32).
-inline __m128i scaled_trunc(__m128i a, __m128 r, __m128 bias) {
-  return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(a), r), bias));
+// min(trunc(a * f + bias), 32767) per pixel for 0 <= a < 2^15 (the products fit int32): the
+// int32 -> int16 signed saturation of packs is the clamp.
+inline V16 scaled_trunc_sat(V16 a, const F32& f, __m128 bias) {
+  const __m128i z = _mm_setzero_si128();
+  const __m128 lo = _mm_cvtepi32_ps(_mm_unpacklo_epi16(a, z));
+  const __m128 hi = _mm_cvtepi32_ps(_mm_unpackhi_epi16(a, z));
+  return _mm_packs_epi32(_mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(lo, f.lo), bias)),
+                         _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(hi, f.hi), bias)));
+}
+// Non-zero iff the low byte of some 16-bit lane of x or y is 0 (pminub is SSE2).
+inline int any_low_byte_zero(V16 x, V16 y) {
+  const __m128i z = _mm_cmpeq_epi8(_mm_min_epu8(x, y), _mm_setzero_si128());
+  return _mm_movemask_epi8(z) & 0x5555;
 }
 
 // (a * b) mod 2^32 for 32-bit lanes a (any) and b < 2^16 given as b16 = b in both 16-bit halves
@@ -80,7 +77,14 @@ inline __m128i mul_lo32_u16(__m128i a, __m128i b16) {
   return _mm_add_epi32(_mm_mullo_epi16(a, b16), _mm_slli_epi32(_mm_mulhi_epu16(a, b16), 16));
 }
 
-inline int any_set(V32 a) { return _mm_movemask_epi8(_mm_or_si128(a.lo, a.hi)); }
+// 16 output bytes (gx + 128, gy + 128) per pixel from gx, gy in [-127, 127]: packs gives
+// gx 0-7, gy 0-7, pshufb interleaves, xor adds 128.
+inline void store_pairs(uint8_t* out, V16 gx, V16 gy) {
+  const __m128i order = _mm_setr_epi8(0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const __m128i b = _mm_shuffle_epi8(_mm_packs_epi16(gx, gy), order);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out),
+                   _mm_xor_si128(b, _mm_set1_epi8(static_cast<char>(0x80))));
+}
 
 }  // namespace cns_simd
 }  // namespace ssse3
