@@ -60,7 +60,10 @@ TEST(CoreApi, RestrictionSelectsTheWidestAllowedPath) {
     EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_SPLIT), isa) << rvk_isa_name(isa);
   }
   ASSERT_EQ(rvk_set_isa(RVK_ISA_AUTO), RVK_OK);
-  EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_SPLIT), supported_isas().back());
+  int32_t widest = RVK_ISA_PORTABLE;  // from the CPU's mask, not the (RVK_ISA-limited) test list
+  for (int32_t isa : {RVK_ISA_SSSE3, RVK_ISA_NEON, RVK_ISA_AVX2})
+    if (rvk_isas_supported() & static_cast<uint32_t>(isa)) widest = isa;
+  EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_SPLIT), widest);
   rvk_set_isa(saved);
 }
 

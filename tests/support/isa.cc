@@ -4,11 +4,20 @@
 
 namespace rvk_test {
 
+namespace {
+int rank(int32_t isa) { return isa == RVK_ISA_PORTABLE ? 0 : isa == RVK_ISA_AVX2 ? 2 : 1; }
+}  // namespace
+
 std::vector<int32_t> supported_isas() {
+  // The restriction the process started with (RVK_ISA, read once by the library) also limits
+  // which ISAs the tests instantiate: `RVK_ISA=portable rvk_tests` runs everything on the
+  // portable path alone.
+  static const int32_t start_limit = rvk_get_isa();
   std::vector<int32_t> out;
   const uint32_t mask = rvk_isas_supported();
   for (int32_t isa : {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON})
-    if (mask & static_cast<uint32_t>(isa)) out.push_back(isa);
+    if ((mask & static_cast<uint32_t>(isa)) && (start_limit == RVK_ISA_AUTO || rank(isa) <= rank(start_limit)))
+      out.push_back(isa);
   return out;
 }
 
