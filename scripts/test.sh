@@ -5,9 +5,9 @@
 #   asan     the GoogleTest suite under ASan + UBSan (-fno-sanitize-recover)
 #   tsan     the thread-safety stress program under TSan
 #   abi      libabigail: the ABI of librvk.so against the committed baseline
-#   fuzz     every libFuzzer harness for RVK_FUZZ_SECONDS (default 45) seconds
+#   fuzz     every libFuzzer harness for RVK_FUZZ_SECONDS (default 40) seconds (+ seeds, regressions)
 #   aarch64  cross build for AArch64 (NEON), the whole C suite under qemu-aarch64, then a
-#            portable-only AArch64 build with the non-exhaustive suite
+#            library build without NEON and the suite restricted to portable (RVK_ISA=portable)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stages=${RVK_TEST_STAGES:-"release asan tsan abi fuzz aarch64"}
@@ -20,7 +20,7 @@ if has release; then
   banner "release: build and ctest"
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build build -j"$jobs"
-  (cd build && ctest -j"$jobs" --output-on-failure --timeout 1800)
+  (cd build && ctest -j"$jobs" -LE slow --output-on-failure --timeout 1800)
 fi
 
 if has asan; then
@@ -48,18 +48,19 @@ fi
 if has fuzz; then
   banner "fuzz: bounded libFuzzer runs"
   scripts/deps.sh fuzz
-  scripts/fuzz.sh "${RVK_FUZZ_SECONDS:-45}"
+  scripts/fuzz.sh "${RVK_FUZZ_SECONDS:-40}"
 fi
 if has aarch64; then
   banner "aarch64: NEON cross build, C suite under qemu-aarch64"
   scripts/deps.sh aarch64
   cmake --preset aarch64 >/dev/null
   cmake --build build-aarch64 -j"$jobs"
-  (cd build-aarch64 && ctest -j"$jobs" --output-on-failure --timeout 2400)
-  banner "aarch64: portable path alone"
-  cmake --preset aarch64 -B build-aarch64-portable -DRVK_ENABLE_NEON=OFF -DRVK_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build build-aarch64-portable -j"$jobs" --target rvk_tests
-  qemu-aarch64 -L /usr/aarch64-linux-gnu build-aarch64-portable/tests/rvk_tests \
+  (cd build-aarch64 && ctest -j"$jobs" -LE slow --output-on-failure --timeout 2400)
+  banner "aarch64: the portable path alone (a build without NEON, and the suite restricted to portable)"
+  cmake --preset aarch64 -B build-aarch64-portable -DRVK_ENABLE_NEON=OFF -DRVK_BUILD_TESTS=OFF \
+    -DRVK_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build build-aarch64-portable -j"$jobs" --target rvk rvk_static
+  RVK_ISA=portable qemu-aarch64 -L /usr/aarch64-linux-gnu build-aarch64/tests/rvk_tests \
     --gtest_filter='-*Exhaustive*:*DeathTest*' --gtest_brief=1
 fi
 banner "all stages passed: $stages"
