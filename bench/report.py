@@ -53,7 +53,7 @@ def split_name(name):
 
 def kind_of(base):
     parts = base.split("/")
-    if base == "memcpy":
+    if base in ("memcpy", "memcpy_out"):  # memcpy of the input (or, for CNS, the output) bytes
         return "baseline"
     if len(parts) >= 2 and parts[-1] in ISAS:
         return "rvk"
@@ -70,9 +70,14 @@ def load(path, use_real_time):
     errors = {}    # (base, size) -> message
     order = []     # bases in order of first appearance
     sizes = []
+    unsized = []   # (name, µs, items per second) of benchmarks without a frame size
     for b in data.get("benchmarks", []):
         parsed = split_name(b.get("run_name") or b["name"])
         if parsed is None:
+            if b.get("run_type") != "aggregate" and not b.get("error_occurred"):
+                name = "/".join(p for p in (b.get("run_name") or b["name"]).split("/") if not GB_SUFFIX_RE.match(p))
+                us = b["real_time" if use_real_time else "cpu_time"] * TO_US.get(b.get("time_unit", "ns"), 1e-3)
+                unsized.append((name, us, b.get("items_per_second")))
             continue
         base, size = parsed
         key = (base, size)
@@ -92,7 +97,16 @@ def load(path, use_real_time):
     times = {k: statistics.median(v) for k, v in samples.items()}
     times.update(medians)
     sizes.sort(key=lambda s: tuple(int(x) for x in SIZE_RE.match(s).groups()))
-    return context, order, sizes, times, errors
+    return context, order, sizes, times, errors, unsized
+
+
+def unsized_table(rows):
+    """Benchmarks without a frame size (table generation, lookups, ball checks): time per
+    iteration and items per second where the benchmark counts items."""
+    out = ["| benchmark | µs per iteration | items/s |", "|---|---:|---:|"]
+    for name, us, ips in rows:
+        out.append("| `%s` | %s | %s |" % (name, fmt_time(us), "%.3g" % ips if ips else ""))
+    return "\n".join(out)
 
 
 def ordered_rows(order):
@@ -161,7 +175,7 @@ def table(order, sizes, times, errors):
         cells = ["`%s`" % base]
         for s in sizes:
             t = times.get((base, s))
-            m = times.get(("memcpy", s))
+            m = times.get(("memcpy", s)) or times.get(("memcpy_out", s))
             if (base, s) in errors:
                 cells += ["(%s)" % errors[(base, s)], ""]
             elif t is None:
@@ -180,11 +194,16 @@ def main(argv):
     parts = []
     for path in args.files:
         try:
-            context, order, sizes, times, errors = load(path, args.real_time)
+            context, order, sizes, times, errors, unsized = load(path, args.real_time)
         except (OSError, ValueError, KeyError) as e:
             print("report.py: %s: %s" % (path, e), file=sys.stderr)
             return 1
-        parts.append(header(path, context, args.real_time) + "\n\n" + table(order, sizes, times, errors))
+        text = header(path, context, args.real_time)
+        if order:
+            text += "\n\n" + table(order, sizes, times, errors)
+        if unsized:
+            text += "\n\n" + unsized_table(unsized)
+        parts.append(text)
     print("\n\n".join(parts))
     return 0
 
