@@ -13,4 +13,14 @@ foreach(src ${RVK_FUZZERS})
   if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/tests/fuzz_regressions/${name}")
     add_test(NAME regress_${name} COMMAND ${name} -runs=0 "${PROJECT_SOURCE_DIR}/tests/fuzz_regressions/${name}")
   endif()
+  # The committed seed corpus must run clean too.
+  if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}")
+    add_test(NAME seeds_${name} COMMAND ${name} -runs=0 "${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}")
+  endif()
 endforeach()
+
+# Seed writer for the table loaders; ctest checks that the committed seeds are still exactly what
+# the library saves (a format change must refresh them: build-fuzz/fuzz/rvk_make_seeds fuzz/seeds).
+add_executable(rvk_make_seeds make_seeds.cc)
+target_link_libraries(rvk_make_seeds PRIVATE rvk_internal)
+add_test(NAME seeds_current COMMAND rvk_make_seeds --check "${CMAKE_CURRENT_SOURCE_DIR}/seeds")

@@ -36,7 +36,8 @@ if has tsan; then
   banner "tsan: thread-safety stress under ThreadSanitizer"
   cmake --preset tsan -DRVK_BUILD_TOOLS=OFF -DRVK_WITH_ORACLES=OFF >/dev/null
   cmake --build build-tsan -j"$jobs" --target rvk_stress
-  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/rvk_stress 8 12
+  # 8 threads x 120 jobs (all six families) while the ISA restriction flips: about 10 s under TSan.
+  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/rvk_stress 8 120
 fi
 
 if has abi; then

@@ -18,10 +18,12 @@
  *  - Input and output planes must not overlap (RVK_ERR_OVERLAP): outputs are computed in one
  *    pass and an in-place call would read bytes it had already written.
  *  - Parameter structs begin with uint32_t struct_size. A NULL params pointer means defaults.
- *    struct_size must be a multiple of 4, at least 4 and at most sizeof(the struct this header
- *    declares): a smaller (older) struct gets defaults for the fields it lacks; a larger one is
- *    refused with RVK_ERR_BAD_STRUCT_SIZE, since this library cannot know what its extra fields
- *    mean.
+ *    struct_size must be 4 (struct_size alone: all defaults) or a multiple of the struct's
+ *    alignment (4, or 8 for structs holding doubles or pointers, so that it never ends inside
+ *    a field), at most sizeof(the struct this header declares): a smaller (older) struct gets defaults for the fields
+ *    it lacks; a larger one is refused with RVK_ERR_BAD_STRUCT_SIZE, since this library cannot
+ *    know what its extra fields mean. Structs without meaningful defaults (rvk_camera,
+ *    rvk_ball_texture) must have exactly their size.
  *  - Re-entrant and thread-safe. Kernels do not allocate, start threads or keep state; the only
  *    global state is the one-time CPU detection and the ISA restriction (rvk_set_isa).
  *  - Floating-point environment: on x86 the SIMD paths set MXCSR to its default (round to
@@ -562,7 +564,8 @@ RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
  * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BUFFER_TOO_SMALL (bytes < 131072; nothing written). */
 RVK_API int32_t rvk_ball_table_bits(const rvk_ball_table* table, uint8_t* bits, int64_t bytes);
 
-/* A caller's ball texture: 8-bit gray, white iff >= 128. */
+/* A caller's ball texture: 8-bit gray, white iff >= 128. struct_size must be exactly
+ * sizeof(rvk_ball_texture) (a texture has no defaults). */
 typedef struct rvk_ball_texture {
   uint32_t struct_size; /* sizeof(rvk_ball_texture) */
   int32_t width;        /* >= 1 */

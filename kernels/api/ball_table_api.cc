@@ -193,6 +193,10 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
   std::memset(&tex, 0, sizeof tex);
   tex.struct_size = sizeof tex;
   if (texture) {
+    // A texture has no meaningful defaults (its pointer and sizes), so only the full struct.
+    uint32_t size = 0;
+    std::memcpy(&size, texture, sizeof size);
+    if (size != sizeof(rvk_ball_texture)) return RVK_ERR_BAD_STRUCT_SIZE;
     int32_t st = read_params(texture, &tex);
     if (st != RVK_OK) return st;
     if (!tex.data) return RVK_ERR_NULL_POINTER;

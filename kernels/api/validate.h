@@ -74,13 +74,16 @@ inline int32_t check_no_overlap(const PlaneRef* planes, int n) {
 
 // Reads a caller's parameter struct that begins with uint32_t struct_size into `out`, which
 // holds the defaults: NULL keeps them all; a smaller (older) struct overrides only the fields
-// it has; struct_size must be a multiple of 4 in [4, sizeof(T)].
+// it has; struct_size must be in [4, sizeof(T)] and 4 or a multiple of alignof(T) (4, or 8
+// for structs with doubles or pointers), so that it never ends inside a field.
 template <class T>
 int32_t read_params(const T* user, T* out) {
+  static_assert(alignof(T) >= 4, "parameter structs begin with uint32_t struct_size");
   if (!user) return RVK_OK;
   uint32_t size = 0;
   std::memcpy(&size, user, sizeof size);
-  if (size < sizeof(uint32_t) || size > sizeof(T) || size % 4 != 0) return RVK_ERR_BAD_STRUCT_SIZE;
+  if (size < sizeof(uint32_t) || size > sizeof(T) || (size != sizeof(uint32_t) && size % alignof(T) != 0))
+    return RVK_ERR_BAD_STRUCT_SIZE;
   const uint32_t keep = out->struct_size;
   std::memcpy(static_cast<void*>(out), static_cast<const void*>(user), size);
   out->struct_size = keep;
