@@ -9,7 +9,7 @@
 namespace rvk {
 
 const IsaTable<HistogramRowFn>& histogram_table() {
-  static const IsaTable<HistogramRowFn> table = RVK_ISA_TABLE_X86(histogram_row);
+  static const IsaTable<HistogramRowFn> table = RVK_ISA_TABLE(histogram_row);
   return table;
 }
 

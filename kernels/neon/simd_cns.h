@@ -11,16 +11,21 @@
 //   m  = u >> J;  ambiguous = (u & (2^J - 2)) == 0;
 //   in ambiguous lanes: m -= 1 if (2m-1)^2 * V > 131072 * s^2, in exact 64-bit arithmetic
 //   (vmull_s32: no wrap-around argument needed); g = V == 0 ? 0 : sign(s) * min(m, 127).
-// Exactness: FRSQRTE is defined bit for bit by the Arm architecture (RecipSqrtEstimate), so
-// every AArch64 CPU gives the same r. Its relative error is below 2^-8 (the estimate keeps 8
-// fraction bits; FEAT_RPRES only makes it better); two Newton steps bring that to
-// 1.5 * (1.5 * 2^-16)^2 < 2^-30, and the float roundings (float(V) for V < 2^25, the two
-// steps, r * kRScale, * |s|, + kUBias) add < 2^-21 relative. For t < 130 (above, the result is
-// 127 whichever way m is corrected) the error of t is < 130 * 2^-21 < 2^-14, well inside the
-// 2^-J = 2^-12 of the cns.h argument: a non-ambiguous m is k, an ambiguous one is k or k + 1
-// and the exact test decides. m = 0 is never ambiguous (u >= 2049). The argument holds in
-// every FPCR rounding mode (each rounding error at most doubles). tests/cns_exact_test.cc
-// checks every |s| against every V <= 2^16 and every V near each rounding boundary.
+// Exactness: FRSQRTE is defined bit for bit by the Arm architecture (RecipSqrtEstimate, 8-bit
+// estimate; FEAT_RPRES only makes it better), so every AArch64 CPU gives the same r. Its
+// relative error is < 2^-8 (measured 2^-8.25 over every float in [1, 4), which covers every
+// input), two Newton steps bring that to 1.5 * (1.5 * 2^-16)^2 < 2^-30, and the float
+// roundings (float(V) for V < 2^25, the steps, * kRScale, the rounded constant) add < 2^-21.
+// Measured over every V in [1, kMaxV] (a run of this exact code under qemu-aarch64):
+// |r * kRScale / (sqrt(32768) 2^J / sqrt(V)) - 1| <= 2.05e-7 = 2^-22.2. With the product by
+// |s| and the add (< 2^-24 relative, < 2^-17 absolute in t) the error of t for t < 130 (above,
+// the result is 127 whichever way m is corrected) is e < 130 * 2.7e-7 + 2^-17 < 2^-14. Let
+// k = floor(t + 1/2) (SPEC's k before the clamp); u / 2^J = t_float + 1/2 + 2^-J (minus the
+// truncation, < 2^-J). Not ambiguous: u / 2^J is in [m + 2^(1-J), m + 1), so t + 1/2 is in
+// (m, m + 1) and k = m. Ambiguous: t + 1/2 is in (m - 1, m + 1), k is m - 1 or m, and the
+// exact test picks it. m = 0 is never ambiguous (u >= 2049). A non-default FPCR rounding mode at most doubles each rounding error, still
+// < 2^-13. tests/cns_exact_test.cc checks every |s| against every V <= 2^16 and every V near
+// each rounding boundary.
 #ifndef RVK_KERNELS_NEON_SIMD_CNS_H
 #define RVK_KERNELS_NEON_SIMD_CNS_H
 

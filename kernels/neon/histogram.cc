@@ -1,0 +1,56 @@
+// NEON histogram row kernel. A histogram is a scatter of increments and NEON has neither
+// gather nor scatter (and its table look-ups reach 64 bytes), so there is no vector form worth
+// having: the vector unit only feeds the scalar increments, as in the x86 paths. Two 16-byte
+// loads per 32-pixel block, split into 64-bit words (UMOV from lane 0 / 1), byte j of each word
+// counted in bank j. Not timed (no Arm hardware here); only the sum over banks is defined.
+// Tail: the last width % 32 bytes are staged in a zeroed block; its padding zeros are counted
+// too and then taken back from bin 0.
+#include <arm_neon.h>
+
+#include <cstring>
+
+#include "kernels/common/histogram.h"
+
+namespace rvk {
+namespace neon {
+namespace {
+
+constexpr int kBlock = 32;
+
+// Byte j of w into bank j, written out so that every shift is a constant at any -O level.
+inline void count_word(uint64_t w, uint32_t (*b)[kHistogramBankStride]) {
+  ++b[0][w & 255];
+  ++b[1][(w >> 8) & 255];
+  ++b[2][(w >> 16) & 255];
+  ++b[3][(w >> 24) & 255];
+  ++b[4][(w >> 32) & 255];
+  ++b[5][(w >> 40) & 255];
+  ++b[6][(w >> 48) & 255];
+  ++b[7][w >> 56];
+}
+
+inline void count_block(const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
+  const uint64x2_t v0 = vreinterpretq_u64_u8(vld1q_u8(p)), v1 = vreinterpretq_u64_u8(vld1q_u8(p + 16));
+  count_word(vgetq_lane_u64(v0, 0), b);
+  count_word(vgetq_lane_u64(v0, 1), b);
+  count_word(vgetq_lane_u64(v1, 0), b);
+  count_word(vgetq_lane_u64(v1, 1), b);
+}
+
+}  // namespace
+
+void histogram_row(const uint8_t* src, int32_t width, HistogramBanks* banks) {
+  uint32_t(*b)[kHistogramBankStride] = banks->bin;
+  int32_t x = 0;
+  for (; x + kBlock <= width; x += kBlock) count_block(src + x, b);
+  const int32_t rest = width - x;
+  if (rest > 0) {
+    alignas(16) uint8_t tail[kBlock] = {};
+    std::memcpy(tail, src + x, static_cast<size_t>(rest));
+    count_block(tail, b);
+    b[0][0] -= static_cast<uint32_t>(kBlock - rest);  // the padding zeros
+  }
+}
+
+}  // namespace neon
+}  // namespace rvk
