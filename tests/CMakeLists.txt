@@ -32,8 +32,14 @@ endif()
 
 include(GoogleTest)
 if(CMAKE_CROSSCOMPILING)
-  # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying.
-  gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 120 TEST_FILTER "-*DeathTest*" PROPERTIES TIMEOUT 1200)
+  # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying. The
+  # three HCL sweeps left out here take over 15 minutes each under emulation: two check the test
+  # restatement and the portable cells (host-independent integer code, run natively), and the
+  # per-cell sweep of the NEON build is covered by HclBuildParity (every cell of full tables
+  # against portable) and HclApply on real frames.
+  gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 120
+    TEST_FILTER "-*DeathTest*:*HclBuildExhaustive.EveryCellsHclIsExact*:*HclApply.GoldenRealFrames*:HclExhaustive.*"
+    PROPERTIES TIMEOUT 1800)
 else()
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
