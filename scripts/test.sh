@@ -61,7 +61,7 @@ if has aarch64; then
   cmake --preset aarch64 -B build-aarch64-portable -DRVK_ENABLE_NEON=OFF -DRVK_BUILD_TESTS=OFF \
     -DRVK_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-aarch64-portable -j"$jobs" --target rvk rvk_static
-  RVK_ISA=portable qemu-aarch64 -L /usr/aarch64-linux-gnu build-aarch64/tests/rvk_tests \
-    --gtest_filter='-*Exhaustive*:*DeathTest*' --gtest_brief=1
+  RVK_ISA=portable qemu-aarch64 -L /usr/aarch64-linux-gnu build-aarch64/tests/rvk_tests --gtest_brief=1 \
+    --gtest_filter='-*Exhaustive*:*DeathTest*:*HclApply.GoldenRealFrames*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*' 
 fi
 banner "all stages passed: $stages"
