@@ -38,9 +38,9 @@ if(CMAKE_CROSSCOMPILING)
   # per-cell sweep of the NEON build is covered by HclBuildParity (every cell of full tables
   # against portable) and HclApply on real frames. The ball suites that generate many tables or
   # render hundreds of balls (portable code, no NEON) also take many minutes there; their
-  # exact, format, lookup and bad-input tests still run.
+  # exact-check, lookup and bad-input tests still run.
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 120
-    TEST_FILTER "-*DeathTest*:*HclBuildExhaustive.EveryCellsHclIsExact*:*HclApply.GoldenRealFrames*:HclExhaustive.*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*"
+    TEST_FILTER "-*DeathTest*:*HclBuildExhaustive.EveryCellsHclIsExact*:*HclApply.GoldenRealFrames*:HclExhaustive.*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*"
     PROPERTIES TIMEOUT 1800)
 else()
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
