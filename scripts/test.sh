@@ -62,6 +62,6 @@ if has aarch64; then
     -DRVK_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-aarch64-portable -j"$jobs" --target rvk rvk_static
   RVK_ISA=portable qemu-aarch64 -L /usr/aarch64-linux-gnu build-aarch64/tests/rvk_tests --gtest_brief=1 \
-    --gtest_filter='-*Exhaustive*:*DeathTest*:*HclApply.GoldenRealFrames*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*' 
+    --gtest_filter='-*Exhaustive*:*DeathTest*:*HclApply.GoldenRealFrames*:*HclBuildParity*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*' 
 fi
 banner "all stages passed: $stages"

@@ -33,14 +33,14 @@ endif()
 include(GoogleTest)
 if(CMAKE_CROSSCOMPILING)
   # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying. The
-  # three HCL sweeps left out here take over 15 minutes each under emulation: two check the test
+  # HCL sweeps left out here take over 15 minutes each under emulation: they check the test
   # restatement and the portable cells (host-independent integer code, run natively), and the
   # per-cell sweep of the NEON build is covered by HclBuildParity (every cell of full tables
   # against portable) and HclApply on real frames. The ball suites that generate many tables or
   # render hundreds of balls (portable code, no NEON) also take many minutes there; their
   # exact-check, lookup and bad-input tests still run.
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 120
-    TEST_FILTER "-*DeathTest*:*HclBuildExhaustive.EveryCellsHclIsExact*:*HclApply.GoldenRealFrames*:HclExhaustive.*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*"
+    TEST_FILTER "-*DeathTest*:*HclBuildExhaustive.*:*HclApply.GoldenRealFrames*:HclExhaustive.*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*"
     PROPERTIES TIMEOUT 1800)
 else()
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
