@@ -14,7 +14,7 @@
 
 namespace rvk {
 namespace {
-const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE_X86(cns_row);
+const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE(cns_row);
 }  // namespace
 }  // namespace rvk
 
