@@ -32,6 +32,8 @@ endif()
 
 include(GoogleTest)
 if(CMAKE_CROSSCOMPILING)
+  # Emulated runs scale a few heavy parity loops down (see RVK_TEST_EMULATED in the tests).
+  target_compile_definitions(rvk_tests PRIVATE RVK_TEST_EMULATED=1)
   # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying. The
   # HCL sweeps left out here take over 15 minutes each under emulation: they check the test
   # restatement and the portable cells (host-independent integer code, run natively), and the

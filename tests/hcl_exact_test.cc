@@ -223,7 +223,12 @@ RVK_INSTANTIATE_FOR_ALL_ISAS(HclBuildExhaustive);
 class HclBuildParity : public IsaTest {};
 TEST_P(HclBuildParity, ExhaustiveEqualsPortable) {
   std::mt19937 rng(11);
-  for (int round = 0; round < 3; ++round) {
+#if defined(RVK_TEST_EMULATED)
+  const int rounds = 1;  // each full 2^24-cell build takes minutes under qemu
+#else
+  const int rounds = 3;
+#endif
+  for (int round = 0; round < rounds; ++round) {
     const rvk_hcl_classes cs = random_set(rng, 5 + 5 * round);
     std::vector<uint8_t> want(1 << 24), got(1 << 24);
     {
