@@ -34,7 +34,9 @@ include(GoogleTest)
 if(CMAKE_CROSSCOMPILING)
   # Emulated runs scale a few heavy parity loops down (see RVK_TEST_EMULATED in the tests).
   target_compile_definitions(rvk_tests PRIVATE RVK_TEST_EMULATED=1)
-  # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying. The
+  # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying, and
+  # qemu-aarch64 7.2 hangs in pthread_create on this kind of host, so emulated tests never ask
+  # the library for threads (HclBuildParity builds on the calling thread there). The
   # HCL sweeps left out here take over 15 minutes each under emulation: they check the test
   # restatement and the portable cells (host-independent integer code, run natively), and the
   # per-cell sweep of the NEON build is covered by HclBuildParity (every cell of full tables
@@ -43,7 +45,7 @@ if(CMAKE_CROSSCOMPILING)
   # exact-check, lookup and bad-input tests still run.
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 120
     TEST_FILTER "-*DeathTest*:*HclBuildExhaustive.*:*HclApply.GoldenRealFrames*:HclExhaustive.*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*"
-    PROPERTIES TIMEOUT 1800)
+    PROPERTIES TIMEOUT 900)
 else()
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

@@ -220,24 +220,34 @@ TEST_P(HclBuildExhaustive, TablesEqualRestatement) {
 RVK_INSTANTIATE_FOR_ALL_ISAS(HclBuildExhaustive);
 
 // The SIMD builds equal the portable one byte for byte (beside equalling the restatement).
+// The builds run one Y slab (the whole U x V plane) at a time, so tables with fewer Y bits run the
+// same slab code at full U and V width; under emulation (where a 2^24-cell build takes far too
+// long) those smaller shapes stand in for the full table, and UV planes narrower than one vector
+// exercise the tail. Emulated runs also build on the calling thread only: qemu-aarch64 7.2 (Debian
+// 12) hangs inside pthread_create on this kind of host, before the new thread exists.
 class HclBuildParity : public IsaTest {};
 TEST_P(HclBuildParity, ExhaustiveEqualsPortable) {
   std::mt19937 rng(11);
 #if defined(RVK_TEST_EMULATED)
-  const int rounds = 1;  // each full 2^24-cell build takes minutes under qemu
+  const int shapes[][3] = {{2, 8, 8}, {8, 3, 5}, {8, 1, 2}, {4, 7, 8}, {1, 1, 1}};
+  const int32_t threads = 1;
 #else
-  const int rounds = 3;
+  const int32_t threads = 0;
+  const int shapes[][3] = {{8, 8, 8}, {8, 8, 8}, {8, 8, 8}, {8, 3, 5}, {8, 1, 2}, {4, 7, 8}, {1, 1, 1}};
 #endif
-  for (int round = 0; round < rounds; ++round) {
-    const rvk_hcl_classes cs = random_set(rng, 5 + 5 * round);
-    std::vector<uint8_t> want(1 << 24), got(1 << 24);
+  int round = 0;
+  for (const auto& b : shapes) {
+    const rvk_hcl_classes cs = random_set(rng, 5 + 5 * (round++ % 3));
+    const size_t n = size_t{1} << (b[0] + b[1] + b[2]);
+    std::vector<uint8_t> want(n), got(n + 64, 0xEE);
     {
       ScopedIsa scope(RVK_ISA_PORTABLE);
-      ASSERT_EQ(rvk_hcl_table_build(&cs, 8, 8, 8, 0, want.data(), want.size()), RVK_OK);
+      ASSERT_EQ(rvk_hcl_table_build(&cs, b[0], b[1], b[2], threads, want.data(), static_cast<int64_t>(n)), RVK_OK);
     }
     ScopedIsa scope(isa());
-    ASSERT_EQ(rvk_hcl_table_build(&cs, 8, 8, 8, 0, got.data(), got.size()), RVK_OK);
-    ASSERT_TRUE(want == got);
+    ASSERT_EQ(rvk_hcl_table_build(&cs, b[0], b[1], b[2], threads, got.data(), static_cast<int64_t>(n)), RVK_OK);
+    ASSERT_TRUE(std::equal(want.begin(), want.end(), got.begin())) << b[0] << "/" << b[1] << "/" << b[2];
+    for (size_t i = n; i < got.size(); ++i) ASSERT_EQ(got[i], 0xEE) << "wrote past the table";
   }
 }
 RVK_INSTANTIATE_FOR_SIMD_ISAS(HclBuildParity);
