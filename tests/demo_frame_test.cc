@@ -16,7 +16,7 @@ namespace {
 // SHA-256 of the 640x480 render (stride 1280). A fixture, not a kernel result: it changes only
 // when the scene is redrawn on purpose (then update it together with the picture).
 constexpr const char* kDemo640x480Sha256 =
-    "63752b3c9decf74529f3ea4772925956628e74f3e4edbd5bf8d24a180a47ed7a";
+    "3711e5a96ac0a54c5526b93319ef2b96c3e85a66ce5c8db15544db4ecf071342";
 
 std::vector<uint8_t> render(int32_t w, int32_t h) {
   std::vector<uint8_t> f(2 * static_cast<size_t>(w) * h, 0xA5);
@@ -141,6 +141,34 @@ TEST_P(DemoFrameSplit, ClassHistogramHasFieldWhiteAndBlack) {
 }
 
 RVK_INSTANTIATE_FOR_ALL_ISAS(DemoFrameSplit);
+
+// The drawn ball is the procedural ball turned by Rx(12) Ry(12) Rz(-2) degrees: at every size
+// the ball check accepts its nominal candidate against the procedural 2016-grid table, with the
+// pattern the SPEC's sample points show on that rotation (0x3f5f3, computed in double precision
+// from the SPEC's construction when the scene was drawn, independently of rvk's generator).
+TEST(DemoFrame, BallPassesTheBallCheck) {
+  rvk_ball_table* table = nullptr;
+  ASSERT_EQ(rvk_ball_table_create(&table), RVK_OK);
+  rvk_ball_grid grid;
+  ASSERT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid), RVK_OK);
+  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &grid, test_threads(0), nullptr, nullptr), RVK_OK);
+  for (auto [w, h] : {std::pair<int32_t, int32_t>{640, 480}, {320, 240}, {1280, 960}, {960, 720}}) {
+    const std::vector<uint8_t> f = render(w, h);
+    std::vector<uint8_t> gray(static_cast<size_t>(w) * h);
+    ASSERT_EQ(rvk_yuv422_split(f.data(), 2 * static_cast<int64_t>(w), w, h, RVK_FORMAT_YUYV, nullptr,
+                               gray.data(), w, nullptr, 0, nullptr, 0, nullptr, 0),
+              RVK_OK);
+    // Canvas centre (130, 420), radius 40; pixel (x, y) samples the canvas at its centre.
+    const double sx = w / 640.0, sy = h / 480.0;
+    const rvk_ball_candidate c{130 * sx - 0.5, 420 * sy - 0.5, 40 * (sx < sy ? sx : sy)};
+    rvk_ball_check_result r{};
+    r.struct_size = sizeof r;
+    ASSERT_EQ(rvk_ball_check(gray.data(), w, w, h, table, &c, nullptr, &r), RVK_OK);
+    EXPECT_EQ(r.verdict, RVK_BALL_ACCEPTED) << w << "x" << h;
+    EXPECT_EQ(r.pattern, 0x3f5f3u) << w << "x" << h;
+  }
+  rvk_ball_table_destroy(table);
+}
 
 }  // namespace
 }  // namespace rvk_test

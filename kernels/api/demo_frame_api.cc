@@ -95,17 +95,40 @@ inline bool near_segment(Pt p, Pt a, Pt b, int64_t half_width) {
   return cross * cross <= hw2 * len2;
 }
 
-// Unit normals (x 1024) of a regular pentagon with one vertex pointing down (screen y down):
-// the normals point at -90 + 72k degrees.
-constexpr int64_t kPentagonNormal[5][2] = {{0, -1024}, {974, -316}, {602, 828}, {-602, 828},
-                                           {-974, -316}};
+// The ball is the procedural truncated icosahedron of SPEC §5 seen from the camera, turned by
+// M = Rx(12 deg) Ry(12 deg) Rz(-2 deg) (a rotation on B-Human's 2016 grid, chosen so that every
+// sample point of the ball check lies at least 0.099 radii from a pentagon edge): the surface
+// point seen in camera direction q is M q, black iff it lies on the inner side of the five
+// edge great circles of one pentagon. kBallEdgeNormal holds those edge normals n already
+// turned back, M^T n, times 2^14, so the test is n' . q >= 0 in integers.
+// Generated offline (double precision) from the SPEC's construction.
+constexpr int32_t kBallEdgeNormal[12][5][3] = {
+    {{13223, 163, 9673}, {9723, 12745, -3388}, {-8333, 12114, -7228}, {-15992, -857, 3460}, {-2670, -8243, 13905}},
+    {{-4736, 9309, 12623}, {10989, -368, 12147}, {14877, -4074, -5525}, {1555, 3312, -15970}, {-10567, 11583, -4754}},
+    {{6849, 14513, -3301}, {-5376, 11609, 10236}, {-5543, -6475, 13992}, {6578, -14746, 2776}, {14237, -1775, -7912}},
+    {{-13253, -3468, -8987}, {-9482, 13210, -2003}, {8573, 13841, 1837}, {15961, -2448, -2773}, {2472, -13145, -9463}},
+    {{1437, -9425, -13325}, {14926, 1273, -6635}, {11038, 4979, 11036}, {-4854, -3427, 15269}, {-10788, -12329, 213}},
+    {{5868, -14069, 6006}, {37, -11795, -11372}, {205, 6288, -15128}, {6139, 15190, -72}, {9639, 2609, 12990}},
+    {{-15961, 2448, 2773}, {-8573, -13841, -1837}, {9482, -13210, 2003}, {13253, 3468, 8987}, {-2472, 13145, 9463}},
+    {{4854, 3427, -15269}, {-11038, -4979, -11036}, {-14926, -1273, 6635}, {-1437, 9425, 13325}, {10788, 12329, -213}},
+    {{-6139, -15190, 72}, {-205, -6288, 15128}, {-37, 11795, 11372}, {-5868, 14069, -6006}, {-9639, -2609, -12990}},
+    {{15992, 857, -3460}, {8333, -12114, 7228}, {-9723, -12745, 3388}, {-13223, -163, -9673}, {2670, 8243, -13905}},
+    {{-1555, -3312, 15970}, {-14877, 4074, 5525}, {-10989, 368, -12147}, {4736, -9309, -12623}, {10567, -11583, 4754}},
+    {{-6578, 14746, -2776}, {5543, 6475, -13992}, {5376, -11609, -10236}, {-6849, -14513, 3301}, {-14237, 1775, 7912}},
+};
 
-// Regular pentagon with centre c and apothem `apothem`; flip = -1 turns it by 180 degrees.
-inline bool in_pentagon(Pt p, Pt c, int64_t apothem, int64_t flip) {
-  const int64_t dx = p.x - c.x, dy = p.y - c.y;
-  for (const auto& n : kPentagonNormal)
-    if (flip * (dx * n[0] + dy * n[1]) > apothem * 1024) return false;
-  return true;
+// floor(sqrt(v)) for v < 2^62, bit by bit (integer only, so the same on every machine).
+inline int64_t isqrt(int64_t v) {
+  int64_t r = 0;
+  for (int64_t bit = int64_t{1} << 60; bit != 0; bit >>= 2) {
+    if (v >= r + bit) {
+      v -= r + bit;
+      r = (r >> 1) + bit;
+    } else {
+      r >>= 1;
+    }
+  }
+  return r;
 }
 
 // ---- the scene (virtual 640 x 480 canvas) -------------------------------------------------
@@ -158,18 +181,21 @@ bool on_field_line(Pt p) {
   return in_disc(p, cc, V(7));
 }
 
-// The ball: white disc, black pentagon patches, darker towards its bottom. Returns false when
-// p is not on the ball.
+// The ball, centre (130, 420), radius 40: per pixel the direction q = (X, Y, Z) / 2^14 of the
+// visible sphere point (camera axes: x right, y down, z forward, so the visible cap has Z < 0),
+// black or white by kBallEdgeNormal, darker towards its bottom. Returns false off the ball.
 bool ball(Pt p, Rgb* out) {
   const Pt c{V(130), V(420)};
   const int64_t r = V(40);
   if (!in_disc(p, c, r)) return false;
-  const Pt core{c.x - V(5), c.y - V(6)};  // the ball is turned a little
-  bool black = in_pentagon(p, core, r * 27 / 100, 1);
-  for (const auto& n : kPentagonNormal) {
-    // Outer patches sit towards the central pentagon's vertices (opposite its normals).
-    const Pt pc{core.x - n[0] * (r * 80 / 100) / 1024, core.y - n[1] * (r * 80 / 100) / 1024};
-    black = black || in_pentagon(p, pc, r * 24 / 100, -1);
+  const int64_t x = (p.x - c.x) * 16384 / r, y = (p.y - c.y) * 16384 / r;
+  const int64_t rest = (int64_t{1} << 28) - x * x - y * y;
+  const int64_t z = -isqrt(rest > 0 ? rest : 0);
+  bool black = false;
+  for (const auto& pentagon : kBallEdgeNormal) {
+    bool inside = true;
+    for (const auto& n : pentagon) inside = inside && n[0] * x + n[1] * y + n[2] * z >= 0;
+    black = black || inside;
   }
   const int shade = 256 - static_cast<int>(96 * (p.y - (c.y - r)) / (2 * r));  // 1.0 ... 0.63
   *out = scale(black ? kBlack : Rgb{242, 242, 242}, shade);
