@@ -36,15 +36,15 @@ if(CMAKE_CROSSCOMPILING)
   target_compile_definitions(rvk_tests PRIVATE RVK_TEST_EMULATED=1)
   # Under qemu-user a deliberately faulting child (death tests) hangs instead of dying, and
   # qemu-aarch64 7.2 hangs in pthread_create on this kind of host, so emulated tests never ask
-  # the library for threads (HclBuildParity builds on the calling thread there). The
-  # HCL sweeps left out here take over 15 minutes each under emulation: they check the test
-  # restatement and the portable cells (host-independent integer code, run natively), and the
-  # per-cell sweep of the NEON build is covered by HclBuildParity (every cell of full tables
-  # against portable) and HclApply on real frames. The ball suites that generate many tables or
-  # render hundreds of balls (portable code, no NEON) also take many minutes there; their
-  # exact-check, lookup and bad-input tests still run.
+  # the library for threads (tests/support/isa.h: test_threads). Left out here, run natively:
+  # the HCL restatement sweeps over all 2^24 YUV triples and cells (test-side long double and
+  # host-independent portable integer code; the NEON build is compared with portable cell by
+  # cell by HclBuildParity, and applied to the real frames by HclApply.GoldenRealFrames), and
+  # the ball-table suites that compare the generator with the test's double-precision reference
+  # generator over large grids (the generator has no NEON path; its lookup, format, check and
+  # render suites run here).
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 120
-    TEST_FILTER "-*DeathTest*:*HclBuildExhaustive.*:*HclApply.GoldenRealFrames*:HclExhaustive.*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*"
+    TEST_FILTER "-*DeathTest*:HclExhaustive.*:*HclBuildExhaustive.*:*BallTableProcedural*:*BallTableTexture*"
     PROPERTIES TIMEOUT 900)
 else()
   gtest_discover_tests(rvk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -14,6 +14,7 @@
 
 #include "rvk/rvk.h"
 #include "tests/support/ball_render.h"
+#include "tests/support/isa.h"
 
 namespace {
 
@@ -25,7 +26,7 @@ const rvk_ball_table* procedural_2016_table() {
     EXPECT_EQ(rvk_ball_table_create(&t), RVK_OK);
     rvk_ball_grid grid;
     EXPECT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid), RVK_OK);
-    EXPECT_EQ(rvk_ball_table_generate(t, nullptr, &grid, 2, nullptr, nullptr), RVK_OK);
+    EXPECT_EQ(rvk_ball_table_generate(t, nullptr, &grid, rvk_test::test_threads(2), nullptr, nullptr), RVK_OK);
     return t;
   }();
   return table;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rvk/rvk.h"
+#include "tests/support/isa.h"
 
 namespace {
 
@@ -62,7 +63,7 @@ void fill(rvk_ball_table* t) {
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
   g.a_step_deg = g.b_step_deg = g.c_step_deg = 20;
   g.blur_count = 3;
-  ASSERT_EQ(rvk_ball_table_generate(t, nullptr, &g, 2, nullptr, nullptr), RVK_OK);
+  ASSERT_EQ(rvk_ball_table_generate(t, nullptr, &g, rvk_test::test_threads(2), nullptr, nullptr), RVK_OK);
 }
 
 TEST(BallTableFormat, BufferRoundTrip) {

@@ -199,7 +199,7 @@ TEST_P(BallTableTexture, CoarseGridsEqualReference) {
                         G{-177.5, 179, 7.3}, G{-60, 60, 5}}) {
     const rvk_ball_grid g = uniform_grid(spec.mn, spec.mx, spec.step);
     const std::vector<uint8_t> want = ball_ref::generate(ref_grid(g), white, 2);
-    for (int threads : {1, 3}) {
+    for (int threads : {1, rvk_test::test_threads(3)}) {
       SCOPED_TRACE(testing::Message() << "grid " << spec.mn << ".." << spec.mx << " step "
                                       << spec.step << ", " << threads << " threads");
       expect_same_set(want, rvk_set(&t, g, threads));
@@ -310,7 +310,7 @@ TEST(BallTableProcedural, FastEqualsStraightforward) {
     job.a = job.b = job.c = rvk::ball::grid_axis(-180, 179, step);
     job.blur_da = {-5, 3};
     job.blur_db = {1, -3};
-    job.threads = 2;
+    job.threads = rvk_test::test_threads(2);
     rvk::ball::PatternSet want, got;
     job.exact_only = true;
     ASSERT_EQ(rvk::ball::generate(job, &want), RVK_OK);
@@ -355,7 +355,7 @@ TEST(BallTableProcedural, BlurredTableContainsOffGridRotations) {
   ASSERT_EQ(rvk_ball_table_create(&table), RVK_OK);
   rvk_ball_grid g;
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
-  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &g, 0, nullptr, nullptr), RVK_OK);
+  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &g, rvk_test::test_threads(0), nullptr, nullptr), RVK_OK);
   const ball_ref::Procedural ref;
   auto white = [&](double x, double y, double z) { return ref.black(x, y, z) == 0; };
   auto in_table = [&](uint32_t p) {
@@ -406,7 +406,7 @@ TEST(BallTableGenerate, ProgressAndCancel) {
   const rvk_ball_grid g = uniform_grid(-180, 179, 5);
   ProgressLog log;
   log.caller = std::this_thread::get_id();
-  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &g, 2, progress_cb, &log), RVK_OK);
+  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &g, rvk_test::test_threads(2), progress_cb, &log), RVK_OK);
   ASSERT_GE(log.fractions.size(), 20u);
   EXPECT_EQ(log.fractions.front(), 0.0);
   EXPECT_EQ(log.fractions.back(), 1.0);
@@ -420,7 +420,7 @@ TEST(BallTableGenerate, ProgressAndCancel) {
   cancel.caller = std::this_thread::get_id();
   cancel.cancel_at = 0.3;
   const rvk_ball_grid g2 = uniform_grid(-180, 179, 7);
-  EXPECT_EQ(rvk_ball_table_generate(table, nullptr, &g2, 2, progress_cb, &cancel), RVK_ERR_CANCELLED);
+  EXPECT_EQ(rvk_ball_table_generate(table, nullptr, &g2, rvk_test::test_threads(2), progress_cb, &cancel), RVK_ERR_CANCELLED);
   EXPECT_LT(cancel.fractions.back(), 0.5);
   rvk_ball_table_count(table, &after);
   EXPECT_EQ(after, before);
@@ -432,6 +432,7 @@ TEST(BallTableGenerate, ProgressAndCancel) {
 }
 
 TEST(BallTableGenerate, ThreadCountsGiveTheSameSet) {
+  if (rvk_test::kEmulated) GTEST_SKIP() << "no threads under emulation (qemu-aarch64 hangs in pthread_create)";
   const rvk_ball_grid g = uniform_grid(-180, 179, 8);
   const std::vector<uint8_t> one = rvk_set(nullptr, g, 1);
   for (int t : {0, 2, 5, 16}) expect_same_set(one, rvk_set(nullptr, g, t));

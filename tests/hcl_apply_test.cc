@@ -184,7 +184,7 @@ TEST_P(HclApply, GoldenRealFrames) {
   }
   ScopedIsa scope(isa());
   std::vector<uint8_t> table(1 << 24);
-  ASSERT_EQ(rvk_hcl_table_build(&cs, 8, 8, 8, 0, table.data(), table.size()), RVK_OK);
+  ASSERT_EQ(rvk_hcl_table_build(&cs, 8, 8, 8, test_threads(0), table.data(), table.size()), RVK_OK);
   for (const Frame& f : frames) {
     ASSERT_EQ(golden.count(f.name), 1u) << "no golden hash for " << f.name;
     EXPECT_EQ(ref[f.name], golden[f.name]) << "restatement differs from golden: " << f.name;

@@ -204,6 +204,7 @@ TEST_P(HclBuildExhaustive, TablesEqualRestatement) {
     for (size_t s = 0; s < 3; ++s) {
       const std::vector<uint8_t> want = hcl_ref::table(sets[s], b[0], b[1], b[2]);
       for (int threads : {0, 1, 3, 64}) {
+        if (kEmulated && threads != 1) continue;  // no threads under emulation (see isa.h)
         std::vector<uint8_t> got(want.size() + 64, 0xEE);
         ASSERT_EQ(rvk_hcl_table_build(&sets[s], b[0], b[1], b[2], threads, got.data(),
                                       static_cast<int64_t>(want.size())),

@@ -30,6 +30,16 @@ class ScopedIsa {
   int32_t saved_;
 };
 
+// The thread count a test asks the library for: `wanted`, except 1 (the calling thread) under
+// emulation, where qemu-aarch64 7.2 (Debian 12) hangs in pthread_create on this kind of host.
+// Tests of the threading itself skip there (kEmulated).
+#if defined(RVK_TEST_EMULATED)
+constexpr bool kEmulated = true;
+#else
+constexpr bool kEmulated = false;
+#endif
+constexpr int32_t test_threads(int32_t wanted) { return kEmulated ? 1 : wanted; }
+
 // Fixture for tests parameterised by ISA: GetParam() is an RVK_ISA_* bit.
 class IsaTest : public ::testing::TestWithParam<int32_t> {
  protected:
