@@ -6,6 +6,9 @@
 //   otsu_plane_binarize/<isa>/<W>x<H>  rvk_otsu_plane + cv::threshold(THRESH_BINARY, t): the
 //                                      same work as OpenCV's Otsu call, which also writes the
 //                                      binary image
+//   histogram_scratch/<W>x<H>          rvk_histogram_with_scratch (pair table, one kernel for
+//                                      every ISA)
+//   otsu_plane_scratch/<W>x<H>         rvk_otsu_plane_with_scratch
 //   otsu_histogram                     rvk_otsu_histogram alone (256-bin search)
 //   otsu_samples/20                    rvk_otsu_samples on 20 values (the ball check)
 //   opencv_calcHist/<W>x<H>, opencv_threshold_otsu/<W>x<H>, memcpy/<W>x<H>
@@ -98,6 +101,30 @@ void bm_otsu_plane(benchmark::State& s, const Plane* p, int32_t isa) {
   r.struct_size = sizeof r;
   for (auto _ : s) {
     rvk_otsu_plane(p->y.data(), p->width, p->width, p->height, nullptr, &r);
+    benchmark::DoNotOptimize(r);
+  }
+  counters(s, *p);
+}
+
+void bm_histogram_scratch(benchmark::State& s, const Plane* p) {
+  std::vector<uint8_t> scratch(static_cast<size_t>(rvk_histogram_scratch_bytes()));
+  uint32_t hist[256];
+  for (auto _ : s) {
+    rvk_histogram_with_scratch(p->y.data(), p->width, p->width, p->height, nullptr, hist,
+                               scratch.data(), static_cast<int64_t>(scratch.size()));
+    benchmark::DoNotOptimize(hist);
+    benchmark::ClobberMemory();
+  }
+  counters(s, *p);
+}
+
+void bm_otsu_plane_scratch(benchmark::State& s, const Plane* p) {
+  std::vector<uint8_t> scratch(static_cast<size_t>(rvk_histogram_scratch_bytes()));
+  rvk_otsu_result r;
+  r.struct_size = sizeof r;
+  for (auto _ : s) {
+    rvk_otsu_plane_with_scratch(p->y.data(), p->width, p->width, p->height, nullptr, &r,
+                                scratch.data(), static_cast<int64_t>(scratch.size()));
     benchmark::DoNotOptimize(r);
   }
   counters(s, *p);
@@ -203,6 +230,9 @@ void register_all() {
           bm_otsu_plane_binarize, &p, isa.first);
 #endif
     }
+    benchmark::RegisterBenchmark(("histogram_scratch/" + dims).c_str(), bm_histogram_scratch, &p);
+    benchmark::RegisterBenchmark(("otsu_plane_scratch/" + dims).c_str(), bm_otsu_plane_scratch,
+                                 &p);
 #if defined(RVK_WITH_ORACLES)
     benchmark::RegisterBenchmark(("opencv_calcHist/" + dims).c_str(), bm_cv_calc_hist, &p);
     benchmark::RegisterBenchmark(("opencv_threshold_otsu/" + dims).c_str(), bm_cv_threshold_otsu,

@@ -9,20 +9,16 @@
 #include <vector>
 
 #include "rvk/rvk.h"
+#include "tests/support/gray_patterns.h"
 #include "tests/support/isa.h"
 #include "tests/support/page_buffer.h"
 
 namespace {
 
+using rvk_test::count_plainly;
+using rvk_test::fill_gray;
 using rvk_test::GuardedPlane;
 using rvk_test::ScopedIsa;
-
-std::vector<uint32_t> count_plainly(const uint8_t* p, int64_t stride, int w, int h) {
-  std::vector<uint32_t> hist(256, 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) ++hist[p[y * stride + x]];
-  return hist;
-}
 
 std::vector<uint32_t> run(int32_t isa, const uint8_t* p, int64_t stride, int w, int h,
                           const rvk_rect* rect = nullptr) {
@@ -31,23 +27,6 @@ std::vector<uint32_t> run(int32_t isa, const uint8_t* p, int64_t stride, int w, 
   std::vector<uint32_t> hist(256, 0xDEADBEEF);
   EXPECT_EQ(rvk_histogram(p, stride, w, h, rect, hist.data()), RVK_OK);
   return hist;
-}
-
-// Content patterns: random, all 0, all 255, ramp, steps, runs of one random value.
-void fill(uint8_t* p, int64_t stride, int w, int h, int pattern, std::mt19937& rng) {
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      uint8_t v;
-      switch (pattern) {
-        case 0: v = static_cast<uint8_t>(rng()); break;
-        case 1: v = 0; break;
-        case 2: v = 255; break;
-        case 3: v = static_cast<uint8_t>(x + 3 * y); break;
-        case 4: v = static_cast<uint8_t>((x / 7) % 2 ? 200 : 20); break;
-        default: v = static_cast<uint8_t>((rng() % 16 == 0) ? rng() : 128); break;
-      }
-      p[y * stride + x] = v;
-    }
 }
 
 class HistogramIsa : public rvk_test::IsaTest {};
@@ -59,7 +38,7 @@ TEST(HistogramPortable, EqualsPlainCount) {
       for (int pattern = 0; pattern < 6; ++pattern) {
         const int64_t stride = w + (w % 3);
         std::vector<uint8_t> buf(static_cast<size_t>(stride * h));
-        fill(buf.data(), stride, w, h, pattern, rng);
+        fill_gray(buf.data(), stride, w, h, pattern, rng);
         EXPECT_EQ(run(RVK_ISA_PORTABLE, buf.data(), stride, w, h),
                   count_plainly(buf.data(), stride, w, h))
             << w << "x" << h << " pattern " << pattern;
@@ -73,7 +52,7 @@ TEST_P(HistogramIsa, SmallSizesPageEndsAndPatterns) {
       for (auto mode : {GuardedPlane::kEndAtPage, GuardedPlane::kStartAtPage}) {
         GuardedPlane plane(static_cast<size_t>(w), h, mode);
         const int pattern = (w + h) % 6;
-        fill(plane.data(), plane.stride(), w, h, pattern, rng);
+        fill_gray(plane.data(), plane.stride(), w, h, pattern, rng);
         const auto ref = count_plainly(plane.data(), plane.stride(), w, h);
         EXPECT_EQ(run(RVK_ISA_PORTABLE, plane.data(), plane.stride(), w, h), ref) << w << "x" << h;
         EXPECT_EQ(run(isa(), plane.data(), plane.stride(), w, h), ref) << w << "x" << h;
@@ -90,7 +69,7 @@ TEST_P(HistogramIsa, FrameSizesStridesMisalignment) {
         const int64_t stride = w + pad;
         std::vector<uint8_t> buf(static_cast<size_t>(stride * h + misalign));
         uint8_t* p = buf.data() + misalign;
-        fill(p, stride, w, h, (pad + misalign) % 6, rng);
+        fill_gray(p, stride, w, h, (pad + misalign) % 6, rng);
         const auto ref = run(RVK_ISA_PORTABLE, p, stride, w, h);
         EXPECT_EQ(run(isa(), p, stride, w, h), ref) << w << "x" << h;
       }
@@ -100,7 +79,7 @@ TEST_P(HistogramIsa, Rectangles) {
   std::mt19937 rng(4);
   const int w = 101, h = 37;
   std::vector<uint8_t> buf(static_cast<size_t>(w * h));
-  fill(buf.data(), w, w, h, 0, rng);
+  fill_gray(buf.data(), w, w, h, 0, rng);
   for (int iter = 0; iter < 500; ++iter) {
     rvk_rect r;
     r.x = static_cast<int32_t>(rng() % (w + 1));
@@ -113,7 +92,7 @@ TEST_P(HistogramIsa, Rectangles) {
   }
   // A rectangle that reaches the plane's last byte, on a page-end plane.
   GuardedPlane plane(64, 3, GuardedPlane::kEndAtPage);
-  fill(plane.data(), plane.stride(), 64, 3, 0, rng);
+  fill_gray(plane.data(), plane.stride(), 64, 3, 0, rng);
   const rvk_rect r{13, 1, 51, 2};
   EXPECT_EQ(run(isa(), plane.data(), plane.stride(), 64, 3, &r),
             count_plainly(plane.row(1) + 13, plane.stride(), 51, 2));

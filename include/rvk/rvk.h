@@ -484,6 +484,33 @@ RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* re
 RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t width,
                                int32_t height, const rvk_rect* rect, rvk_otsu_result* result);
 
+/* The same histogram and Otsu results through a caller's scratch buffer, about 1.5x faster on
+ * regions of 640x480 pixels and more (a 256 KiB table that counts two adjacent pixels per
+ * increment; regions under 98 304 pixels are counted as rvk_histogram does, without the
+ * scratch). No allocation, nothing kept between calls:
+ *
+ *   rvk_histogram_scratch_bytes(): the bytes of scratch these functions need (262208 in this
+ *     version; always ask, it may change). Never fails.
+ *   rvk_histogram_with_scratch(): rvk_histogram (same rules, same output, same errors, in the
+ *     same order; RVK_ERR_NULL_POINTER also for scratch), then RVK_ERR_BUFFER_TOO_SMALL
+ *     (scratch_bytes < rvk_histogram_scratch_bytes(), even for a region that would not use
+ *     it), RVK_ERR_OVERLAP (the first rvk_histogram_scratch_bytes() bytes of scratch overlap
+ *     the plane or hist).
+ *   rvk_otsu_plane_with_scratch(): rvk_otsu_plane likewise (result in place of hist).
+ *
+ * scratch: any alignment, any content on entry; the library reads and writes only its first
+ * rvk_histogram_scratch_bytes() bytes and leaves them unspecified. One buffer per concurrent
+ * call (a buffer may not be shared by two threads at once). On an error scratch is untouched. */
+RVK_API int64_t rvk_histogram_scratch_bytes(void);
+RVK_API int32_t rvk_histogram_with_scratch(const uint8_t* src, int64_t src_stride, int32_t width,
+                                           int32_t height, const rvk_rect* rect,
+                                           uint32_t hist[256], void* scratch,
+                                           int64_t scratch_bytes);
+RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stride, int32_t width,
+                                            int32_t height, const rvk_rect* rect,
+                                            rvk_otsu_result* result, void* scratch,
+                                            int64_t scratch_bytes);
+
 /* Otsu on a list of `count` values (the ball check uses 20). count 0 is valid (no threshold;
  * samples may then be NULL). Errors: RVK_ERR_NULL_POINTER (result; samples when count != 0),
  * RVK_ERR_BAD_SIZE (count < 0), RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_OVERLAP (result overlaps the

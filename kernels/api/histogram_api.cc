@@ -98,6 +98,29 @@ void write_result(const OtsuResult& r, rvk_otsu_result* out, uint32_t size) {
                 reinterpret_cast<const uint8_t*>(&full) + begin, end - begin);
 }
 
+// The last checks of the *_with_scratch entry points (pointers, region and out's struct size
+// already checked): `out` (out_bytes) clear of the plane, then the scratch big enough and its
+// used bytes clear of the plane and of out.
+int32_t check_out_and_scratch(const PlaneRef& plane, const void* out, uint32_t out_bytes,
+                              const void* scratch, int64_t scratch_bytes) {
+  if (planes_overlap(plane, PlaneRef{out, out_bytes, static_cast<int32_t>(out_bytes), 1, 1}))
+    return RVK_ERR_OVERLAP;
+  if (scratch_bytes < kPairScratchBytes) return RVK_ERR_BUFFER_TOO_SMALL;
+  const PlaneRef s{scratch, kPairScratchBytes, static_cast<int32_t>(kPairScratchBytes), 1, 1};
+  if (planes_overlap(plane, s) || ranges_overlap(scratch, kPairScratchBytes, out, out_bytes))
+    return RVK_ERR_OVERLAP;
+  return RVK_OK;
+}
+
+// The histogram of a checked region with scratch: the pair table, or the banks when the region
+// is too small for the table to pay.
+void histogram_with_scratch(const Region& r, void* scratch, uint32_t hist[256]) {
+  if (static_cast<int64_t>(r.width) * r.height < kPairMinPixels)
+    histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
+  else
+    histogram_region_pairs(r.data, r.stride, r.width, r.height, scratch, hist);
+}
+
 }  // namespace
 }  // namespace rvk
 
@@ -145,6 +168,44 @@ RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t w
     return RVK_ERR_OVERLAP;
   uint32_t hist[256];
   histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
+  write_result(otsu_from_histogram(hist), result, size);
+  return RVK_OK;
+}
+
+RVK_API int64_t rvk_histogram_scratch_bytes(void) { return rvk::kPairScratchBytes; }
+
+RVK_API int32_t rvk_histogram_with_scratch(const uint8_t* src, int64_t src_stride, int32_t width,
+                                           int32_t height, const rvk_rect* rect,
+                                           uint32_t hist[256], void* scratch,
+                                           int64_t scratch_bytes) {
+  using namespace rvk;
+  if (!src || !hist || !scratch) return RVK_ERR_NULL_POINTER;
+  Region r;
+  int32_t st = check_region(src, src_stride, width, height, rect, &r);
+  if (st != RVK_OK) return st;
+  st = check_out_and_scratch(PlaneRef{src, src_stride, width, height, 1}, hist, 1024, scratch,
+                             scratch_bytes);
+  if (st != RVK_OK) return st;
+  histogram_with_scratch(r, scratch, hist);
+  return RVK_OK;
+}
+
+RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stride, int32_t width,
+                                            int32_t height, const rvk_rect* rect,
+                                            rvk_otsu_result* result, void* scratch,
+                                            int64_t scratch_bytes) {
+  using namespace rvk;
+  if (!src || !result || !scratch) return RVK_ERR_NULL_POINTER;
+  Region r;
+  int32_t st = check_region(src, src_stride, width, height, rect, &r);
+  if (st != RVK_OK) return st;
+  uint32_t size;
+  if ((st = result_size(result, &size)) != RVK_OK) return st;
+  st = check_out_and_scratch(PlaneRef{src, src_stride, width, height, 1}, result, size, scratch,
+                             scratch_bytes);
+  if (st != RVK_OK) return st;
+  uint32_t hist[256];
+  histogram_with_scratch(r, scratch, hist);
   write_result(otsu_from_histogram(hist), result, size);
   return RVK_OK;
 }

@@ -44,6 +44,29 @@ const IsaTable<HistogramRowFn>& histogram_table();
 void histogram_region(HistogramRowFn row, const uint8_t* src, int64_t stride, int32_t width,
                       int32_t height, uint32_t hist[256]);
 
+// The pair-table histogram (rvk_histogram_with_scratch, kernels/common/histogram_pairs.cc).
+// Each row is read as 16-bit words, one per pair of adjacent pixels (p, q), and the word is
+// counted in a table of 65536 uint32 counters: one increment per two pixels, where the banks
+// above need one per pixel (the loads and stores of the increments are the limit there). A
+// table cell stands for one pixel of each of its two byte values, whichever byte came first:
+// hist[v] = (sum of row v) + (sum of column v), so the byte order of the load does not matter.
+// An odd row's last pixel is counted on its own. uint32 needs no flushing (at most UINT32_MAX
+// pixels, so every cell, row and column sum fits). One scalar kernel for every ISA: the 16-bit
+// index loads are already the cheapest feed (measured against 64-bit words split in registers
+// or from 32-byte vectors: slower), and a vector unit has nothing else to do here.
+constexpr int kPairCells = 65536;
+// Scratch bytes the caller provides: the table plus room to align it to 64 bytes.
+constexpr int64_t kPairScratchBytes = int64_t{kPairCells} * 4 + 64;
+// Below this many pixels histogram_region with the banks is used instead: the table's fixed
+// cost (zeroing and summing 256 KiB, ~5 us) ate the gain on a 320x240 real frame (76 800
+// pixels: 19.7 vs 19.4 us on the development machine); 640x480 gains 1.5x.
+constexpr int64_t kPairMinPixels = 98304;
+
+// Histogram of a validated region (as histogram_region) through the pair table at
+// `scratch` (kPairScratchBytes bytes, any alignment, any content; overwritten).
+void histogram_region_pairs(const uint8_t* src, int64_t stride, int32_t width, int32_t height,
+                            void* scratch, uint32_t hist[256]);
+
 }  // namespace rvk
 
 #endif  // RVK_KERNELS_COMMON_HISTOGRAM_H
