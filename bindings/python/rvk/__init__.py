@@ -26,7 +26,8 @@ from .cns import cns, cns_signed
 from .hcl import HclTable, hcl_planes
 from .demo import render_demo_frame
 from .split import split
-from .otsu import OtsuResult, histogram, otsu, otsu_histogram, otsu_plane, otsu_samples
+from .otsu import (HistogramScratch, OtsuResult, histogram, otsu, otsu_histogram, otsu_plane,
+                   otsu_samples)
 from ._capi import BallCheckParams, BallGrid
 from .ball import (BallCheck, BallTable, BallTableInfo, Camera, ball_check, ball_check_batch,
                    ball_check_camera, ball_check_camera_batch, ball_sample_points)
@@ -44,7 +45,8 @@ __all__ = ["ABI_VERSION", "CnsParams", "Error", "LibraryError", "Rect", "SplitPa
            "abi_version", "compiled_isas", "get_isa", "isa_name", "library_path",
            "render_demo_frame", "selected_isa", "set_isa", "split", "status_string",
            "supported_isas", "version",
-           "OtsuResult", "histogram", "otsu", "otsu_histogram", "otsu_plane", "otsu_samples",
+           "HistogramScratch", "OtsuResult", "histogram", "otsu", "otsu_histogram", "otsu_plane",
+           "otsu_samples",
            "BallCheck", "BallCheckParams", "BallGrid", "BallTable", "BallTableInfo", "Camera",
            "ball_check", "ball_check_batch", "ball_check_camera", "ball_check_camera_batch",
            "ball_sample_points"]

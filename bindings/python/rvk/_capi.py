@@ -491,6 +491,9 @@ FUNCTIONS = (
     ("rvk_otsu_histogram", i32, (c_void_p, _OTSU_P)),
     ("rvk_otsu_plane", i32, (u8p, i64, i32, i32, _RECT_P, _OTSU_P)),
     ("rvk_otsu_samples", i32, (u8p, i32, _OTSU_P)),
+    ("rvk_histogram_scratch_bytes", i64, ()),
+    ("rvk_histogram_with_scratch", i32, (u8p, i64, i32, i32, _RECT_P, c_void_p, c_void_p, i64)),
+    ("rvk_otsu_plane_with_scratch", i32, (u8p, i64, i32, i32, _RECT_P, _OTSU_P, c_void_p, i64)),
     # §5 ball-pattern table
     ("rvk_ball_sample_points", i32, (c_void_p,)),
     ("rvk_ball_table_create", i32, (POINTER(c_void_p),)),

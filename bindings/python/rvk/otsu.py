@@ -5,6 +5,8 @@
     r = rvk.otsu(gray, rect=(x, y, w, h))       # a rectangle (must lie inside the plane)
     r = rvk.otsu_histogram(hist)                # 256 counts
     r = rvk.otsu_samples(b"\\x10\\x80\\xf0")       # a short list of uint8 values
+    s = rvk.HistogramScratch()                  # 256 KiB, reusable (one per thread at a time):
+    hist = rvk.histogram(gray, scratch=s)       # the same counts, ~1.5x faster on 640x480 frames
 
 The threshold t splits dark (<= t) from bright (> t); among the t with both classes non-empty it
 maximises S_dark^2 / n_dark + S_bright^2 / n_bright, compared exactly, the lowest t on ties.
@@ -42,6 +44,26 @@ class OtsuResult:
                    r.mean_dark, r.mean_bright)
 
 
+class HistogramScratch:
+    """Scratch memory for histogram(..., scratch=) and otsu_plane(..., scratch=)
+    (rvk_histogram_with_scratch / rvk_otsu_plane_with_scratch): allocate once, reuse per frame;
+    one call at a time may use it."""
+
+    def __init__(self):
+        self.nbytes = int(lib.rvk_histogram_scratch_bytes())
+        self._buf = ctypes.create_string_buffer(self.nbytes)
+
+    def _args(self):
+        return ctypes.addressof(self._buf), self.nbytes
+
+
+def _scratch_args(scratch):
+    if not isinstance(scratch, HistogramScratch):
+        raise TypeError("scratch: expected rvk.HistogramScratch or None, got %s"
+                        % type(scratch).__name__)
+    return scratch._args()
+
+
 def _rect_ref(rect):
     """ctypes pointer argument for `rect`: None (whole plane), an rvk.Rect or (x, y, w, h)."""
     if rect is None:
@@ -60,8 +82,9 @@ def _rect_ref(rect):
     return ctypes.byref(Rect(*(int32(v, "rect[%d]" % i) for i, v in enumerate(fields))))
 
 
-def histogram(gray, rect=None, *, width=None, height=None, stride=None):
-    """Histogram of a W x H gray plane, or of the rectangle `rect` of it (rvk_histogram).
+def histogram(gray, rect=None, *, width=None, height=None, stride=None, scratch=None):
+    """Histogram of a W x H gray plane, or of the rectangle `rect` of it (rvk_histogram; with
+    scratch=rvk.HistogramScratch(): rvk_histogram_with_scratch, the same counts).
 
     gray   numpy uint8 (H, W) with contiguous rows, any row stride; or a bytes-like object with
            width=, height= (and stride= for padded rows).
@@ -70,6 +93,7 @@ def histogram(gray, rect=None, *, width=None, height=None, stride=None):
     Returns numpy uint32 (256,) (a list of 256 ints without numpy).
     """
     rref = _rect_ref(rect)
+    sargs = _scratch_args(scratch) if scratch is not None else None
     if np is not None:
         out = np.zeros(HIST_BINS, np.uint32)
         ptr = out.__array_interface__["data"][0]
@@ -79,27 +103,34 @@ def histogram(gray, rect=None, *, width=None, height=None, stride=None):
     exports = Exports()
     try:
         src, st, w, h = plane_in(gray, "gray", 1, width, height, stride, exports)
-        status = lib.rvk_histogram(src, st, w, h, rref, ptr)
+        if sargs is None:
+            status = lib.rvk_histogram(src, st, w, h, rref, ptr)
+        else:
+            status = lib.rvk_histogram_with_scratch(src, st, w, h, rref, ptr, *sargs)
     finally:
         exports.release()
     if status:
-        raise Error(status, "rvk_histogram")
+        raise Error(status, "rvk_histogram" if sargs is None else "rvk_histogram_with_scratch")
     return out if np is not None else list(out)
 
 
-def otsu_plane(gray, rect=None, *, width=None, height=None, stride=None):
-    """Otsu over the pixels of a gray plane or a rectangle of it (rvk_otsu_plane); arguments as
-    histogram()."""
+def otsu_plane(gray, rect=None, *, width=None, height=None, stride=None, scratch=None):
+    """Otsu over the pixels of a gray plane or a rectangle of it (rvk_otsu_plane, or with
+    scratch= rvk_otsu_plane_with_scratch); arguments as histogram()."""
     rref = _rect_ref(rect)
+    sargs = _scratch_args(scratch) if scratch is not None else None
     r = _COtsuResult()
     exports = Exports()
     try:
         src, st, w, h = plane_in(gray, "gray", 1, width, height, stride, exports)
-        status = lib.rvk_otsu_plane(src, st, w, h, rref, ctypes.byref(r))
+        if sargs is None:
+            status = lib.rvk_otsu_plane(src, st, w, h, rref, ctypes.byref(r))
+        else:
+            status = lib.rvk_otsu_plane_with_scratch(src, st, w, h, rref, ctypes.byref(r), *sargs)
     finally:
         exports.release()
     if status:
-        raise Error(status, "rvk_otsu_plane")
+        raise Error(status, "rvk_otsu_plane" if sargs is None else "rvk_otsu_plane_with_scratch")
     return OtsuResult._from_c(r)
 
 
@@ -225,5 +256,5 @@ def otsu(data, rect=None, *, width=None, height=None, stride=None):
                      "or rvk.otsu_histogram (256 counts)" % n)
 
 
-__all__ = ["HIST_BINS", "OtsuResult", "histogram", "otsu", "otsu_histogram", "otsu_plane",
+__all__ = ["HIST_BINS", "HistogramScratch", "OtsuResult", "histogram", "otsu", "otsu_histogram", "otsu_plane",
            "otsu_samples"]

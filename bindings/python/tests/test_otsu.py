@@ -176,3 +176,23 @@ def test_errors(np):
         rvk.histogram(b"", width=0, height=1)
     assert e.value.status == rvk.ERR_BAD_SIZE
     assert rvk.otsu(np.array([3, 9], np.uint8)).threshold == 3  # 1-D uint8: samples
+
+
+def test_histogram_and_otsu_plane_with_scratch_equal_plain():
+    np = pytest.importorskip("numpy")
+    rng = np.random.default_rng(7)
+    s = rvk.HistogramScratch()
+    assert s.nbytes >= 65536 * 4
+    for shape in [(480, 640), (700, 150), (7, 9), (401, 333)]:
+        for gray in (rng.integers(0, 256, shape, dtype=np.uint8),
+                     np.full(shape, 200, np.uint8),
+                     np.where(rng.integers(0, 2, shape) == 1, 100, 160).astype(np.uint8)):
+            assert (rvk.histogram(gray, scratch=s) == rvk.histogram(gray)).all()
+            assert rvk.otsu_plane(gray, scratch=s) == rvk.otsu_plane(gray)
+            rect = (3, 2, shape[1] - 5, shape[0] - 2)
+            assert (rvk.histogram(gray, rect, scratch=s) == rvk.histogram(gray, rect)).all()
+            assert rvk.otsu_plane(gray, rect, scratch=s) == rvk.otsu_plane(gray, rect)
+    with pytest.raises(TypeError):
+        rvk.histogram(np.zeros((4, 4), np.uint8), scratch=bytearray(1 << 18))
+    with pytest.raises(rvk.Error):
+        rvk.otsu_plane(np.zeros((4, 4), np.uint8), (0, 0, 5, 1), scratch=s)
