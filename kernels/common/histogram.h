@@ -31,6 +31,20 @@ struct HistogramBanks {
   alignas(64) uint32_t bin[kHistogramBanks][kHistogramBankStride];  // [k][v], v < 256 used
 };
 
+// Byte j of w into bank j, written out so that every shift is a constant at any -O level; the
+// step every row kernel is built of. `static`: each ISA's file keeps its own copy, compiled
+// with its own flags (one shared out-of-line copy could carry AVX2 code into the baseline).
+static inline void count_word(uint64_t w, uint32_t (*b)[kHistogramBankStride]) {
+  ++b[0][w & 255];
+  ++b[1][(w >> 8) & 255];
+  ++b[2][(w >> 16) & 255];
+  ++b[3][(w >> 24) & 255];
+  ++b[4][(w >> 32) & 255];
+  ++b[5][(w >> 40) & 255];
+  ++b[6][(w >> 48) & 255];
+  ++b[7][w >> 56];
+}
+
 // Adds the `width` (>= 1) bytes at src to `banks`. Reads exactly those bytes.
 using HistogramRowFn = void (*)(const uint8_t* src, int32_t width, HistogramBanks* banks);
 

@@ -17,18 +17,6 @@ namespace {
 
 constexpr int kBlock = 32;
 
-// Byte j of w into bank j, written out so that every shift is a constant at any -O level.
-inline void count_word(uint64_t w, uint32_t (*b)[kHistogramBankStride]) {
-  ++b[0][w & 255];
-  ++b[1][(w >> 8) & 255];
-  ++b[2][(w >> 16) & 255];
-  ++b[3][(w >> 24) & 255];
-  ++b[4][(w >> 32) & 255];
-  ++b[5][(w >> 40) & 255];
-  ++b[6][(w >> 48) & 255];
-  ++b[7][w >> 56];
-}
-
 inline void count_block(const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
   const uint64x2_t v0 = vreinterpretq_u64_u8(vld1q_u8(p)), v1 = vreinterpretq_u64_u8(vld1q_u8(p + 16));
   count_word(vgetq_lane_u64(v0, 0), b);
