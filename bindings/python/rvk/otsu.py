@@ -6,7 +6,7 @@
     r = rvk.otsu_histogram(hist)                # 256 counts
     r = rvk.otsu_samples(b"\\x10\\x80\\xf0")       # a short list of uint8 values
     s = rvk.HistogramScratch()                  # 256 KiB, reusable (one per thread at a time):
-    hist = rvk.histogram(gray, scratch=s)       # the same counts, ~1.5x faster on 640x480 frames
+    hist = rvk.histogram(gray, scratch=s)       # the same counts, faster on frames >= 640x480
 
 The threshold t splits dark (<= t) from bright (> t); among the t with both classes non-empty it
 maximises S_dark^2 / n_dark + S_bright^2 / n_bright, compared exactly, the lowest t on ties.
