@@ -41,52 +41,55 @@ class CnsG : public rvk_test::IsaTest {
   }
 };
 
-// Every |s| in 0..1020 against every V in 0..65536, reference by the definition: for fixed s
-// the unclamped k only falls as V grows, so it is walked down (exact int64 products).
-TEST_P(CnsG, ExhaustiveEverySAgainstEveryVUpTo65536) {
-  const int32_t vmax = 65536;
-  std::vector<int32_t> v(vmax + 1);
-  for (int32_t i = 0; i <= vmax; ++i) v[i] = i;
+// Every |s| in 0..1020 against every V in 2 s^2 .. 2 s^2 + 65536 (V >= 2 s^2 is every pair the
+// sums can give, kernels/common/cns.h; t = 128 at the start), reference by the definition: for
+// fixed s the unclamped k only falls as V grows, so it is walked down (exact int64 products).
+TEST_P(CnsG, ExhaustiveEverySAgainstEveryVWithin65536OfTheLeast) {
+  const int32_t span = 65536;
   int errors = 0;
   for (int a = 0; a <= rvk::cns_math::kMaxS && errors < 10; ++a) {
+    const int32_t base = 2 * a * a;
+    std::vector<int32_t> v(span + 1);
+    for (int32_t i = 0; i <= span; ++i) v[i] = base + i;
     const std::vector<int16_t> s(v.size(), static_cast<int16_t>(a));
     const std::vector<int8_t> g = run(s, v);
     const int64_t rhs = 131072ll * a * a;
     int64_t k = 1 << 18;  // walked down to the largest k with (2k-1)^2 V <= rhs
-    for (int32_t i = 0; i <= vmax; ++i) {
+    for (int32_t i = 0; i <= span; ++i) {
       int expect = 0;
-      if (i > 0) {
-        while (k > 0 && (2 * k - 1) * (2 * k - 1) * static_cast<int64_t>(i) > rhs) --k;
+      if (v[i] > 0) {
+        while (k > 0 && (2 * k - 1) * (2 * k - 1) * static_cast<int64_t>(v[i]) > rhs) --k;
         expect = k > 127 ? 127 : static_cast<int>(k);
       }
       if (g[i] != expect && ++errors <= 10)
-        ADD_FAILURE() << "s=" << a << " V=" << i << " got " << int(g[i]) << " want " << expect;
+        ADD_FAILURE() << "s=" << a << " V=" << v[i] << " got " << int(g[i]) << " want " << expect;
     }
   }
 }
 
-// The V within 3 of every boundary 131072 s^2 / (2k-1)^2 (k = 1..129), both signs of s, plus
-// random (s, V) over the whole reachable range.
+// The V within 3 of every boundary 131072 s^2 / (2k-1)^2 (k = 1..128), both signs of s, plus
+// random (s, V) over the whole reachable range (V >= 2 s^2).
 std::vector<std::pair<int16_t, int32_t>> boundary_cases() {
   std::vector<std::pair<int16_t, int32_t>> c;
   for (int a = 1; a <= rvk::cns_math::kMaxS; ++a)
-    for (int k = 1; k <= 129; ++k) {
+    for (int k = 1; k <= 128; ++k) {
       const int64_t vb = 131072ll * a * a / ((2 * k - 1) * (2 * k - 1));
       for (int64_t dv = -3; dv <= 3; ++dv) {
         const int64_t vv = vb + dv;
-        if (vv < 0 || vv > rvk::cns_math::kMaxV) continue;
+        if (vv < 2ll * a * a || vv > rvk::cns_math::kMaxV) continue;
         c.push_back({static_cast<int16_t>(a), static_cast<int32_t>(vv)});
         c.push_back({static_cast<int16_t>(-a), static_cast<int32_t>(vv)});
       }
     }
   std::mt19937 rng(7);
-  for (int i = 0; i < 1000000; ++i)
-    c.push_back({static_cast<int16_t>(static_cast<int>(rng() % 2041) - 1020),
-                 static_cast<int32_t>(rng() % (rvk::cns_math::kMaxV + 1))});
+  for (int i = 0; i < 1000000; ++i) {
+    const int sv = static_cast<int>(rng() % 2041) - 1020, least = 2 * sv * sv;
+    c.push_back({static_cast<int16_t>(sv),
+                 static_cast<int32_t>(least + rng() % (rvk::cns_math::kMaxV - least + 1))});
+  }
   c.push_back({1020, rvk::cns_math::kMaxV});
-  c.push_back({-1020, 1});
+  c.push_back({-1020, 2 * 1020 * 1020});
   c.push_back({0, 0});
-  c.push_back({1020, 0});
   return c;
 }
 
@@ -124,32 +127,31 @@ TEST(CnsG, ExhaustiveDefinitionEqualsRoundedSqrt) {
 // Scalar model of the SIMD scheme of kernels/common/cns.h with the rsqrt result replaced by
 // (1 + e) / sqrt(x), e anywhere in the architectural bound |e| <= 1.5 * 2^-12: the exact
 // correction must absorb any such approximation (this is the argument that makes the SIMD
-// paths give the same bytes on every vendor's rsqrtps). Both fraction widths the SIMD paths use
-// (J = 8: SSSE3, J = 9: AVX2) are modelled.
-template <int J>
-int model_g(int s, int32_t v, double e) {
-  using Scheme = rvk::cns_math::G<J>;
-  constexpr float kRScale = Scheme::kRScale, kUBias = Scheme::kUBias;
-  constexpr int kJ = Scheme::kJ;
-  constexpr int32_t kFracMask = Scheme::kFracMask, kUMax = Scheme::kUMax;
+// paths give the same bytes on every vendor's rsqrtps). Both magic constants (x and y halves of
+// a lane) are modelled.
+int model_g(int s, int32_t v, double e, bool y) {
+  using G = rvk::cns_math::G;
   const int32_t a = std::abs(s);
   const float vf = static_cast<float>(v > 1 ? v : 1);
   const float y0 = static_cast<float>((1.0 + e) / std::sqrt(static_cast<double>(vf)));
   volatile float t = vf * y0;
   t = t * y0;
   const float ee = 3.0f - t;
-  volatile float r = y0 * kRScale;
+  volatile float r = y0 * G::kRScale;
   r = r * ee;
   volatile float tf = static_cast<float>(a) * r;
-  tf = tf + kUBias;
-  int32_t u = static_cast<int32_t>(tf);
-  u = u > kUMax ? kUMax : u;  // the narrowing saturation
-  int32_t m = u >> kJ;
-  if ((u & kFracMask) == 0) {
+  tf = tf + (y ? G::kMagicY : G::kMagic);  // rounds to an integer (round to nearest even)
+  uint32_t bits;
+  std::memcpy(&bits, const_cast<const float*>(&tf), sizeof bits);
+  // the 16-bit half of the lane: y's offset 0xB500 cancels against x's exponent bits 0x4B00
+  const int32_t u = static_cast<int32_t>(((bits - G::kExpBits) + (y ? 0x4B00u : 0u)) & 0xFFFFu);
+  int32_t m = u >> G::kJ;
+  if ((u & 255) == 0) {
     const uint32_t d = static_cast<uint32_t>(2 * m - 1);
     const uint32_t rr = 131072u * static_cast<uint32_t>(a * a) - d * d * static_cast<uint32_t>(v);
     if (static_cast<int32_t>(rr) < 0) --m;
   }
+  if (m > 127) m = 127;  // the int16 -> int8 saturation
   if (v == 0) return 0;
   return s < 0 ? -m : m;
 }
@@ -160,10 +162,10 @@ TEST(CnsG, ExhaustiveSimdSchemeExactForAnyRsqrtWithinItsBound) {
     int errors = 0;
     for (const auto& p : boundary_cases()) {
       const int expect = spec_g(p.first, p.second);
-      const int got8 = model_g<8>(p.first, p.second, e), got9 = model_g<9>(p.first, p.second, e);
-      if ((got8 != expect || got9 != expect) && ++errors <= 5)
-        ADD_FAILURE() << "e=" << e << " s=" << p.first << " V=" << p.second << " got " << got8
-                      << " (J=8), " << got9 << " (J=9)";
+      const int gx = model_g(p.first, p.second, e, false), gy = model_g(p.first, p.second, e, true);
+      if ((gx != expect || gy != expect) && ++errors <= 5)
+        ADD_FAILURE() << "e=" << e << " s=" << p.first << " V=" << p.second << " got " << gx
+                      << " (x), " << gy << " (y)";
     }
   }
 }

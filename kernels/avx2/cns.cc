@@ -14,9 +14,7 @@ namespace {
 
 using namespace cns_simd;
 
-// g with 9 fraction bits: u is narrowed with unsigned saturation (vpackusdw), which halves the
-// share of rounding-ambiguous pixels against the SSSE3 path's 8 bits.
-using G = cns_math::G<9>;
+using G = cns_math::G;
 static_assert(cns_math::kSimdChunk % kPixels == 0, "chunks are whole blocks");
 
 // Column transforms v0 = u + 2m + d, v1 = d - u, v2 = u - 2m + d of one chunk (cns.h), column j
@@ -48,45 +46,44 @@ inline F32 recip(const V32& v) {
   return {rsqrt_nr(lo, s), rsqrt_nr(hi, s)};
 }
 
-// m - 1 in the lanes of `amb` where (2m-1)^2 V > 131072 a^2, else m (exact; see cns.h).
-inline V16 correct(V16 m, V16 a, V16 amb, const V32& v) {
-  const __m256i zero = _mm256_setzero_si256();
-  const V16 d = sub(twice(m), _mm256_set1_epi16(1));
-  const V16 d2 = _mm256_mullo_epi16(d, d);  // (2m-1)^2 <= 253^2 < 2^16: exact as unsigned
-  // 131072 * a^2 mod 2^32 = ((2 a^2) mod 2^16) * 2^16
-  const V16 a2 = _mm256_slli_epi16(_mm256_mullo_epi16(a, a), 1);
-  // (2m-1)^2 V mod 2^32 (vpmulld keeps the low 32 bits of the product)
-  const __m256i rlo = _mm256_sub_epi32(_mm256_unpacklo_epi16(zero, a2),
-                                       _mm256_mullo_epi32(v.lo, _mm256_unpacklo_epi16(d2, zero)));
-  const __m256i rhi = _mm256_sub_epi32(_mm256_unpackhi_epi16(zero, a2),
-                                       _mm256_mullo_epi32(v.hi, _mm256_unpackhi_epi16(d2, zero)));
-  const V16 below =
-      _mm256_and_si256(narrow({_mm256_srai_epi32(rlo, 31), _mm256_srai_epi32(rhi, 31)}), amb);
-  return add(m, below);
+// The candidates z of one half block with m - 1 where u's fraction is 0 and (2m-1)^2 V >
+// 131072 s^2 (exact; see cns.h). q: the (sx, sy) lanes, v: V, same layout. Rare.
+inline __m256i correct(__m256i z, __m256i q, __m256i v) {
+  const __m256i zero = _mm256_setzero_si256(), lo16 = _mm256_set1_epi32(0xFFFF);
+  const __m256i m = _mm256_srli_epi16(z, 8);  // m_x, m_y in the 16-bit halves
+  const __m256i d = _mm256_sub_epi16(_mm256_add_epi16(m, m), _mm256_set1_epi16(1));
+  const __m256i d2 = _mm256_mullo_epi16(d, d);  // (2m-1)^2 <= 255^2 < 2^16: exact as unsigned
+  // 131072 s^2 mod 2^32 = ((2 s^2) mod 2^16) * 2^16; vpmulld keeps the low 32 bits of (2m-1)^2 V
+  const __m256i s2 = _mm256_slli_epi16(_mm256_mullo_epi16(q, q), 1);
+  const __m256i rx = _mm256_sub_epi32(_mm256_slli_epi32(s2, 16),
+                                      _mm256_mullo_epi32(v, _mm256_and_si256(d2, lo16)));
+  const __m256i ry = _mm256_sub_epi32(_mm256_andnot_si256(lo16, s2),
+                                      _mm256_mullo_epi32(v, _mm256_srli_epi32(d2, 16)));
+  const __m256i ax = _mm256_cmpeq_epi32(_mm256_slli_epi32(z, 24), zero);  // fraction bytes 0
+  const __m256i ay = _mm256_cmpeq_epi32(_mm256_and_si256(z, _mm256_set1_epi32(0xFF0000)), zero);
+  const __m256i dx = _mm256_and_si256(_mm256_and_si256(_mm256_srai_epi32(rx, 31), ax),
+                                      _mm256_set1_epi32(0x100));
+  const __m256i dy = _mm256_and_si256(_mm256_and_si256(_mm256_srai_epi32(ry, 31), ay),
+                                      _mm256_set1_epi32(0x1000000));
+  return _mm256_sub_epi32(z, _mm256_or_si256(dx, dy));
 }
 
-// g(sx, V), g(sy, V) of SPEC §3 for 16 pixels, exactly (scheme and proof in cns.h).
-static_assert(G::kJ == 9, "low9_zero is the ambiguity test");
-
+// g(sx, V), g(sy, V) of SPEC §3 for 16 pixels, exactly (scheme and proof in cns.h), as the 32
+// output bytes at out. q: the (sx, sy) lanes.
 template <bool kZero>
-inline void g_pair(V16 sx, V16 sy, const V32& v, V16* gx, V16* gy) {
+inline void g_pair(const V32& q, const V32& v, uint8_t* out) {
   const F32 f = recip<kZero>(v);
-  const __m256 ubias = _mm256_set1_ps(G::kUBias);
-  const V16 ax = _mm256_abs_epi16(sx), ay = _mm256_abs_epi16(sy);
-  const V16 ux = scaled_trunc_satu(ax, f, ubias), uy = scaled_trunc_satu(ay, f, ubias);
-  V16 mx = _mm256_srli_epi16(ux, G::kJ), my = _mm256_srli_epi16(uy, G::kJ);
-  if (any_low9_zero(ux, uy)) {  // rare: some t + 1/2 lies within 2^-J above an integer
-    mx = correct(mx, ax, low9_zero(ux), v);
-    my = correct(my, ay, low9_zero(uy), v);
+  V32 z = {candidates(_mm256_abs_epi16(q.lo), f.lo), candidates(_mm256_abs_epi16(q.hi), f.hi)};
+  if (any_frac_zero(z.lo, z.hi)) {  // rare: some t + 1/2 lies within 2^-9 of an integer
+    z.lo = correct(z.lo, q.lo, v.lo);
+    z.hi = correct(z.hi, q.hi, v.hi);
   }
-  *gx = _mm256_sign_epi16(mx, sx);
-  *gy = _mm256_sign_epi16(my, sy);
-  if (kZero) {
+  if (kZero) {  // V = 0: g = 0 (m = 0)
     const __m256i zero = _mm256_setzero_si256();
-    const V16 vzero = narrow({_mm256_cmpeq_epi32(v.lo, zero), _mm256_cmpeq_epi32(v.hi, zero)});
-    *gx = _mm256_andnot_si256(vzero, *gx);
-    *gy = _mm256_andnot_si256(vzero, *gy);
+    z.lo = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.lo, zero), z.lo);
+    z.hi = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.hi, zero), z.hi);
   }
+  store_pairs(out, z, q);
 }
 
 // Output pixels i .. i+15 of the chunk from buffer columns i .. i+17; writes 32 bytes at out.
@@ -102,13 +99,13 @@ inline void pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
   const V16 sy = add(e1, t1), p21 = sub(e1, t1), p11x2 = twice(sub(r1, l1));
   const V16 e2 = add(l2, r2), t2 = twice(m2);
   const V16 p02 = add(e2, t2), p22 = sub(e2, t2), p12 = sub(r2, l2);
-  // V = 2 (sx^2 + p21^2 + sy^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2 + bias
-  const V32 v = add32(add32(twice32(add32(sum_sq(sx, p21), sum_sq(sy, p12))),
+  // V = 2 (sx^2 + sy^2 + p21^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2 + bias; the
+  // (sx, sy) pairs feed g too
+  const V32 q = interleave(sx, sy);
+  const V32 v = add32(add32(twice32(add32(sum_sq(q), sum_sq(p21, p12))),
                             add32(sum_sq(p20, p22), sum_sq(p02, p11x2))),
                       bias);
-  V16 gx, gy;
-  g_pair<kZero>(sx, sy, v, &gx, &gy);
-  store_pairs(out, gx, gy);
+  g_pair<kZero>(q, v, out);
 }
 
 template <bool kZero>
@@ -156,7 +153,7 @@ void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0
     row<false>(r0, r1, r2, x0, x1, p.bias, dst);
 }
 
-// The row kernel's g_pair on (s, V) directly (as both sx and sy).
+// The row kernel's g_pair on (s, V) directly (as both sx and sy; gx is kept).
 void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
   for (int32_t i = 0; i + kPixels <= n; i += kPixels) {
     const V16 sv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(s + i));
@@ -165,10 +162,9 @@ void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
     // V32 layout: lo = values 0-3 and 8-11, hi = 4-7 and 12-15
     const V32 vv = {_mm256_permute2x128_si256(v0, v1, 0x20),
                     _mm256_permute2x128_si256(v0, v1, 0x31)};
-    V16 gx, gy;
-    g_pair<true>(sv, sv, vv, &gx, &gy);
-    const __m256i g8 = _mm256_permute4x64_epi64(_mm256_packs_epi16(gx, gx), 0x08);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(g + i), _mm256_castsi256_si128(g8));
+    uint8_t out[2 * kPixels];
+    g_pair<true>(interleave(sv, sv), vv, out);
+    for (int j = 0; j < kPixels; ++j) g[i + j] = static_cast<int8_t>(out[2 * j] - 128);
   }
 }
 

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 
+#include "kernels/common/cns.h"
+
 namespace rvk {
 namespace avx2 {
 namespace cns_simd {
@@ -36,11 +38,13 @@ inline V16 add(V16 a, V16 b) { return _mm256_add_epi16(a, b); }
 inline V16 sub(V16 a, V16 b) { return _mm256_sub_epi16(a, b); }
 inline V16 twice(V16 a) { return _mm256_add_epi16(a, a); }
 
-// x*x + y*y per pixel, 32-bit (|x|, |y| < 2^15, pmaddwd on the interleaved pair).
-inline V32 sum_sq(V16 x, V16 y) {
-  const __m256i l = _mm256_unpacklo_epi16(x, y), h = _mm256_unpackhi_epi16(x, y);
-  return {_mm256_madd_epi16(l, l), _mm256_madd_epi16(h, h)};
+// (x, y) pairs per pixel, one 32-bit lane each (V32 layout).
+inline V32 interleave(V16 x, V16 y) {
+  return {_mm256_unpacklo_epi16(x, y), _mm256_unpackhi_epi16(x, y)};
 }
+// x*x + y*y per pixel of interleaved pairs, 32-bit (|x|, |y| < 2^15).
+inline V32 sum_sq(const V32& p) { return {_mm256_madd_epi16(p.lo, p.lo), _mm256_madd_epi16(p.hi, p.hi)}; }
+inline V32 sum_sq(V16 x, V16 y) { return sum_sq(interleave(x, y)); }
 inline V32 add32(V32 a, V32 b) {
   return {_mm256_add_epi32(a.lo, b.lo), _mm256_add_epi32(a.hi, b.hi)};
 }
@@ -49,8 +53,6 @@ inline V32 add32(V32 a, int32_t k) {
   const __m256i kk = _mm256_set1_epi32(k);
   return {_mm256_add_epi32(a.lo, kk), _mm256_add_epi32(a.hi, kk)};
 }
-// Narrows with signed saturation (int32 -> int16), back to pixel order.
-inline V16 narrow(V32 a) { return _mm256_packs_epi32(a.lo, a.hi); }
 
 // Approximate 1/sqrt(x), one Newton step without the 1/2 (folded into `scale`), times scale.
 // x >= 1. rsqrtps differs between CPU vendors; the caller corrects the result exactly.
@@ -59,33 +61,29 @@ inline __m256 rsqrt_nr(__m256 x, __m256 scale) {
   const __m256 e = _mm256_sub_ps(_mm256_set1_ps(3.0f), _mm256_mul_ps(_mm256_mul_ps(x, y0), y0));
   return _mm256_mul_ps(_mm256_mul_ps(y0, scale), e);
 }
-// min(trunc(a * f + bias), 65535) per pixel for 0 <= a < 2^15 and a * f + bias > 0 (the
-// products fit int32): the int32 -> uint16 saturation of vpackusdw is the clamp.
-inline V16 scaled_trunc_satu(V16 a, const F32& f, __m256 bias) {
-  const __m256i z = _mm256_setzero_si256();
-  const __m256 lo = _mm256_cvtepi32_ps(_mm256_unpacklo_epi16(a, z));
-  const __m256 hi = _mm256_cvtepi32_ps(_mm256_unpackhi_epi16(a, z));
-  return _mm256_packus_epi32(_mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(lo, f.lo), bias)),
-                             _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(hi, f.hi), bias)));
+// The lane (|sx| | |sy| << 16) of a pixel, times f, rounded by the magic adds of cns.h to
+// u_x + u_y * 2^16 (u = round(|s| f) + 128 in 16 bits each, no conversion back, no pack).
+inline __m256i candidates(__m256i a, __m256 f) {
+  const __m256 x = _mm256_cvtepi32_ps(_mm256_and_si256(a, _mm256_set1_epi32(0xFFFF)));
+  const __m256 y = _mm256_cvtepi32_ps(_mm256_srli_epi32(a, 16));
+  const __m256i ux = _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(x, f), _mm256_set1_ps(cns_math::G::kMagic)));
+  const __m256i uy = _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(y, f), _mm256_set1_ps(cns_math::G::kMagicY)));
+  return _mm256_add_epi32(ux, _mm256_slli_epi32(uy, 16));
 }
-// All ones in the 16-bit lanes whose low 9 bits are 0 (shifted out of the top otherwise).
-inline V16 low9_zero(V16 x) {
-  return _mm256_cmpeq_epi16(_mm256_slli_epi16(x, 7), _mm256_setzero_si256());
-}
-// Non-zero iff the low 9 bits of some 16-bit lane of x or y are 0.
-inline int any_low9_zero(V16 x, V16 y) {
-  const __m256i m = _mm256_min_epu16(_mm256_slli_epi16(x, 7), _mm256_slli_epi16(y, 7));
-  return _mm256_movemask_epi8(_mm256_cmpeq_epi16(m, _mm256_setzero_si256()));
+// Non-zero iff the fraction byte (bytes 0 and 2 of each lane) of some u in z0 or z1 is 0.
+inline int any_frac_zero(__m256i z0, __m256i z1) {
+  const __m256i zero = _mm256_cmpeq_epi8(_mm256_min_epu8(z0, z1), _mm256_setzero_si256());
+  return _mm256_movemask_epi8(zero) & 0x55555555;
 }
 
-// 32 output bytes (gx + 128, gy + 128) per pixel from gx, gy in [-127, 127]: packs gives
-// gx 0-7, gy 0-7 | gx 8-15, gy 8-15 per 128-bit lane, pshufb interleaves, xor adds 128.
-inline void store_pairs(uint8_t* out, V16 gx, V16 gy) {
-  const __m256i order = _mm256_setr_epi8(0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15, 0, 8,
-                                         1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
-  const __m256i b = _mm256_shuffle_epi8(_mm256_packs_epi16(gx, gy), order);
+// 32 output bytes (gx + 128, gy + 128) in pixel order from the candidates z (m in bytes 1 and
+// 3) and the (sx, sy) lanes q of the same V32 layout: the in-lane packs of the lo and hi halves
+// restore pixel order, their signed saturation is min(m, 127) and keeps the signs of s.
+inline void store_pairs(uint8_t* out, const V32& z, const V32& q) {
+  const __m256i m = _mm256_packs_epi16(_mm256_srli_epi16(z.lo, 8), _mm256_srli_epi16(z.hi, 8));
+  const __m256i g = _mm256_sign_epi8(m, _mm256_packs_epi16(q.lo, q.hi));
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
-                      _mm256_xor_si256(b, _mm256_set1_epi8(static_cast<char>(0x80))));
+                      _mm256_xor_si256(g, _mm256_set1_epi8(static_cast<char>(0x80))));
 }
 
 }  // namespace cns_simd

@@ -28,8 +28,9 @@ RVK_DECLARE_ALL_ISAS(void cns_row(const uint8_t* r0, const uint8_t* r1, const ui
                                   int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst))
 
 // Test hook: g(s[i], v[i]) for i < n, n a multiple of 16 (whole vectors of every ISA, so no
-// tail), |s| <= 1020, 0 <= v <= kCnsMaxV. The SIMD paths run exactly the code the row kernel
-// runs on (sx or sy, V), so the (s, V) domain can be swept directly.
+// tail), |s| <= 1020, 2 s^2 <= v <= kMaxV (every pair the sums give: V - bias >= 2 sx^2 and
+// 2 sy^2 by the Parseval form below). The SIMD paths run exactly the code the row kernel runs
+// on (sx or sy, V), so the (s, V) domain can be swept directly.
 RVK_DECLARE_ALL_ISAS(void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g))
 
 namespace cns_math {
@@ -66,43 +67,45 @@ inline int g(int s, int32_t v) {
 //   V - bias = 2 (sx^2 + p21^2 + sy^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2,
 // every p within +-2040 (16 bits), four pmaddwd per 32-bit vector, no cancellation.
 //
-// g, with J fraction bits (G<J> below: J = 8 where u is narrowed with signed saturation, SSSE3;
-// J = 9 with unsigned saturation, AVX2's vpackusdw; umax = 2^(J+7) - 1, the 16-bit maximum):
+// g, with 8 fraction bits, per pixel for both s = sx and s = sy (one 32-bit lane per pixel):
 //   vf = float(max(v, 1));  y0 = rsqrt_approx(vf);  y1 = y0 * (3 - vf * y0 * y0)  (one
-//   Newton step without its 1/2, folded into kRScale);  f = y1 * kRScale  (~ 2^J sqrt(32768/v));
-//   u = min(trunc(float(|s|) * f + kUBias), umax)  (int32 -> 16 bits with saturation)
-//   m = u >> J;  ambiguous = (u & (2^J - 1)) == 0
+//   Newton step without its 1/2, folded into kRScale);  f = y1 * kRScale  (~ 2^8 sqrt(32768/v));
+//   P = float(|s|) * f;  u = bits(P + kMagic) - bits(2^23)  (the add rounds to an integer:
+//   u = round_to_nearest_even(P) + 128, no conversion instruction, no saturation)
+//   m = u >> 8;  ambiguous = (u & 255) == 0
 //   if ambiguous and (131072*s^2 - (2m-1)^2 * v) mod 2^32, read as int32, is < 0:  m -= 1
-//   g = v == 0 ? 0 : sign(s) * m                                                (m <= 127)
+//   g = v == 0 ? 0 : sign(s) * min(m, 127)    (the min is the int16 -> int8 saturation)
+// u_x and u_y of a pixel share its lane as u_x + u_y * 2^16: kMagicY is kMagic + 0xB500, so
+// the bits of the y sum shifted up by 16 add (0xB500 + u_y) * 2^16 to the x sum's high half
+// 0x4B00 (the exponent of 2^23): 0x4B00 + 0xB500 = 2^16 wraps away, leaving u_y.
 //
 // Why this is exact. Let t = |s| sqrt(32768/v), k = floor(t + 1/2) (the SPEC's k before the
-// clamp) and t' the value the float arithmetic represents, u = floor((t' + 1/2 + 2^-(J+1)) 2^J)
-// before the saturation. rsqrtps has |relative error| <= 1.5 * 2^-12 on every x86 CPU (Intel
-// SDM; AMD meets the same bound), so after the Newton step the relative error is <= 1.5 *
-// (1.5 * 2^-12)^2 ~ 2.0e-7; float(v) (v < 2^25), the six float multiplies and subtractions and
-// the rounded constant add < 6e-7. Where t < 128 that is an absolute error e < 1e-4; the final
-// add (a result < 2^17 there, so it rounds by <= 2^-8 of the scaled value, <= 2^-16 of t) adds
-// next to nothing: together far below 2^-(J+1) (J <= 9: 2^-10 ~ 9.8e-4).
-//  * u >= umax = 127 * 2^J + 2^J - 1 (saturated or not): t' + 1/2 >= 128 - 2^-J - 2^-(J+1),
-//    so t + 1/2 > 127, k >= 127 and the result is m = 127; that fraction is not ambiguous.
-//  * not ambiguous: t' + 1/2 + 2^-(J+1) in [m + 2^-J, m + 1), so t + 1/2 in
-//    [m + 2^-(J+1) - e, m + 1 - 2^-(J+1) + e), inside (m, m + 1): k = m (<= 127).
-//  * ambiguous: t + 1/2 in (m - 2^-(J+1) - e, m + 2^-(J+1) + e): k is m or m - 1, and k = m
-//    iff (2m-1)^2 v <= 131072 s^2, i.e. iff R = 131072 s^2 - (2m-1)^2 v >= 0. There
-//    |2t - (2m-1)| < 2^-J + 2e < 0.0042 and 2t + 2m - 1 < 512, so |R| = v * |2t-(2m-1)| *
-//    (2t+2m-1) < 2.1e7 * 0.0042 * 512 < 4.6e7 < 2^31: the wrapped 32-bit difference has the
-//    right sign. m = 0 is never ambiguous (t >= 0 gives a fraction >= 2^(J-1)).
+// clamp) and t' = P / 2^8 the value the float arithmetic represents. rsqrtps has |relative
+// error| <= 1.5 * 2^-12 on every x86 CPU (Intel SDM; AMD meets the same bound), so after the
+// Newton step the relative error is <= 1.5 * (1.5 * 2^-12)^2 ~ 2.0e-7; float(v) (v < 2^25) and
+// the five float multiplies and subtraction < 6e-7 (P included). t <= 128 (V - bias >= 2 s^2 by
+// the Parseval form above), so |t' - t| = e < 1e-4. The magic add is exact but for its
+// rounding to an integer: P + kMagic < 2^24 (P < 2^15 + 1), where floats are the integers, so
+// u = round(P) + 128 = round(X), X = 2^8 (t' + 1/2), |u - X| <= 1/2 (ties either way), and
+// u <= 2^15 + 129 < 2^16 (bits 16-22 of the x sum are 0; the y sum's are shifted out).
+//  * not ambiguous, u in [256m + 1, 256m + 255]: X in [256m + 1/2, 256m + 255.5], so
+//    t + 1/2 in [m + 2^-9 - e, m + 1 - 2^-9 + e], inside (m, m + 1): k = m.
+//  * ambiguous, u = 256m: X in [256m - 1/2, 256m + 1/2], t + 1/2 in (m - 2^-9 - e,
+//    m + 2^-9 + e): k is m or m - 1, and k = m iff (2m-1)^2 v <= 131072 s^2, i.e. iff
+//    R = 131072 s^2 - (2m-1)^2 v >= 0. There |2t - (2m-1)| < 2^-8 + 2e < 0.0042 and
+//    2t + 2m - 1 < 512, so |R| = v * |2t-(2m-1)| * (2t+2m-1) < 2.1e7 * 0.0042 * 512 < 4.6e7 <
+//    2^31: the wrapped 32-bit difference has the right sign. m >= 1 there (u >= 128), so
+//    2m - 1 >= 1, (2m-1)^2 <= 255^2 < 2^16, and m - 1 >= 0 leaves the lane's other half alone.
+//  * m = 128 (t >= 127.5 - 2^-9 - e) gives k >= 127 either way: the saturation makes it 127.
 // tests/cns_exact_test.cc sweeps every |s| against every v up to 2^16 and every v within 3 of
 // each rounding boundary v = 131072 s^2 / (2k-1)^2 for every ISA, and runs this scheme in
-// scalar (both J) with y0 at both ends (and inside) of the rsqrt error bound.
-template <int J>
+// scalar with y0 at both ends (and inside) of the rsqrt error bound.
 struct G {
-  static_assert(J == 8 || J == 9, "16-bit u: 7 integer bits + J fraction bits, signed or not");
-  static constexpr int kJ = J;
-  static constexpr float kRScale = 0.5f * 181.01933598375617f * (1 << J);  // sqrt(32768)/2 * 2^J
-  static constexpr float kUBias = (1 << (J - 1)) + 0.5f;                   // (1/2 + 2^-(J+1)) 2^J
-  static constexpr int32_t kUMax = (128 << J) - 1;
-  static constexpr int32_t kFracMask = (1 << J) - 1;
+  static constexpr int kJ = 8;                                            // fraction bits of u
+  static constexpr float kRScale = 0.5f * 181.01933598375617f * (1 << kJ);  // sqrt(32768)/2 * 2^8
+  static constexpr float kMagic = 8388608.0f + 128.0f;                    // 2^23 + 2^7
+  static constexpr float kMagicY = kMagic + 46336.0f;                     // + 0xB500
+  static constexpr int32_t kExpBits = 0x4B000000;                         // bits(2^23)
 };
 
 // The SIMD row kernels work on chunks of this many output pixels (column transforms of the

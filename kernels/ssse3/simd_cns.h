@@ -8,6 +8,8 @@
 
 #include <cstdint>
 
+#include "kernels/common/cns.h"
+
 namespace rvk {
 namespace ssse3 {
 namespace cns_simd {
@@ -34,19 +36,17 @@ inline V16 add(V16 a, V16 b) { return _mm_add_epi16(a, b); }
 inline V16 sub(V16 a, V16 b) { return _mm_sub_epi16(a, b); }
 inline V16 twice(V16 a) { return _mm_add_epi16(a, a); }
 
-// x*x + y*y per pixel, 32-bit (|x|, |y| < 2^15, pmaddwd on the interleaved pair).
-inline V32 sum_sq(V16 x, V16 y) {
-  const __m128i l = _mm_unpacklo_epi16(x, y), h = _mm_unpackhi_epi16(x, y);
-  return {_mm_madd_epi16(l, l), _mm_madd_epi16(h, h)};
-}
+// (x, y) pairs per pixel, one 32-bit lane each (V32 layout).
+inline V32 interleave(V16 x, V16 y) { return {_mm_unpacklo_epi16(x, y), _mm_unpackhi_epi16(x, y)}; }
+// x*x + y*y per pixel of interleaved pairs, 32-bit (|x|, |y| < 2^15).
+inline V32 sum_sq(const V32& p) { return {_mm_madd_epi16(p.lo, p.lo), _mm_madd_epi16(p.hi, p.hi)}; }
+inline V32 sum_sq(V16 x, V16 y) { return sum_sq(interleave(x, y)); }
 inline V32 add32(V32 a, V32 b) { return {_mm_add_epi32(a.lo, b.lo), _mm_add_epi32(a.hi, b.hi)}; }
 inline V32 twice32(V32 a) { return {_mm_add_epi32(a.lo, a.lo), _mm_add_epi32(a.hi, a.hi)}; }
 inline V32 add32(V32 a, int32_t k) {
   const __m128i kk = _mm_set1_epi32(k);
   return {_mm_add_epi32(a.lo, kk), _mm_add_epi32(a.hi, kk)};
 }
-// Narrows with signed saturation (int32 -> int16), back to pixel order.
-inline V16 narrow(V32 a) { return _mm_packs_epi32(a.lo, a.hi); }
 
 // Approximate 1/sqrt(x), one Newton step without the 1/2 (folded into `scale`), times scale.
 // x >= 1. rsqrtps differs between CPU vendors; the caller corrects the result exactly.
@@ -55,18 +55,18 @@ inline __m128 rsqrt_nr(__m128 x, __m128 scale) {
   const __m128 e = _mm_sub_ps(_mm_set1_ps(3.0f), _mm_mul_ps(_mm_mul_ps(x, y0), y0));
   return _mm_mul_ps(_mm_mul_ps(y0, scale), e);
 }
-// min(trunc(a * f + bias), 32767) per pixel for 0 <= a < 2^15 (the products fit int32): the
-// int32 -> int16 signed saturation of packs is the clamp.
-inline V16 scaled_trunc_sat(V16 a, const F32& f, __m128 bias) {
-  const __m128i z = _mm_setzero_si128();
-  const __m128 lo = _mm_cvtepi32_ps(_mm_unpacklo_epi16(a, z));
-  const __m128 hi = _mm_cvtepi32_ps(_mm_unpackhi_epi16(a, z));
-  return _mm_packs_epi32(_mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(lo, f.lo), bias)),
-                         _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(hi, f.hi), bias)));
+// The lane (|sx| | |sy| << 16) of a pixel, times f, rounded by the magic adds of cns.h to
+// u_x + u_y * 2^16 (u = round(|s| f) + 128 in 16 bits each, no conversion back, no pack).
+inline __m128i candidates(__m128i a, __m128 f) {
+  const __m128 x = _mm_cvtepi32_ps(_mm_and_si128(a, _mm_set1_epi32(0xFFFF)));
+  const __m128 y = _mm_cvtepi32_ps(_mm_srli_epi32(a, 16));
+  const __m128i ux = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(x, f), _mm_set1_ps(cns_math::G::kMagic)));
+  const __m128i uy = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(y, f), _mm_set1_ps(cns_math::G::kMagicY)));
+  return _mm_add_epi32(ux, _mm_slli_epi32(uy, 16));
 }
-// Non-zero iff the low byte of some 16-bit lane of x or y is 0 (pminub is SSE2).
-inline int any_low_byte_zero(V16 x, V16 y) {
-  const __m128i z = _mm_cmpeq_epi8(_mm_min_epu8(x, y), _mm_setzero_si128());
+// Non-zero iff the fraction byte (bytes 0 and 2 of each lane) of some u in z0 or z1 is 0.
+inline int any_frac_zero(__m128i z0, __m128i z1) {
+  const __m128i z = _mm_cmpeq_epi8(_mm_min_epu8(z0, z1), _mm_setzero_si128());
   return _mm_movemask_epi8(z) & 0x5555;
 }
 
@@ -77,13 +77,14 @@ inline __m128i mul_lo32_u16(__m128i a, __m128i b16) {
   return _mm_add_epi32(_mm_mullo_epi16(a, b16), _mm_slli_epi32(_mm_mulhi_epu16(a, b16), 16));
 }
 
-// 16 output bytes (gx + 128, gy + 128) per pixel from gx, gy in [-127, 127]: packs gives
-// gx 0-7, gy 0-7, pshufb interleaves, xor adds 128.
-inline void store_pairs(uint8_t* out, V16 gx, V16 gy) {
-  const __m128i order = _mm_setr_epi8(0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
-  const __m128i b = _mm_shuffle_epi8(_mm_packs_epi16(gx, gy), order);
+// 16 output bytes (gx + 128, gy + 128) in pixel order from the candidates z (m in bytes 1 and
+// 3) and the (sx, sy) lanes q of the same V32 layout: packs restores pixel order, its signed
+// saturation is min(m, 127) and keeps the signs of s.
+inline void store_pairs(uint8_t* out, const V32& z, const V32& q) {
+  const __m128i m = _mm_packs_epi16(_mm_srli_epi16(z.lo, 8), _mm_srli_epi16(z.hi, 8));
+  const __m128i g = _mm_sign_epi8(m, _mm_packs_epi16(q.lo, q.hi));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(out),
-                   _mm_xor_si128(b, _mm_set1_epi8(static_cast<char>(0x80))));
+                   _mm_xor_si128(g, _mm_set1_epi8(static_cast<char>(0x80))));
 }
 
 }  // namespace cns_simd
