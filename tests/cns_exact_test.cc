@@ -127,10 +127,11 @@ TEST(CnsG, ExhaustiveDefinitionEqualsRoundedSqrt) {
 // Scalar model of the SIMD scheme of kernels/common/cns.h with the rsqrt result replaced by
 // (1 + e) / sqrt(x), e anywhere in the architectural bound |e| <= 1.5 * 2^-12: the exact
 // correction must absorb any such approximation (this is the argument that makes the SIMD
-// paths give the same bytes on every vendor's rsqrtps). Both magic constants (x and y halves of
-// a lane) are modelled.
+// paths give the same bytes on every vendor's rsqrtps). Both fraction widths (J = 8: SSSE3,
+// J = 11: AVX2) are modelled, each for both halves of the lane (x, and y with kMagicY).
+template <int J>
 int model_g(int s, int32_t v, double e, bool y) {
-  using G = rvk::cns_math::G;
+  using G = rvk::cns_math::G<J>;
   const int32_t a = std::abs(s);
   const float vf = static_cast<float>(v > 1 ? v : 1);
   const float y0 = static_cast<float>((1.0 + e) / std::sqrt(static_cast<double>(vf)));
@@ -139,14 +140,15 @@ int model_g(int s, int32_t v, double e, bool y) {
   const float ee = 3.0f - t;
   volatile float r = y0 * G::kRScale;
   r = r * ee;
-  volatile float tf = static_cast<float>(a) * r;
-  tf = tf + (y ? G::kMagicY : G::kMagic);  // rounds to an integer (round to nearest even)
+  volatile float tf = static_cast<float>(y ? a * 65536 : a) * r;  // y: |sy| 2^16 as it stands
+  tf = tf + (y ? G::kMagicY : G::kMagic);  // rounds to the grid (round to nearest even)
+  const float sum = tf;
   uint32_t bits;
-  std::memcpy(&bits, const_cast<const float*>(&tf), sizeof bits);
-  // the 16-bit half of the lane: y's offset 0xB500 cancels against x's exponent bits 0x4B00
-  const int32_t u = static_cast<int32_t>(((bits - G::kExpBits) + (y ? 0x4B00u : 0u)) & 0xFFFFu);
-  int32_t m = u >> G::kJ;
-  if ((u & 255) == 0) {
+  std::memcpy(&bits, &sum, sizeof bits);
+  uint32_t u = bits - (y ? G::kExpBitsY : G::kExpBits);
+  if (y && J == 8) u = (u + 0x4000u) & 0xFFFFu;  // the lane's high half: 0xC000 + 0x4000 wraps
+  int32_t m = static_cast<int32_t>(u >> J);
+  if ((u & G::kFracMask) == 0) {
     const uint32_t d = static_cast<uint32_t>(2 * m - 1);
     const uint32_t rr = 131072u * static_cast<uint32_t>(a * a) - d * d * static_cast<uint32_t>(v);
     if (static_cast<int32_t>(rr) < 0) --m;
@@ -162,10 +164,13 @@ TEST(CnsG, ExhaustiveSimdSchemeExactForAnyRsqrtWithinItsBound) {
     int errors = 0;
     for (const auto& p : boundary_cases()) {
       const int expect = spec_g(p.first, p.second);
-      const int gx = model_g(p.first, p.second, e, false), gy = model_g(p.first, p.second, e, true);
-      if ((gx != expect || gy != expect) && ++errors <= 5)
-        ADD_FAILURE() << "e=" << e << " s=" << p.first << " V=" << p.second << " got " << gx
-                      << " (x), " << gy << " (y)";
+      const int g8x = model_g<8>(p.first, p.second, e, false);
+      const int g8y = model_g<8>(p.first, p.second, e, true);
+      const int g11x = model_g<11>(p.first, p.second, e, false);
+      const int g11y = model_g<11>(p.first, p.second, e, true);
+      if ((g8x != expect || g8y != expect || g11x != expect || g11y != expect) && ++errors <= 5)
+        ADD_FAILURE() << "e=" << e << " s=" << p.first << " V=" << p.second << " got " << g8x
+                      << ", " << g8y << " (J=8, x, y), " << g11x << ", " << g11y << " (J=11)";
     }
   }
 }

@@ -14,8 +14,9 @@ namespace {
 
 using namespace cns_simd;
 
-using G = cns_math::G;
+using G = cns_math::G<11>;
 static_assert(cns_math::kSimdChunk % kPixels == 0, "chunks are whole blocks");
+static_assert(cns_math::kSimdChunk / kPixels <= 64, "one bit of the redo mask per block");
 
 // Column transforms v0 = u + 2m + d, v1 = d - u, v2 = u - 2m + d of one chunk (cns.h), column j
 // of the buffer being input column (chunk start - 1 + j).
@@ -46,11 +47,11 @@ inline F32 recip(const V32& v) {
   return {rsqrt_nr(lo, s), rsqrt_nr(hi, s)};
 }
 
-// The candidates z of one half block with m - 1 where u's fraction is 0 and (2m-1)^2 V >
-// 131072 s^2 (exact; see cns.h). q: the (sx, sy) lanes, v: V, same layout. Rare.
-inline __m256i correct(__m256i z, __m256i q, __m256i v) {
-  const __m256i zero = _mm256_setzero_si256(), lo16 = _mm256_set1_epi32(0xFFFF);
-  const __m256i m = _mm256_srli_epi16(z, 8);  // m_x, m_y in the 16-bit halves
+// m of one half block (m_x | m_y << 16 lanes) minus 1 where the fraction (fx, fy of
+// candidates) is 0 and (2m-1)^2 V > 131072 s^2 (exact; see cns.h). q: the (sx, sy) lanes, v: V,
+// same layout. Rare.
+inline __m256i correct(__m256i m, __m256i fx, __m256i fy, __m256i q, __m256i v) {
+  const __m256i lo16 = _mm256_set1_epi32(0xFFFF);
   const __m256i d = _mm256_sub_epi16(_mm256_add_epi16(m, m), _mm256_set1_epi16(1));
   const __m256i d2 = _mm256_mullo_epi16(d, d);  // (2m-1)^2 <= 255^2 < 2^16: exact as unsigned
   // 131072 s^2 mod 2^32 = ((2 s^2) mod 2^16) * 2^16; vpmulld keeps the low 32 bits of (2m-1)^2 V
@@ -59,36 +60,42 @@ inline __m256i correct(__m256i z, __m256i q, __m256i v) {
                                       _mm256_mullo_epi32(v, _mm256_and_si256(d2, lo16)));
   const __m256i ry = _mm256_sub_epi32(_mm256_andnot_si256(lo16, s2),
                                       _mm256_mullo_epi32(v, _mm256_srli_epi32(d2, 16)));
-  const __m256i ax = _mm256_cmpeq_epi32(_mm256_slli_epi32(z, 24), zero);  // fraction bytes 0
-  const __m256i ay = _mm256_cmpeq_epi32(_mm256_and_si256(z, _mm256_set1_epi32(0xFF0000)), zero);
-  const __m256i dx = _mm256_and_si256(_mm256_and_si256(_mm256_srai_epi32(rx, 31), ax),
-                                      _mm256_set1_epi32(0x100));
-  const __m256i dy = _mm256_and_si256(_mm256_and_si256(_mm256_srai_epi32(ry, 31), ay),
-                                      _mm256_set1_epi32(0x1000000));
-  return _mm256_sub_epi32(z, _mm256_or_si256(dx, dy));
+  // R < 0 as 1 in the half of its m, where the fraction is 0
+  const __m256i below = _mm256_blend_epi16(_mm256_srli_epi32(rx, 31), _mm256_srli_epi32(ry, 15), 0xAA);
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i amb = _mm256_blend_epi16(_mm256_cmpeq_epi16(fx, zero),
+                                         _mm256_slli_epi32(_mm256_cmpeq_epi16(fy, zero), 16), 0xAA);
+  return _mm256_sub_epi16(m, _mm256_and_si256(below, amb));
 }
 
 // g(sx, V), g(sy, V) of SPEC §3 for 16 pixels, exactly (scheme and proof in cns.h), as the 32
-// output bytes at out. q: the (sx, sy) lanes.
-template <bool kZero>
-inline void g_pair(const V32& q, const V32& v, uint8_t* out) {
+// output bytes at out. q: the (sx, sy) lanes. kFix = false: no correction, returns non-zero
+// iff it was needed (the caller then runs the block again with kFix = true, which corrects).
+template <bool kZero, bool kFix>
+inline int g_pair(const V32& q, const V32& v, uint8_t* out) {
   const F32 f = recip<kZero>(v);
-  V32 z = {candidates(_mm256_abs_epi16(q.lo), f.lo), candidates(_mm256_abs_epi16(q.hi), f.hi)};
-  if (any_frac_zero(z.lo, z.hi)) {  // rare: some t + 1/2 lies within 2^-9 of an integer
-    z.lo = correct(z.lo, q.lo, v.lo);
-    z.hi = correct(z.hi, q.hi, v.hi);
+  V32 m, fx, fy;
+  candidates(_mm256_abs_epi16(q.lo), f.lo, &m.lo, &fx.lo, &fy.lo);
+  candidates(_mm256_abs_epi16(q.hi), f.hi, &m.hi, &fx.hi, &fy.hi);
+  // rare: t + 1/2 within 2^-12 of an integer (no branch here: a mispredicted one costs the
+  // blocks in flight behind it)
+  const int ambiguous = kFix ? 0 : any_frac_zero(fx.lo, fy.lo, fx.hi, fy.hi);
+  if (kFix) {
+    m.lo = correct(m.lo, fx.lo, fy.lo, q.lo, v.lo);
+    m.hi = correct(m.hi, fx.hi, fy.hi, q.hi, v.hi);
   }
   if (kZero) {  // V = 0: g = 0 (m = 0)
     const __m256i zero = _mm256_setzero_si256();
-    z.lo = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.lo, zero), z.lo);
-    z.hi = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.hi, zero), z.hi);
+    m.lo = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.lo, zero), m.lo);
+    m.hi = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.hi, zero), m.hi);
   }
-  store_pairs(out, z, q);
+  store_pairs(out, m, q);
+  return ambiguous;
 }
 
 // Output pixels i .. i+15 of the chunk from buffer columns i .. i+17; writes 32 bytes at out.
-template <bool kZero>
-inline void pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
+template <bool kZero, bool kFix>
+inline int pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
   // h0 = (1 2 1), h1 = (-1 0 1), h2 = (1 -2 1) across v0, v1, v2: p_ij = h_i(v_j)
   const int16_t *c0 = c.v[0] + i, *c1 = c.v[1] + i, *c2 = c.v[2] + i;
   const V16 l0 = load16(c0), m0 = load16(c0 + 1), r0 = load16(c0 + 2);
@@ -105,7 +112,7 @@ inline void pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
   const V32 v = add32(add32(twice32(add32(sum_sq(q), sum_sq(p21, p12))),
                             add32(sum_sq(p20, p22), sum_sq(p02, p11x2))),
                       bias);
-  g_pair<kZero>(q, v, out);
+  return g_pair<kZero, kFix>(q, v, out);
 }
 
 template <bool kZero>
@@ -131,14 +138,14 @@ void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, in
       }
       columns(in[0], in[1], in[2], &c, j);
     }
-    for (int32_t i = 0; i < n; i += kPixels) {
-      if (n - i >= kPixels) {
-        pixels<kZero>(c, i, bias, dst + 2 * (xc + i));
-      } else {  // the last partial block of outputs, staged through the stack
-        uint8_t out[2 * kPixels];
-        pixels<kZero>(c, i, bias, out);
-        std::memcpy(dst + 2 * (xc + i), out, 2 * static_cast<size_t>(n - i));
-      }
+    int32_t i = 0;
+    for (; n - i >= kPixels; i += kPixels)
+      if (__builtin_expect(pixels<kZero, false>(c, i, bias, dst + 2 * (xc + i)) != 0, 0))
+        pixels<kZero, true>(c, i, bias, dst + 2 * (xc + i));  // rare: again, corrected
+    if (i < n) {  // the last partial block of outputs, corrected, staged through the stack
+      uint8_t out[2 * kPixels];
+      pixels<kZero, true>(c, i, bias, out);
+      std::memcpy(dst + 2 * (xc + i), out, 2 * static_cast<size_t>(n - i));
     }
   }
 }
@@ -163,7 +170,7 @@ void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
     const V32 vv = {_mm256_permute2x128_si256(v0, v1, 0x20),
                     _mm256_permute2x128_si256(v0, v1, 0x31)};
     uint8_t out[2 * kPixels];
-    g_pair<true>(interleave(sv, sv), vv, out);
+    if (g_pair<true, false>(interleave(sv, sv), vv, out)) g_pair<true, true>(interleave(sv, sv), vv, out);
     for (int j = 0; j < kPixels; ++j) g[i + j] = static_cast<int8_t>(out[2 * j] - 128);
   }
 }

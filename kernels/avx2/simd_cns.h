@@ -61,27 +61,30 @@ inline __m256 rsqrt_nr(__m256 x, __m256 scale) {
   const __m256 e = _mm256_sub_ps(_mm256_set1_ps(3.0f), _mm256_mul_ps(_mm256_mul_ps(x, y0), y0));
   return _mm256_mul_ps(_mm256_mul_ps(y0, scale), e);
 }
-// The lane (|sx| | |sy| << 16) of a pixel, times f, rounded by the magic adds of cns.h to
-// u_x + u_y * 2^16 (u = round(|s| f) + 128 in 16 bits each, no conversion back, no pack).
-inline __m256i candidates(__m256i a, __m256 f) {
+// The lane (|sx| | |sy| << 16) of a pixel times f, rounded by the magic adds of cns.h (J = 11)
+// (no conversion back, no pack): m_x | m_y << 16 into *m; into *fx the low half frac_x, into
+// *fy the low half frac_y << 5 (the high halves are not fractions).
+inline void candidates(__m256i a, __m256 f, __m256i* m, __m256i* fx, __m256i* fy) {
+  using G = cns_math::G<11>;
   const __m256 x = _mm256_cvtepi32_ps(_mm256_and_si256(a, _mm256_set1_epi32(0xFFFF)));
-  const __m256 y = _mm256_cvtepi32_ps(_mm256_srli_epi32(a, 16));
-  const __m256i ux = _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(x, f), _mm256_set1_ps(cns_math::G::kMagic)));
-  const __m256i uy = _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(y, f), _mm256_set1_ps(cns_math::G::kMagicY)));
-  return _mm256_add_epi32(ux, _mm256_slli_epi32(uy, 16));
+  const __m256 y = _mm256_cvtepi32_ps(_mm256_andnot_si256(_mm256_set1_epi32(0xFFFF), a));
+  const __m256i ux = _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(x, f), _mm256_set1_ps(G::kMagic)));
+  const __m256i uy = _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(y, f), _mm256_set1_ps(G::kMagicY)));
+  *fy = _mm256_slli_epi32(uy, 16 - G::kJ);
+  *fx = _mm256_and_si256(ux, _mm256_set1_epi32(G::kFracMask));
+  *m = _mm256_blend_epi16(_mm256_srli_epi32(ux, G::kJ), *fy, 0xAA);
 }
-// Non-zero iff the fraction byte (bytes 0 and 2 of each lane) of some u in z0 or z1 is 0.
-inline int any_frac_zero(__m256i z0, __m256i z1) {
-  const __m256i zero = _mm256_cmpeq_epi8(_mm256_min_epu8(z0, z1), _mm256_setzero_si256());
-  return _mm256_movemask_epi8(zero) & 0x55555555;
+// Non-zero iff some fraction in the low halves of fx0, fy0, fx1, fy1 is 0.
+inline int any_frac_zero(__m256i fx0, __m256i fy0, __m256i fx1, __m256i fy1) {
+  const __m256i mn = _mm256_min_epu16(_mm256_min_epu16(fx0, fy0), _mm256_min_epu16(fx1, fy1));
+  return _mm256_movemask_epi8(_mm256_cmpeq_epi16(mn, _mm256_setzero_si256())) & 0x33333333;
 }
 
-// 32 output bytes (gx + 128, gy + 128) in pixel order from the candidates z (m in bytes 1 and
-// 3) and the (sx, sy) lanes q of the same V32 layout: the in-lane packs of the lo and hi halves
-// restore pixel order, their signed saturation is min(m, 127) and keeps the signs of s.
-inline void store_pairs(uint8_t* out, const V32& z, const V32& q) {
-  const __m256i m = _mm256_packs_epi16(_mm256_srli_epi16(z.lo, 8), _mm256_srli_epi16(z.hi, 8));
-  const __m256i g = _mm256_sign_epi8(m, _mm256_packs_epi16(q.lo, q.hi));
+// 32 output bytes (gx + 128, gy + 128) in pixel order from m (m_x | m_y << 16 lanes) and the
+// (sx, sy) lanes q of the same V32 layout: the in-lane packs of the lo and hi halves restore
+// pixel order, their signed saturation is min(m, 127) and keeps the signs of s.
+inline void store_pairs(uint8_t* out, const V32& m, const V32& q) {
+  const __m256i g = _mm256_sign_epi8(_mm256_packs_epi16(m.lo, m.hi), _mm256_packs_epi16(q.lo, q.hi));
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
                       _mm256_xor_si256(g, _mm256_set1_epi8(static_cast<char>(0x80))));
 }

@@ -67,45 +67,59 @@ inline int g(int s, int32_t v) {
 //   V - bias = 2 (sx^2 + p21^2 + sy^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2,
 // every p within +-2040 (16 bits), four pmaddwd per 32-bit vector, no cancellation.
 //
-// g, with 8 fraction bits, per pixel for both s = sx and s = sy (one 32-bit lane per pixel):
+// g, with J fraction bits (G<J> below: J = 8 on SSSE3, J = 11 on AVX2), per pixel for both
+// s = sx and s = sy (one 32-bit lane per pixel):
 //   vf = float(max(v, 1));  y0 = rsqrt_approx(vf);  y1 = y0 * (3 - vf * y0 * y0)  (one
-//   Newton step without its 1/2, folded into kRScale);  f = y1 * kRScale  (~ 2^8 sqrt(32768/v));
-//   P = float(|s|) * f;  u = bits(P + kMagic) - bits(2^23)  (the add rounds to an integer:
-//   u = round_to_nearest_even(P) + 128, no conversion instruction, no saturation)
-//   m = u >> 8;  ambiguous = (u & 255) == 0
+//   Newton step without its 1/2, folded into kRScale);  f = y1 * kRScale (~ 2^(J-22) sqrt(32768/v))
+//   P = float(|s|) * f;  u = bits(P + kMagic) - bits(2.0f)  (kMagic = 2 + 2^(J-23): the add
+//   rounds to the float grid of [2, 4), steps of 2^-22, so u = round_to_nearest_even(2^22 P) +
+//   2^(J-1) in the low mantissa bits; no conversion instruction, no saturation)
+//   m = u >> J;  ambiguous = (u & (2^J - 1)) == 0
 //   if ambiguous and (131072*s^2 - (2m-1)^2 * v) mod 2^32, read as int32, is < 0:  m -= 1
 //   g = v == 0 ? 0 : sign(s) * min(m, 127)    (the min is the int16 -> int8 saturation)
-// u_x and u_y of a pixel share its lane as u_x + u_y * 2^16: kMagicY is kMagic + 0xB500, so
-// the bits of the y sum shifted up by 16 add (0xB500 + u_y) * 2^16 to the x sum's high half
-// 0x4B00 (the exponent of 2^23): 0x4B00 + 0xB500 = 2^16 wraps away, leaving u_y.
+// y is converted from the lane's high half as it stands, float(|sy| * 2^16), and added to
+// kMagicY of [2^17, 2^18): scaling by 2^16 commutes with the rounding of the product, so its
+// mantissa holds u_y exactly as x's holds u_x (exponent bits 0x48 in the top byte). The
+// exponent bits of 2.0f are 0x4000 in the high half and none below bit 30, so
+//  * J = 8 (SSSE3): u_x and u_y share the pixel's lane as u_x + u_y * 2^16 (m in bytes 1 and 3):
+//    kMagicY has 0xC000 more steps, and the y bits shifted up by 16 add (0xC000 + u_y) * 2^16
+//    to the x bits' high half 0x4000: 0x4000 + 0xC000 = 2^16 wraps away, leaving u_y;
+//  * J = 11 (AVX2): x bits >> 11 is m_x in the low half (bit 30 lands on bit 19), y bits << 5
+//    has m_y alone in the high half and frac_y << 5 alone in the low half.
 //
 // Why this is exact. Let t = |s| sqrt(32768/v), k = floor(t + 1/2) (the SPEC's k before the
-// clamp) and t' = P / 2^8 the value the float arithmetic represents. rsqrtps has |relative
+// clamp) and t' = 2^(22-J) P the value the float arithmetic represents. rsqrtps has |relative
 // error| <= 1.5 * 2^-12 on every x86 CPU (Intel SDM; AMD meets the same bound), so after the
 // Newton step the relative error is <= 1.5 * (1.5 * 2^-12)^2 ~ 2.0e-7; float(v) (v < 2^25) and
 // the five float multiplies and subtraction < 6e-7 (P included). t <= 128 (V - bias >= 2 s^2 by
 // the Parseval form above), so |t' - t| = e < 1e-4. The magic add is exact but for its
-// rounding to an integer: P + kMagic < 2^24 (P < 2^15 + 1), where floats are the integers, so
-// u = round(P) + 128 = round(X), X = 2^8 (t' + 1/2), |u - X| <= 1/2 (ties either way), and
-// u <= 2^15 + 129 < 2^16 (bits 16-22 of the x sum are 0; the y sum's are shifted out).
-//  * not ambiguous, u in [256m + 1, 256m + 255]: X in [256m + 1/2, 256m + 255.5], so
-//    t + 1/2 in [m + 2^-9 - e, m + 1 - 2^-9 + e], inside (m, m + 1): k = m.
-//  * ambiguous, u = 256m: X in [256m - 1/2, 256m + 1/2], t + 1/2 in (m - 2^-9 - e,
-//    m + 2^-9 + e): k is m or m - 1, and k = m iff (2m-1)^2 v <= 131072 s^2, i.e. iff
-//    R = 131072 s^2 - (2m-1)^2 v >= 0. There |2t - (2m-1)| < 2^-8 + 2e < 0.0042 and
-//    2t + 2m - 1 < 512, so |R| = v * |2t-(2m-1)| * (2t+2m-1) < 2.1e7 * 0.0042 * 512 < 4.6e7 <
-//    2^31: the wrapped 32-bit difference has the right sign. m >= 1 there (u >= 128), so
-//    2m - 1 >= 1, (2m-1)^2 <= 255^2 < 2^16, and m - 1 >= 0 leaves the lane's other half alone.
-//  * m = 128 (t >= 127.5 - 2^-9 - e) gives k >= 127 either way: the saturation makes it 127.
-// tests/cns_exact_test.cc sweeps every |s| against every v up to 2^16 and every v within 3 of
-// each rounding boundary v = 131072 s^2 / (2k-1)^2 for every ISA, and runs this scheme in
-// scalar with y0 at both ends (and inside) of the rsqrt error bound.
+// rounding to the grid: P + kMagic is in [2, 4) (2^22 P <= 2^(J+7) + 1), so u = round(X),
+// X = 2^J (t' + 1/2), |u - X| <= 1/2 (ties either way), and u < 2^(J+7) + 2^J <= 2^19.
+//  * not ambiguous, u in [2^J m + 1, 2^J (m+1) - 1]: t' + 1/2 in [m + 2^-(J+1), m + 1 -
+//    2^-(J+1)], so t + 1/2 in (m, m + 1) as e < 2^-12 <= 2^-(J+1): k = m.
+//  * ambiguous, u = 2^J m: t + 1/2 in (m - 2^-(J+1) - e, m + 2^-(J+1) + e): k is m or m - 1,
+//    and k = m iff (2m-1)^2 v <= 131072 s^2, i.e. iff R = 131072 s^2 - (2m-1)^2 v >= 0. There
+//    |2t - (2m-1)| < 2^-8 + 2e < 0.0042 and 2t + 2m - 1 < 512, so |R| = v * |2t-(2m-1)| *
+//    (2t+2m-1) < 2.1e7 * 0.0042 * 512 < 4.6e7 < 2^31: the wrapped 32-bit difference has the
+//    right sign. m >= 1 there (u >= 2^(J-1)), so (2m-1)^2 <= 255^2 < 2^16 and m - 1 >= 0
+//    leaves the lane's other half alone.
+//  * m = 128 (t >= 127.5 - 2^-(J+1) - e) gives k >= 127 either way: the saturation makes it 127.
+// tests/cns_exact_test.cc sweeps every |s| against every v from 2 s^2 to 2 s^2 + 2^16 and
+// every v within 3 of each rounding boundary v = 131072 s^2 / (2k-1)^2 for every ISA, and runs
+// this scheme in scalar (both J) with y0 at both ends (and inside) of the rsqrt error bound.
+template <int J>
 struct G {
-  static constexpr int kJ = 8;                                            // fraction bits of u
-  static constexpr float kRScale = 0.5f * 181.01933598375617f * (1 << kJ);  // sqrt(32768)/2 * 2^8
-  static constexpr float kMagic = 8388608.0f + 128.0f;                    // 2^23 + 2^7
-  static constexpr float kMagicY = kMagic + 46336.0f;                     // + 0xB500
-  static constexpr int32_t kExpBits = 0x4B000000;                         // bits(2^23)
+  static_assert(J == 8 || J == 11, "the two lane layouts above");
+  static constexpr int kJ = J;
+  // sqrt(32768)/2 * 2^(J-22)
+  static constexpr float kRScale = 0.5f * 181.01933598375617f / (1 << (22 - J));
+  static constexpr float kMagic = 2.0f + 1.0f / (1 << (23 - J));
+  // y is converted as float(|sy| * 2^16) (no shift), so its grid is that of [2^17, 2^18);
+  // J = 8 adds 0xC000 for the lane sharing
+  static constexpr float kMagicY = 131072.0f + ((1 << (J - 1)) + (J == 8 ? 0xC000 : 0)) / 64.0f;
+  static constexpr int32_t kExpBits = 0x40000000;                   // bits(2.0f)
+  static constexpr int32_t kExpBitsY = 0x48000000;                  // bits(131072.0f)
+  static constexpr int32_t kFracMask = (1 << J) - 1;
 };
 
 // The SIMD row kernels work on chunks of this many output pixels (column transforms of the

@@ -14,8 +14,9 @@ namespace {
 
 using namespace cns_simd;
 
-using G = cns_math::G;
+using G = cns_math::G<8>;
 static_assert(cns_math::kSimdChunk % kPixels == 0, "chunks are whole blocks");
+static_assert(cns_math::kSimdChunk / kPixels <= 64, "one bit of the redo mask per block");
 
 // Column transforms v0 = u + 2m + d, v1 = d - u, v2 = u - 2m + d of one chunk (cns.h), column j
 // of the buffer being input column (chunk start - 1 + j).
@@ -70,12 +71,16 @@ inline __m128i correct(__m128i z, __m128i q, __m128i v) {
 }
 
 // g(sx, V), g(sy, V) of SPEC §3 for 8 pixels, exactly (scheme and proof in cns.h), as the 16
-// output bytes at out. q: the (sx, sy) lanes.
-template <bool kZero>
-inline void g_pair(const V32& q, const V32& v, uint8_t* out) {
+// output bytes at out. q: the (sx, sy) lanes. kFix = false: no correction, returns non-zero
+// iff it was needed (the caller then runs the block again with kFix = true, which corrects).
+template <bool kZero, bool kFix>
+inline int g_pair(const V32& q, const V32& v, uint8_t* out) {
   const F32 f = recip<kZero>(v);
   V32 z = {candidates(_mm_abs_epi16(q.lo), f.lo), candidates(_mm_abs_epi16(q.hi), f.hi)};
-  if (any_frac_zero(z.lo, z.hi)) {  // rare: some t + 1/2 lies within 2^-9 of an integer
+  // rare: t + 1/2 within 2^-9 of an integer (no branch here: a mispredicted one costs the
+  // blocks in flight behind it)
+  const int ambiguous = kFix ? 0 : any_frac_zero(z.lo, z.hi);
+  if (kFix) {
     z.lo = correct(z.lo, q.lo, v.lo);
     z.hi = correct(z.hi, q.hi, v.hi);
   }
@@ -85,11 +90,12 @@ inline void g_pair(const V32& q, const V32& v, uint8_t* out) {
     z.hi = _mm_andnot_si128(_mm_cmpeq_epi32(v.hi, zero), z.hi);
   }
   store_pairs(out, z, q);
+  return ambiguous;
 }
 
 // Output pixels i .. i+7 of the chunk from buffer columns i .. i+9; writes 16 bytes at out.
-template <bool kZero>
-inline void pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
+template <bool kZero, bool kFix>
+inline int pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
   // h0 = (1 2 1), h1 = (-1 0 1), h2 = (1 -2 1) across v0, v1, v2: p_ij = h_i(v_j)
   const int16_t *c0 = c.v[0] + i, *c1 = c.v[1] + i, *c2 = c.v[2] + i;
   const V16 l0 = load16(c0), m0 = load16(c0 + 1), r0 = load16(c0 + 2);
@@ -106,7 +112,7 @@ inline void pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
   const V32 v = add32(add32(twice32(add32(sum_sq(q), sum_sq(p21, p12))),
                             add32(sum_sq(p20, p22), sum_sq(p02, p11x2))),
                       bias);
-  g_pair<kZero>(q, v, out);
+  return g_pair<kZero, kFix>(q, v, out);
 }
 
 template <bool kZero>
@@ -132,14 +138,14 @@ void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, in
       }
       columns(in[0], in[1], in[2], &c, j);
     }
-    for (int32_t i = 0; i < n; i += kPixels) {
-      if (n - i >= kPixels) {
-        pixels<kZero>(c, i, bias, dst + 2 * (xc + i));
-      } else {  // the last partial block of outputs, staged through the stack
-        uint8_t out[2 * kPixels];
-        pixels<kZero>(c, i, bias, out);
-        std::memcpy(dst + 2 * (xc + i), out, 2 * static_cast<size_t>(n - i));
-      }
+    int32_t i = 0;
+    for (; n - i >= kPixels; i += kPixels)
+      if (__builtin_expect(pixels<kZero, false>(c, i, bias, dst + 2 * (xc + i)) != 0, 0))
+        pixels<kZero, true>(c, i, bias, dst + 2 * (xc + i));  // rare: again, corrected
+    if (i < n) {  // the last partial block of outputs, corrected, staged through the stack
+      uint8_t out[2 * kPixels];
+      pixels<kZero, true>(c, i, bias, out);
+      std::memcpy(dst + 2 * (xc + i), out, 2 * static_cast<size_t>(n - i));
     }
   }
 }
@@ -161,7 +167,7 @@ void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
     const V32 vv = {_mm_loadu_si128(reinterpret_cast<const __m128i*>(v + i)),
                     _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + i + 4))};
     uint8_t out[2 * kPixels];
-    g_pair<true>(interleave(sv, sv), vv, out);
+    if (g_pair<true, false>(interleave(sv, sv), vv, out)) g_pair<true, true>(interleave(sv, sv), vv, out);
     for (int j = 0; j < kPixels; ++j) g[i + j] = static_cast<int8_t>(out[2 * j] - 128);
   }
 }

@@ -55,13 +55,13 @@ inline __m128 rsqrt_nr(__m128 x, __m128 scale) {
   const __m128 e = _mm_sub_ps(_mm_set1_ps(3.0f), _mm_mul_ps(_mm_mul_ps(x, y0), y0));
   return _mm_mul_ps(_mm_mul_ps(y0, scale), e);
 }
-// The lane (|sx| | |sy| << 16) of a pixel, times f, rounded by the magic adds of cns.h to
-// u_x + u_y * 2^16 (u = round(|s| f) + 128 in 16 bits each, no conversion back, no pack).
+// The lane (|sx| | |sy| << 16) of a pixel, times f, rounded by the magic adds of cns.h (J = 8)
+// to u_x + u_y * 2^16 (u = round(2^22 |s| f) + 128 in 16 bits each, no conversion, no pack).
 inline __m128i candidates(__m128i a, __m128 f) {
   const __m128 x = _mm_cvtepi32_ps(_mm_and_si128(a, _mm_set1_epi32(0xFFFF)));
-  const __m128 y = _mm_cvtepi32_ps(_mm_srli_epi32(a, 16));
-  const __m128i ux = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(x, f), _mm_set1_ps(cns_math::G::kMagic)));
-  const __m128i uy = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(y, f), _mm_set1_ps(cns_math::G::kMagicY)));
+  const __m128 y = _mm_cvtepi32_ps(_mm_andnot_si128(_mm_set1_epi32(0xFFFF), a));  // |sy| 2^16
+  const __m128i ux = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(x, f), _mm_set1_ps(cns_math::G<8>::kMagic)));
+  const __m128i uy = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(y, f), _mm_set1_ps(cns_math::G<8>::kMagicY)));
   return _mm_add_epi32(ux, _mm_slli_epi32(uy, 16));
 }
 // Non-zero iff the fraction byte (bytes 0 and 2 of each lane) of some u in z0 or z1 is 0.
