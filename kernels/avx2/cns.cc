@@ -77,8 +77,8 @@ inline int g_pair(const V32& q, const V32& v, uint8_t* out) {
   V32 m, fx, fy;
   candidates(_mm256_abs_epi16(q.lo), f.lo, &m.lo, &fx.lo, &fy.lo);
   candidates(_mm256_abs_epi16(q.hi), f.hi, &m.hi, &fx.hi, &fy.hi);
-  // rare: t + 1/2 within 2^-12 of an integer (no branch here: a mispredicted one costs the
-  // blocks in flight behind it)
+  // rare: t + 1/2 within 2^-12 of an integer (the caller runs the block again
+  // with kFix: the common path carries no correction code)
   const int ambiguous = kFix ? 0 : any_frac_zero(fx.lo, fy.lo, fx.hi, fy.hi);
   if (kFix) {
     m.lo = correct(m.lo, fx.lo, fy.lo, q.lo, v.lo);

@@ -94,7 +94,8 @@ inline int g(int s, int32_t v) {
 // the five float multiplies and subtraction < 6e-7 (P included). t <= 128 (V - bias >= 2 s^2 by
 // the Parseval form above), so |t' - t| = e < 1e-4. The magic add is exact but for its
 // rounding to the grid: P + kMagic is in [2, 4) (2^22 P <= 2^(J+7) + 1), so u = round(X),
-// X = 2^J (t' + 1/2), |u - X| <= 1/2 (ties either way), and u < 2^(J+7) + 2^J <= 2^19.
+// X = 2^J (t' + 1/2), |u - X| <= 1/2 (ties either way), and u < 2^(J+7) + 2^J (< 2^16 for
+// J = 8, < 2^19 for J = 11: the layouts above hold). Likewise for y in [2^17, 2^18).
 //  * not ambiguous, u in [2^J m + 1, 2^J (m+1) - 1]: t' + 1/2 in [m + 2^-(J+1), m + 1 -
 //    2^-(J+1)], so t + 1/2 in (m, m + 1) as e < 2^-12 <= 2^-(J+1): k = m.
 //  * ambiguous, u = 2^J m: t + 1/2 in (m - 2^-(J+1) - e, m + 2^-(J+1) + e): k is m or m - 1,

@@ -77,8 +77,8 @@ template <bool kZero, bool kFix>
 inline int g_pair(const V32& q, const V32& v, uint8_t* out) {
   const F32 f = recip<kZero>(v);
   V32 z = {candidates(_mm_abs_epi16(q.lo), f.lo), candidates(_mm_abs_epi16(q.hi), f.hi)};
-  // rare: t + 1/2 within 2^-9 of an integer (no branch here: a mispredicted one costs the
-  // blocks in flight behind it)
+  // rare: t + 1/2 within 2^-9 of an integer (the caller runs the block again
+  // with kFix: the common path carries no correction code)
   const int ambiguous = kFix ? 0 : any_frac_zero(z.lo, z.hi);
   if (kFix) {
     z.lo = correct(z.lo, q.lo, v.lo);
