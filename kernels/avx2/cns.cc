@@ -14,10 +14,9 @@ namespace {
 
 using namespace cns_simd;
 
-// g with 9 fraction bits: u is narrowed with unsigned saturation (vpackusdw), which halves the
-// share of rounding-ambiguous pixels against the SSSE3 path's 8 bits.
-using G = cns_math::G<9>;
+using G = cns_math::G<11>;
 static_assert(cns_math::kSimdChunk % kPixels == 0, "chunks are whole blocks");
+static_assert(cns_math::kSimdChunk / kPixels <= 64, "one bit of the redo mask per block");
 
 // Column transforms v0 = u + 2m + d, v1 = d - u, v2 = u - 2m + d of one chunk (cns.h), column j
 // of the buffer being input column (chunk start - 1 + j).
@@ -48,50 +47,55 @@ inline F32 recip(const V32& v) {
   return {rsqrt_nr(lo, s), rsqrt_nr(hi, s)};
 }
 
-// m - 1 in the lanes of `amb` where (2m-1)^2 V > 131072 a^2, else m (exact; see cns.h).
-inline V16 correct(V16 m, V16 a, V16 amb, const V32& v) {
+// m of one half block (m_x | m_y << 16 lanes) minus 1 where the fraction (fx, fy of
+// candidates) is 0 and (2m-1)^2 V > 131072 s^2 (exact; see cns.h). q: the (sx, sy) lanes, v: V,
+// same layout. Rare.
+inline __m256i correct(__m256i m, __m256i fx, __m256i fy, __m256i q, __m256i v) {
+  const __m256i lo16 = _mm256_set1_epi32(0xFFFF);
+  const __m256i d = _mm256_sub_epi16(_mm256_add_epi16(m, m), _mm256_set1_epi16(1));
+  const __m256i d2 = _mm256_mullo_epi16(d, d);  // (2m-1)^2 <= 255^2 < 2^16: exact as unsigned
+  // 131072 s^2 mod 2^32 = ((2 s^2) mod 2^16) * 2^16; vpmulld keeps the low 32 bits of (2m-1)^2 V
+  const __m256i s2 = _mm256_slli_epi16(_mm256_mullo_epi16(q, q), 1);
+  const __m256i rx = _mm256_sub_epi32(_mm256_slli_epi32(s2, 16),
+                                      _mm256_mullo_epi32(v, _mm256_and_si256(d2, lo16)));
+  const __m256i ry = _mm256_sub_epi32(_mm256_andnot_si256(lo16, s2),
+                                      _mm256_mullo_epi32(v, _mm256_srli_epi32(d2, 16)));
+  // R < 0 as 1 in the half of its m, where the fraction is 0
+  const __m256i below = _mm256_blend_epi16(_mm256_srli_epi32(rx, 31), _mm256_srli_epi32(ry, 15), 0xAA);
   const __m256i zero = _mm256_setzero_si256();
-  const V16 d = sub(twice(m), _mm256_set1_epi16(1));
-  const V16 d2 = _mm256_mullo_epi16(d, d);  // (2m-1)^2 <= 253^2 < 2^16: exact as unsigned
-  // 131072 * a^2 mod 2^32 = ((2 a^2) mod 2^16) * 2^16
-  const V16 a2 = _mm256_slli_epi16(_mm256_mullo_epi16(a, a), 1);
-  // (2m-1)^2 V mod 2^32 (vpmulld keeps the low 32 bits of the product)
-  const __m256i rlo = _mm256_sub_epi32(_mm256_unpacklo_epi16(zero, a2),
-                                       _mm256_mullo_epi32(v.lo, _mm256_unpacklo_epi16(d2, zero)));
-  const __m256i rhi = _mm256_sub_epi32(_mm256_unpackhi_epi16(zero, a2),
-                                       _mm256_mullo_epi32(v.hi, _mm256_unpackhi_epi16(d2, zero)));
-  const V16 below =
-      _mm256_and_si256(narrow({_mm256_srai_epi32(rlo, 31), _mm256_srai_epi32(rhi, 31)}), amb);
-  return add(m, below);
+  const __m256i amb = _mm256_blend_epi16(_mm256_cmpeq_epi16(fx, zero),
+                                         _mm256_slli_epi32(_mm256_cmpeq_epi16(fy, zero), 16), 0xAA);
+  return _mm256_sub_epi16(m, _mm256_and_si256(below, amb));
 }
 
-// g(sx, V), g(sy, V) of SPEC §3 for 16 pixels, exactly (scheme and proof in cns.h).
-static_assert(G::kJ == 9, "low9_zero is the ambiguity test");
-
-template <bool kZero>
-inline void g_pair(V16 sx, V16 sy, const V32& v, V16* gx, V16* gy) {
+// g(sx, V), g(sy, V) of SPEC §3 for 16 pixels, exactly (scheme and proof in cns.h), as the 32
+// output bytes at out. q: the (sx, sy) lanes. kFix = false: no correction, returns non-zero
+// iff it was needed (the caller then runs the block again with kFix = true, which corrects).
+template <bool kZero, bool kFix>
+inline int g_pair(const V32& q, const V32& v, uint8_t* out) {
   const F32 f = recip<kZero>(v);
-  const __m256 ubias = _mm256_set1_ps(G::kUBias);
-  const V16 ax = _mm256_abs_epi16(sx), ay = _mm256_abs_epi16(sy);
-  const V16 ux = scaled_trunc_satu(ax, f, ubias), uy = scaled_trunc_satu(ay, f, ubias);
-  V16 mx = _mm256_srli_epi16(ux, G::kJ), my = _mm256_srli_epi16(uy, G::kJ);
-  if (any_low9_zero(ux, uy)) {  // rare: some t + 1/2 lies within 2^-J above an integer
-    mx = correct(mx, ax, low9_zero(ux), v);
-    my = correct(my, ay, low9_zero(uy), v);
+  V32 m, fx, fy;
+  candidates(_mm256_abs_epi16(q.lo), f.lo, &m.lo, &fx.lo, &fy.lo);
+  candidates(_mm256_abs_epi16(q.hi), f.hi, &m.hi, &fx.hi, &fy.hi);
+  // rare: t + 1/2 within 2^-12 of an integer (the caller runs the block again
+  // with kFix: the common path carries no correction code)
+  const int ambiguous = kFix ? 0 : any_frac_zero(fx.lo, fy.lo, fx.hi, fy.hi);
+  if (kFix) {
+    m.lo = correct(m.lo, fx.lo, fy.lo, q.lo, v.lo);
+    m.hi = correct(m.hi, fx.hi, fy.hi, q.hi, v.hi);
   }
-  *gx = _mm256_sign_epi16(mx, sx);
-  *gy = _mm256_sign_epi16(my, sy);
-  if (kZero) {
+  if (kZero) {  // V = 0: g = 0 (m = 0)
     const __m256i zero = _mm256_setzero_si256();
-    const V16 vzero = narrow({_mm256_cmpeq_epi32(v.lo, zero), _mm256_cmpeq_epi32(v.hi, zero)});
-    *gx = _mm256_andnot_si256(vzero, *gx);
-    *gy = _mm256_andnot_si256(vzero, *gy);
+    m.lo = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.lo, zero), m.lo);
+    m.hi = _mm256_andnot_si256(_mm256_cmpeq_epi32(v.hi, zero), m.hi);
   }
+  store_pairs(out, m, q);
+  return ambiguous;
 }
 
 // Output pixels i .. i+15 of the chunk from buffer columns i .. i+17; writes 32 bytes at out.
-template <bool kZero>
-inline void pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
+template <bool kZero, bool kFix>
+inline int pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
   // h0 = (1 2 1), h1 = (-1 0 1), h2 = (1 -2 1) across v0, v1, v2: p_ij = h_i(v_j)
   const int16_t *c0 = c.v[0] + i, *c1 = c.v[1] + i, *c2 = c.v[2] + i;
   const V16 l0 = load16(c0), m0 = load16(c0 + 1), r0 = load16(c0 + 2);
@@ -102,13 +106,13 @@ inline void pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
   const V16 sy = add(e1, t1), p21 = sub(e1, t1), p11x2 = twice(sub(r1, l1));
   const V16 e2 = add(l2, r2), t2 = twice(m2);
   const V16 p02 = add(e2, t2), p22 = sub(e2, t2), p12 = sub(r2, l2);
-  // V = 2 (sx^2 + p21^2 + sy^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2 + bias
-  const V32 v = add32(add32(twice32(add32(sum_sq(sx, p21), sum_sq(sy, p12))),
+  // V = 2 (sx^2 + sy^2 + p21^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2 + bias; the
+  // (sx, sy) pairs feed g too
+  const V32 q = interleave(sx, sy);
+  const V32 v = add32(add32(twice32(add32(sum_sq(q), sum_sq(p21, p12))),
                             add32(sum_sq(p20, p22), sum_sq(p02, p11x2))),
                       bias);
-  V16 gx, gy;
-  g_pair<kZero>(sx, sy, v, &gx, &gy);
-  store_pairs(out, gx, gy);
+  return g_pair<kZero, kFix>(q, v, out);
 }
 
 template <bool kZero>
@@ -134,14 +138,14 @@ void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, in
       }
       columns(in[0], in[1], in[2], &c, j);
     }
-    for (int32_t i = 0; i < n; i += kPixels) {
-      if (n - i >= kPixels) {
-        pixels<kZero>(c, i, bias, dst + 2 * (xc + i));
-      } else {  // the last partial block of outputs, staged through the stack
-        uint8_t out[2 * kPixels];
-        pixels<kZero>(c, i, bias, out);
-        std::memcpy(dst + 2 * (xc + i), out, 2 * static_cast<size_t>(n - i));
-      }
+    int32_t i = 0;
+    for (; n - i >= kPixels; i += kPixels)
+      if (__builtin_expect(pixels<kZero, false>(c, i, bias, dst + 2 * (xc + i)) != 0, 0))
+        pixels<kZero, true>(c, i, bias, dst + 2 * (xc + i));  // rare: again, corrected
+    if (i < n) {  // the last partial block of outputs, corrected, staged through the stack
+      uint8_t out[2 * kPixels];
+      pixels<kZero, true>(c, i, bias, out);
+      std::memcpy(dst + 2 * (xc + i), out, 2 * static_cast<size_t>(n - i));
     }
   }
 }
@@ -156,7 +160,7 @@ void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0
     row<false>(r0, r1, r2, x0, x1, p.bias, dst);
 }
 
-// The row kernel's g_pair on (s, V) directly (as both sx and sy).
+// The row kernel's g_pair on (s, V) directly (as both sx and sy; gx is kept).
 void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
   for (int32_t i = 0; i + kPixels <= n; i += kPixels) {
     const V16 sv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(s + i));
@@ -165,10 +169,9 @@ void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
     // V32 layout: lo = values 0-3 and 8-11, hi = 4-7 and 12-15
     const V32 vv = {_mm256_permute2x128_si256(v0, v1, 0x20),
                     _mm256_permute2x128_si256(v0, v1, 0x31)};
-    V16 gx, gy;
-    g_pair<true>(sv, sv, vv, &gx, &gy);
-    const __m256i g8 = _mm256_permute4x64_epi64(_mm256_packs_epi16(gx, gx), 0x08);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(g + i), _mm256_castsi256_si128(g8));
+    uint8_t out[2 * kPixels];
+    if (g_pair<true, false>(interleave(sv, sv), vv, out)) g_pair<true, true>(interleave(sv, sv), vv, out);
+    for (int j = 0; j < kPixels; ++j) g[i + j] = static_cast<int8_t>(out[2 * j] - 128);
   }
 }
 
