@@ -102,6 +102,30 @@ int32_t histogram_job(uint32_t seed, std::vector<uint8_t>* out) {
   return RVK_OK;
 }
 
+// The scratch variants on a region large enough for the pair table (>= 98 304 pixels), each
+// job with its own scratch (the header's rule: one buffer per concurrent call).
+int32_t histogram_scratch_job(uint32_t seed, std::vector<uint8_t>* out) {
+  const int32_t w = 320 + seed % 64, h = 310 + seed % 7;
+  std::vector<uint8_t> src(size_t(w) * h);
+  fill(&src, seed);
+  std::vector<uint8_t> scratch(static_cast<size_t>(rvk_histogram_scratch_bytes()), uint8_t(seed));
+  uint32_t hist[256];
+  int32_t st = rvk_histogram_with_scratch(src.data(), w, w, h, nullptr, hist, scratch.data(),
+                                          static_cast<int64_t>(scratch.size()));
+  if (st != RVK_OK) return st;
+  rvk_otsu_result a;
+  std::memset(&a, 0, sizeof a);
+  a.struct_size = sizeof a;
+  const rvk_rect rect{1, 2, w - 3, h - 2};
+  if ((st = rvk_otsu_plane_with_scratch(src.data(), w, w, h, &rect, &a, scratch.data(),
+                                        static_cast<int64_t>(scratch.size()))) != RVK_OK)
+    return st;
+  out->clear();
+  append(out, hist);
+  append_otsu(out, a);
+  return RVK_OK;
+}
+
 // A table generated up-front from a tiny grid (allocation: fine in a job), then batch look-ups.
 int32_t ball_table_job(uint32_t seed, std::vector<uint8_t>* out) {
   rvk_ball_table* t = nullptr;
@@ -189,6 +213,7 @@ const std::vector<Job>& all_jobs() {
       {"split", split_job},           {"hcl", hcl_job},
       {"cns", cns_job},               {"histogram", histogram_job},
       {"ball_table", ball_table_job}, {"ball_check", ball_check_job},
+      {"histogram_scratch", histogram_scratch_job},
   };
   return jobs;
 }
