@@ -36,7 +36,8 @@ if has tsan; then
   banner "tsan: thread-safety stress under ThreadSanitizer"
   cmake --preset tsan -DRVK_BUILD_TOOLS=OFF -DRVK_WITH_ORACLES=OFF >/dev/null
   cmake --build build-tsan -j"$jobs" --target rvk_stress
-  # 8 threads x 120 jobs (all six families) while the ISA restriction flips: about 10 s under TSan.
+  # 8 threads x 120 jobs (every family, and the scratch histogram) while the ISA restriction
+  # flips: about 10 s under TSan.
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/rvk_stress 8 120
 fi
 
@@ -62,6 +63,6 @@ if has aarch64; then
     -DRVK_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-aarch64-portable -j"$jobs" --target rvk rvk_static
   RVK_ISA=portable qemu-aarch64 -L /usr/aarch64-linux-gnu build-aarch64/tests/rvk_tests --gtest_brief=1 \
-    --gtest_filter='-*Exhaustive*:*DeathTest*:*HclApply.GoldenRealFrames*:*HclBuildParity*:BallCheckRender.*:BallCheckReal.*:*BallTableTexture*:*BallTableProcedural*:BallTableFormat.*:BallTableGenerate.*:BallTableGrid.*:BallTableApprox.*' 
+    --gtest_filter='-*Exhaustive*:*DeathTest*:*HclBuildParity*:*BallTableTexture*:*BallTableProcedural*'
 fi
 banner "all stages passed: $stages"
