@@ -2,18 +2,13 @@
 // increments, and AVX2 has gathers but no scatter), so the vector unit only feeds the scalar
 // increments: one 32-byte load per block, split into four 64-bit words, byte j of each word
 // counted in bank j.
-// Tail: the last width % 32 bytes are staged in a zeroed block; its padding zeros are counted
-// too and then taken back from bin 0.
-#include <cstring>
-
+// Row loop and tail: count_row_in_blocks (kernels/common/histogram.h).
 #include "kernels/avx2/simd_histogram.h"
 #include "kernels/common/histogram.h"
 
 namespace rvk {
 namespace avx2 {
 namespace {
-
-constexpr int kBlock = 32;
 
 inline void count_block(const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
   uint64_t q[4];
@@ -24,16 +19,9 @@ inline void count_block(const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
 }  // namespace
 
 void histogram_row(const uint8_t* src, int32_t width, HistogramBanks* banks) {
-  uint32_t(*b)[kHistogramBankStride] = banks->bin;
-  int32_t x = 0;
-  for (; x + kBlock <= width; x += kBlock) count_block(src + x, b);
-  const int32_t rest = width - x;
-  if (rest > 0) {
-    alignas(32) uint8_t tail[kBlock] = {};
-    std::memcpy(tail, src + x, static_cast<size_t>(rest));
-    count_block(tail, b);
-    b[0][0] -= static_cast<uint32_t>(kBlock - rest);  // the padding zeros
-  }
+  // A lambda, not the function pointer, so the block step is inlined into the loop.
+  count_row_in_blocks(src, width, banks->bin,
+                      [](const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) { count_block(p, b); });
 }
 
 }  // namespace avx2

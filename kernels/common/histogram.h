@@ -9,6 +9,7 @@
 #define RVK_KERNELS_COMMON_HISTOGRAM_H
 
 #include <cstdint>
+#include <cstring>
 
 #include "kernels/dispatch/dispatch.h"
 
@@ -43,6 +44,24 @@ static inline void count_word(uint64_t w, uint32_t (*b)[kHistogramBankStride]) {
   ++b[5][(w >> 40) & 255];
   ++b[6][(w >> 48) & 255];
   ++b[7][w >> 56];
+}
+
+// The row loop of the SIMD paths: whole 32-byte blocks through count_block(p, bins), then the
+// last width % 32 bytes staged in a zeroed block, whose padding zeros are counted too and
+// taken back from bin 0. `static` for the reason count_word is.
+constexpr int kHistogramBlock = 32;
+template <class CountBlock>
+static inline void count_row_in_blocks(const uint8_t* src, int32_t width,
+                                       uint32_t (*b)[kHistogramBankStride], CountBlock count_block) {
+  int32_t x = 0;
+  for (; x + kHistogramBlock <= width; x += kHistogramBlock) count_block(src + x, b);
+  const int32_t rest = width - x;
+  if (rest > 0) {
+    alignas(32) uint8_t tail[kHistogramBlock] = {};
+    std::memcpy(tail, src + x, static_cast<size_t>(rest));
+    count_block(tail, b);
+    b[0][0] -= static_cast<uint32_t>(kHistogramBlock - rest);  // the padding zeros
+  }
 }
 
 // Adds the `width` (>= 1) bytes at src to `banks`. Reads exactly those bytes.

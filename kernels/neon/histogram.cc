@@ -3,19 +3,14 @@
 // having: the vector unit only feeds the scalar increments, as in the x86 paths. Two 16-byte
 // loads per 32-pixel block, split into 64-bit words (UMOV from lane 0 / 1), byte j of each word
 // counted in bank j. Not timed (no Arm hardware here); only the sum over banks is defined.
-// Tail: the last width % 32 bytes are staged in a zeroed block; its padding zeros are counted
-// too and then taken back from bin 0.
+// Row loop and tail: count_row_in_blocks (kernels/common/histogram.h).
 #include <arm_neon.h>
-
-#include <cstring>
 
 #include "kernels/common/histogram.h"
 
 namespace rvk {
 namespace neon {
 namespace {
-
-constexpr int kBlock = 32;
 
 inline void count_block(const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
   const uint64x2_t v0 = vreinterpretq_u64_u8(vld1q_u8(p)), v1 = vreinterpretq_u64_u8(vld1q_u8(p + 16));
@@ -28,16 +23,9 @@ inline void count_block(const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
 }  // namespace
 
 void histogram_row(const uint8_t* src, int32_t width, HistogramBanks* banks) {
-  uint32_t(*b)[kHistogramBankStride] = banks->bin;
-  int32_t x = 0;
-  for (; x + kBlock <= width; x += kBlock) count_block(src + x, b);
-  const int32_t rest = width - x;
-  if (rest > 0) {
-    alignas(16) uint8_t tail[kBlock] = {};
-    std::memcpy(tail, src + x, static_cast<size_t>(rest));
-    count_block(tail, b);
-    b[0][0] -= static_cast<uint32_t>(kBlock - rest);  // the padding zeros
-  }
+  // A lambda, not the function pointer, so the block step is inlined into the loop.
+  count_row_in_blocks(src, width, banks->bin,
+                      [](const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) { count_block(p, b); });
 }
 
 }  // namespace neon
