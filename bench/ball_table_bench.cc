@@ -57,8 +57,10 @@ const GridSpec kGrids[] = {{"1deg", RVK_BALL_GRID_FULL_1DEG, 0, 0, 0},
 rvk_ball_grid make_grid(const GridSpec& s) {
   rvk_ball_grid g;
   if (s.preset) {
+    g.struct_size = sizeof g;
     rvk_ball_grid_preset(s.preset, &g);
   } else {
+    g.struct_size = sizeof g;
     rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
     g.a_min_deg = g.b_min_deg = g.c_min_deg = s.min;
     g.a_max_deg = g.b_max_deg = g.c_max_deg = s.max;

@@ -100,6 +100,7 @@ void bm_build(benchmark::State& st, int32_t isa, int bits, int threads) {
     return;
   }
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   rvk_hcl_classes_default(&cs);
   std::vector<uint8_t> t(size_t{1} << (3 * bits));
   for (auto _ : st) {
@@ -111,6 +112,7 @@ void bm_build(benchmark::State& st, int32_t isa, int bits, int threads) {
 
 void bm_build_scalar(benchmark::State& st, int bits) {
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   rvk_hcl_classes_default(&cs);
   std::vector<uint8_t> t(size_t{1} << (3 * bits));
   for (auto _ : st) {

@@ -32,6 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int64_t ss = in.stride(w);
   const uint8_t mode = in.take<uint8_t>();
   rvk_ball_check_params p;
+  p.struct_size = sizeof p;
   rvk_ball_check_params_default(&p);
   if (mode & 1) {
     p.brightness_bonus = value(in, 4, 1.5);

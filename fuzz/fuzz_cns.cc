@@ -13,6 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int64_t ss = in.stride(w), ds = in.stride(int64_t(w) * 2);
   const uint8_t mode = in.take<uint8_t>();
   rvk_cns_params p;
+  p.struct_size = sizeof p;
   rvk_cns_params_default(&p);
   if (mode & 1) p.min_contrast = (mode & 2) ? in.take<int32_t>() : in.take<uint8_t>();
   if (mode & 4) p.struct_size = in.take<uint8_t>();

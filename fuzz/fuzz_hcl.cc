@@ -12,6 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   int32_t b[3];
   for (int32_t& v : b) v = (mode & 1) ? in.take<int8_t>() : 1 + in.take<uint8_t>() % 3;
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   rvk_hcl_classes_default(&cs);
   cs.count = (mode & 2) ? in.take<int8_t>() : in.take<uint8_t>() % 16;
   for (rvk_hcl_class& c : cs.classes) {

@@ -12,6 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   int64_t os[4];
   for (int64_t& s : os) s = in.stride(w);
   rvk_split_params p;
+  p.struct_size = sizeof p;
   rvk_split_params_default(&p);
   const uint8_t pmode = in.take<uint8_t>();
   if (pmode & 1) {

@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[a];
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   rvk_hcl_classes_default(&cs);
   hcl_seed(dir, "default_1_1_1.rvkhcl", 1, 1, 1, nullptr);
   hcl_seed(dir, "default_2_2_2.rvkhcl", 2, 2, 2, &cs);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -63,6 +64,7 @@ struct Env {
   Env() {
     for (size_t i = 0; i < yuyv.size(); ++i) yuyv[i] = static_cast<uint8_t>(i * 37 + 11);
     for (size_t i = 0; i < gray.size(); ++i) gray[i] = static_cast<uint8_t>(i * 53 + 3);
+    classes.struct_size = sizeof classes;
     rvk_hcl_classes_default(&classes);
     rvk_hcl_table_build(nullptr, 3, 3, 3, 1, hcl_table.data(), 512);
     int64_t n = 0;
@@ -80,8 +82,11 @@ struct Env {
     cam.cy = H / 2.0;
     const double level[9] = {0, 0, 1, -1, 0, 0, 0, -1, 0};
     std::memcpy(cam.cam_to_upright, level, sizeof level);
+    bparams.struct_size = sizeof bparams;
     rvk_ball_check_params_default(&bparams);
+    cparams.struct_size = sizeof cparams;
     rvk_cns_params_default(&cparams);
+    sparams.struct_size = sizeof sparams;
     rvk_split_params_default(&sparams);
   }
   ~Env() { rvk_ball_table_destroy(table); }
@@ -95,6 +100,7 @@ struct Env {
     std::vector<uint8_t> s(RVK_BALL_PATTERN_COUNT / 8 + sizeof(rvk_ball_table_info));
     rvk_ball_table_bits(table, s.data(), RVK_BALL_PATTERN_COUNT / 8);
     rvk_ball_table_info info;
+    info.struct_size = sizeof info;
     rvk_ball_table_info_get(table, &info);
     std::memcpy(s.data() + RVK_BALL_PATTERN_COUNT / 8, &info, sizeof info);
     return s;
@@ -167,6 +173,43 @@ TEST(BadInputMatrix, CoreAndIsa) {
   }
 }
 
+// The functions that fill a caller's struct read its struct_size: outside the rule of rvk.h they
+// refuse and write nothing (the arena's own 0xA5A5A5A5 included).
+TEST(BadInputMatrix, FillFunctions) {
+#define FILL_CASES(label, T, CALL)                                                                 \
+  CASE(label " size 0xA5A5A5A5", RVK_ERR_BAD_STRUCT_SIZE, RUN(CALL(reinterpret_cast<T*>(e.out())))), \
+  CASE(label " size 0", RVK_ERR_BAD_STRUCT_SIZE, put(&e.arena, 0, uint32_t{0});                      \
+       RUN(CALL(reinterpret_cast<T*>(e.out())))),                                                  \
+  CASE(label " size 2", RVK_ERR_BAD_STRUCT_SIZE, put(&e.arena, 0, uint32_t{2});                      \
+       RUN(CALL(reinterpret_cast<T*>(e.out())))),                                                  \
+  CASE(label " size sizeof + 8", RVK_ERR_BAD_STRUCT_SIZE,                                           \
+       put(&e.arena, 0, static_cast<uint32_t>(sizeof(T) + 8)); RUN(CALL(reinterpret_cast<T*>(e.out())))), \
+  CASE(label " size 6", RVK_ERR_BAD_STRUCT_SIZE, put(&e.arena, 0, uint32_t{6});                      \
+       RUN(CALL(reinterpret_cast<T*>(e.out()))))
+#define GRID_PRESET(g) rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, g)
+#define INFO_GET(i) rvk_ball_table_info_get(e.table, i)
+  run_cases({
+      FILL_CASES("split_params_default", rvk_split_params, rvk_split_params_default),
+      FILL_CASES("cns_params_default", rvk_cns_params, rvk_cns_params_default),
+      FILL_CASES("hcl_classes_default", rvk_hcl_classes, rvk_hcl_classes_default),
+      FILL_CASES("ball_check_params_default", rvk_ball_check_params, rvk_ball_check_params_default),
+      FILL_CASES("ball_grid_preset", rvk_ball_grid, GRID_PRESET),
+      FILL_CASES("ball_table_info_get", rvk_ball_table_info, INFO_GET),
+      // doubles inside: a size that ends inside one; the classes: too small for the five defaults
+      CASE("ball_check_params_default size 12", RVK_ERR_BAD_STRUCT_SIZE, put(&e.arena, 0, uint32_t{12});
+           RUN(rvk_ball_check_params_default(reinterpret_cast<rvk_ball_check_params*>(e.out())))),
+      CASE("hcl_classes_default 4 entries", RVK_ERR_BAD_STRUCT_SIZE,
+           put(&e.arena, 0, static_cast<uint32_t>(offsetof(rvk_hcl_classes, classes) + 4 * sizeof(rvk_hcl_class)));
+           RUN(rvk_hcl_classes_default(reinterpret_cast<rvk_hcl_classes*>(e.out())))),
+      CASE("hcl_classes_default size 4", RVK_ERR_BAD_STRUCT_SIZE, put(&e.arena, 0, uint32_t{4});
+           RUN(rvk_hcl_classes_default(reinterpret_cast<rvk_hcl_classes*>(e.out())))),
+      CASE("grid_preset 0 before the size", RVK_ERR_BAD_PARAM, RUN(rvk_ball_grid_preset(0, reinterpret_cast<rvk_ball_grid*>(e.out())))),
+  });
+#undef INFO_GET
+#undef GRID_PRESET
+#undef FILL_CASES
+}
+
 TEST(BadInputMatrix, Split) {
 #define SPLIT(src, ss, w, h, fmt, p, g, gs) rvk_yuv422_split(src, ss, w, h, fmt, p, g, gs, nullptr, 0, nullptr, 0, nullptr, 0)
   run_cases({
@@ -224,6 +267,7 @@ TEST(BadInputMatrix, HclSizeAndBuild) {
       CASE("build threads -1", RVK_ERR_BAD_PARAM, RUN(rvk_hcl_table_build(nullptr, 3, 3, 3, -1, e.out(), 512))),
       CASE("build threads 65", RVK_ERR_BAD_PARAM, RUN(rvk_hcl_table_build(nullptr, 3, 3, 3, 65, e.out(), 512))),
       CASE("build classes inside the table", RVK_ERR_OVERLAP,
+           reinterpret_cast<rvk_hcl_classes*>(e.out(64))->struct_size = sizeof(rvk_hcl_classes);
            rvk_hcl_classes_default(reinterpret_cast<rvk_hcl_classes*>(e.out(64)));
            RUN(rvk_hcl_table_build(reinterpret_cast<rvk_hcl_classes*>(e.out(64)), 6, 3, 3, 1, e.out(), 1 << 12))),
   });

@@ -206,6 +206,7 @@ TEST(BallCheckExact, ImageModelMatchesRestatement) {
     std::uniform_real_distribution<double> ux(-10, w + 10), uy(-10, h + 10), ur(0.3, 60),
         ub(0, 3), uc(0, 0.8);
     rvk_ball_check_params params;
+    params.struct_size = sizeof params;
     ASSERT_EQ(rvk_ball_check_params_default(&params), RVK_OK);
     if (round % 4 != 0) {
       params.brightness_bonus = ub(rng);
@@ -257,6 +258,7 @@ TEST(BallCheckExact, CameraModelMatchesRestatement) {
     const Eigen::Matrix3d U = L * R;
     for (int i = 0; i < 9; ++i) cam.cam_to_upright[i] = U(i / 3, i % 3);
     rvk_ball_check_params params;
+    params.struct_size = sizeof params;
     rvk_ball_check_params_default(&params);
     params.brightness_bonus = ub(rng);
     params.min_contrast = uc(rng);
@@ -314,6 +316,7 @@ TEST(BallCheckExact, ReportsPortable) {
 
 TEST(BallCheckExact, Defaults) {
   rvk_ball_check_params p;
+  p.struct_size = sizeof p;
   ASSERT_EQ(rvk_ball_check_params_default(&p), RVK_OK);
   EXPECT_EQ(p.struct_size, sizeof p);
   EXPECT_EQ(p.brightness_bonus, 1.5);
@@ -443,6 +446,7 @@ TEST(BallCheckExact, Errors) {
   std::vector<uint8_t> img(64 * 64, 7);
   const rvk_ball_candidate c{32, 32, 10};
   rvk_ball_check_params p;
+  p.struct_size = sizeof p;
   rvk_ball_check_params_default(&p);
   const rvk_camera cam = level_camera(300, 300, 32, 32);
   const rvk_ball_candidate_3d c3{0, 0, 2, 0.05};

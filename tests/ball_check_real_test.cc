@@ -301,6 +301,7 @@ const rvk_ball_table* texture_table() {
     const char* env = std::getenv("RVK_BALL_CHECK_FULL_TABLE");
     const bool full = env && env[0] == '1';
     rvk_ball_grid grid;
+    grid.struct_size = sizeof grid;
     EXPECT_EQ(rvk_ball_grid_preset(full ? RVK_BALL_GRID_FULL_1DEG : RVK_BALL_GRID_BHUMAN2016, &grid),
               RVK_OK);
     EXPECT_EQ(rvk_ball_table_generate(t, &texture, &grid, rvk_test::test_threads(2), nullptr, nullptr), RVK_OK);

@@ -60,6 +60,7 @@ void put32(std::vector<uint8_t>* b, size_t off, uint32_t v) {
 // A generated table (procedural, small blur grid) with a few extra patterns.
 void fill(rvk_ball_table* t) {
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
   g.a_step_deg = g.b_step_deg = g.c_step_deg = 20;
   g.blur_count = 3;
@@ -73,7 +74,9 @@ TEST(BallTableFormat, BufferRoundTrip) {
   ASSERT_EQ(rvk_ball_table_load(b.t, buf.data(), static_cast<int64_t>(buf.size())), RVK_OK);
   EXPECT_EQ(bits_of(a.t), bits_of(b.t));
   rvk_ball_table_info ia, ib;
+  ia.struct_size = sizeof ia;
   rvk_ball_table_info_get(a.t, &ia);
+  ib.struct_size = sizeof ib;
   rvk_ball_table_info_get(b.t, &ib);
   EXPECT_EQ(std::memcmp(&ia, &ib, sizeof ia), 0);
   EXPECT_EQ(ib.surface, RVK_BALL_SURFACE_PROCEDURAL);
@@ -103,6 +106,7 @@ TEST(BallTableFormat, FileRoundTrip) {
   ASSERT_EQ(rvk_ball_table_load_file(b.t, path.c_str()), RVK_OK);
   EXPECT_EQ(bits_of(a.t), bits_of(b.t));
   rvk_ball_table_info ib;
+  ib.struct_size = sizeof ib;
   rvk_ball_table_info_get(b.t, &ib);
   EXPECT_EQ(ib.surface, RVK_BALL_SURFACE_EDITED);
   // A longer file (appended byte) and a shorter one are refused.

@@ -63,6 +63,7 @@ rvk_ball_texture to_rvk(const ball_ref::Texture& t) {
 
 rvk_ball_grid uniform_grid(double mn, double mx, double step) {
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
   g.a_min_deg = g.b_min_deg = g.c_min_deg = mn;
   g.a_max_deg = g.b_max_deg = g.c_max_deg = mx;
@@ -116,6 +117,7 @@ TEST(BallTableGrid, AxisValues) {
 
 TEST(BallTableGrid, Presets) {
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   ASSERT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g), RVK_OK);
   EXPECT_EQ(g.struct_size, sizeof g);
   EXPECT_EQ(g.blur_count, 25);
@@ -125,6 +127,7 @@ TEST(BallTableGrid, Presets) {
       EXPECT_EQ(g.blur_da_deg[5 * i + j], offs[i]);
       EXPECT_EQ(g.blur_db_deg[5 * i + j], offs[j]);
     }
+  g.struct_size = sizeof g;
   EXPECT_EQ(rvk_ball_grid_preset(0, &g), RVK_ERR_BAD_PARAM);
   EXPECT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, nullptr), RVK_ERR_NULL_POINTER);
 }
@@ -226,6 +229,7 @@ TEST_P(BallTableTexture, BlurGridEqualsReference) {
   rvk_test::ScopedIsa scoped(isa());
   const rvk_ball_texture t = to_rvk(*tex);
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
   g.a_step_deg = g.b_step_deg = g.c_step_deg = 10;  // 13^3 rotations x 25 offsets
   auto white = [tex](double x, double y, double z) { return ball_ref::texture_white(*tex, x, y, z); };
@@ -237,6 +241,7 @@ TEST_P(BallTableTexture, Bhuman2016Grid9608) {
   rvk_test::ScopedIsa scoped(isa());
   const rvk_ball_texture t = to_rvk(*tex);
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
   // SPEC §5; the reference generator gives the same set (bench prints its count; the full
   // reference run takes ~8 s, so it is compared in the slow test below).
@@ -253,6 +258,7 @@ TEST(BallTableSlow, DISABLED_FullGridsEqualReference) {
   auto white = [tex](double x, double y, double z) { return ball_ref::texture_white(*tex, x, y, z); };
   for (int preset : {RVK_BALL_GRID_FULL_1DEG, RVK_BALL_GRID_BHUMAN2016}) {
     rvk_ball_grid g;
+    g.struct_size = sizeof g;
     rvk_ball_grid_preset(preset, &g);
     const std::vector<uint8_t> want = ball_ref::generate(ref_grid(g), white, 2);
     EXPECT_EQ(ball_ref::count(want), preset == RVK_BALL_GRID_FULL_1DEG ? 4604u : 9608u);
@@ -264,6 +270,7 @@ TEST(BallTableSlow, DISABLED_FullGrid4604) {
   REQUIRE_TEXTURE();
   const rvk_ball_texture t = to_rvk(*tex);
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
   EXPECT_EQ(ball_ref::count(rvk_set(&t, g, 0)), 4604u);
 }
@@ -354,6 +361,7 @@ TEST(BallTableProcedural, BlurredTableContainsOffGridRotations) {
   rvk_ball_table* table = nullptr;
   ASSERT_EQ(rvk_ball_table_create(&table), RVK_OK);
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
   ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &g, rvk_test::test_threads(0), nullptr, nullptr), RVK_OK);
   const ball_ref::Procedural ref;
@@ -425,6 +433,7 @@ TEST(BallTableGenerate, ProgressAndCancel) {
   rvk_ball_table_count(table, &after);
   EXPECT_EQ(after, before);
   rvk_ball_table_info info;
+  info.struct_size = sizeof info;
   ASSERT_EQ(rvk_ball_table_info_get(table, &info), RVK_OK);
   EXPECT_EQ(info.grid.a_step_deg, 5.0);
   EXPECT_EQ(info.surface, RVK_BALL_SURFACE_PROCEDURAL);
@@ -522,6 +531,7 @@ TEST(BallTableGenerate, RejectsBadArguments) {
   rvk_ball_table_contains(table, 0xFFFFF, &found);
   EXPECT_EQ(found, 1);
   rvk_ball_table_info info;
+  info.struct_size = sizeof info;
   rvk_ball_table_info_get(table, &info);
   EXPECT_EQ(info.surface, RVK_BALL_SURFACE_TEXTURE);
   EXPECT_EQ(info.texture_width, 64);

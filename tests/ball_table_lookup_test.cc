@@ -84,6 +84,7 @@ TEST(BallTableLookup, Errors) {
   EXPECT_EQ(rvk_ball_table_clear(nullptr), RVK_ERR_NULL_POINTER);
   rvk_ball_table_info info;
   EXPECT_EQ(rvk_ball_table_info_get(t, nullptr), RVK_ERR_NULL_POINTER);
+  info.struct_size = sizeof info;
   ASSERT_EQ(rvk_ball_table_info_get(t, &info), RVK_OK);
   EXPECT_EQ(info.surface, RVK_BALL_SURFACE_NONE);
   EXPECT_EQ(info.struct_size, sizeof info);

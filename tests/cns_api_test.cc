@@ -12,6 +12,7 @@ namespace {
 TEST(CnsApi, Defaults) {
   rvk_cns_params p;
   EXPECT_EQ(rvk_cns_params_default(nullptr), RVK_ERR_NULL_POINTER);
+  p.struct_size = sizeof p;
   ASSERT_EQ(rvk_cns_params_default(&p), RVK_OK);
   EXPECT_EQ(p.struct_size, sizeof(rvk_cns_params));
   EXPECT_EQ(p.min_contrast, 10);
@@ -22,6 +23,7 @@ TEST(CnsApi, ErrorsAndNoWriteOnError) {
   std::vector<uint8_t> src(w * h, 50), dst(2 * w * h, 0x77);
   const std::vector<uint8_t> untouched = dst;
   rvk_cns_params p;
+  p.struct_size = sizeof p;
   rvk_cns_params_default(&p);
   const rvk_rect r = {0, 0, 4, 4};
   auto both = [&](int32_t expect, const uint8_t* s, int64_t ss, int32_t ww, int32_t hh,
@@ -89,6 +91,7 @@ TEST(CnsApi, OlderStructGetsDefaultsAndNullParamsMeansDefaults) {
   for (int i = 0; i < w * h; ++i) src[i] = static_cast<uint8_t>(i * 37);
   std::vector<uint8_t> a(2 * w * h), b(2 * w * h), c(2 * w * h);
   rvk_cns_params p;
+  p.struct_size = sizeof p;
   rvk_cns_params_default(&p);
   p.struct_size = 4;  // only struct_size: min_contrast comes from the defaults
   p.min_contrast = 200;

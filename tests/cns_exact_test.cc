@@ -183,6 +183,7 @@ class CnsExact : public rvk_test::IsaTest {
     EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_CNS), isa());
     std::vector<uint8_t> out(2 * static_cast<size_t>(w) * h, 0xEE);
     rvk_cns_params p;
+    p.struct_size = sizeof p;
     rvk_cns_params_default(&p);
     p.min_contrast = sigma;
     EXPECT_EQ(rvk_cns(img.data(), w, w, h, &p, out.data(), 2 * w), RVK_OK);

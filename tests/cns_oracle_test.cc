@@ -42,6 +42,7 @@ std::vector<uint8_t> opencv_expected(const cv::Mat& img, int sigma) {
 std::vector<uint8_t> library(const cv::Mat& img, int sigma) {
   std::vector<uint8_t> out(2 * img.total());
   rvk_cns_params p;
+  p.struct_size = sizeof p;
   rvk_cns_params_default(&p);
   p.min_contrast = sigma;
   EXPECT_EQ(rvk_cns(img.data, static_cast<int64_t>(img.step), img.cols, img.rows, &p, out.data(),

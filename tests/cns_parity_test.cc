@@ -28,6 +28,7 @@ void run_cns(int32_t isa, const uint8_t* src, int64_t ss, int w, int h, int sigm
   rvk_test::ScopedIsa scoped(isa);
   ASSERT_EQ(rvk_selected_isa(RVK_KERNEL_CNS), isa);
   rvk_cns_params p;
+  p.struct_size = sizeof p;
   rvk_cns_params_default(&p);
   p.min_contrast = sigma;
   ASSERT_EQ(rvk_cns(src, ss, w, h, &p, dst, ds), RVK_OK);
@@ -153,6 +154,7 @@ TEST_P(CnsParity, WidthsAndRoisAroundChunkBoundaries) {
         run_cns(isa(), src.data(), w, w, h, sigma, b.data(), 2 * w);
         ASSERT_EQ(a, b) << w << " " << pattern_name(pat) << " sigma=" << sigma;
         rvk_cns_params prm;
+        prm.struct_size = sizeof prm;
         rvk_cns_params_default(&prm);
         prm.min_contrast = sigma;
         const rvk_rect rects[4] = {

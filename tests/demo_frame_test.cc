@@ -150,6 +150,7 @@ TEST(DemoFrame, BallPassesTheBallCheck) {
   rvk_ball_table* table = nullptr;
   ASSERT_EQ(rvk_ball_table_create(&table), RVK_OK);
   rvk_ball_grid grid;
+  grid.struct_size = sizeof grid;
   ASSERT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid), RVK_OK);
   ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &grid, test_threads(0), nullptr, nullptr), RVK_OK);
   for (auto [w, h] : {std::pair<int32_t, int32_t>{640, 480}, {320, 240}, {1280, 960}, {960, 720}}) {

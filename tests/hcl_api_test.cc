@@ -30,6 +30,7 @@ TEST(HclApi, TableSize) {
 
 TEST(HclApi, DefaultClasses) {
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   ASSERT_EQ(rvk_hcl_classes_default(&cs), RVK_OK);
   EXPECT_EQ(cs.struct_size, sizeof cs);
   EXPECT_EQ(cs.count, 5);
@@ -52,6 +53,7 @@ TEST(HclApi, DefaultClasses) {
 
 TEST(HclApi, BuildErrors) {
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   rvk_hcl_classes_default(&cs);
   std::vector<uint8_t> t(4096, 0x77);
   auto build = [&](const rvk_hcl_classes* c, int by, int bu, int bv, int threads, int64_t n) {

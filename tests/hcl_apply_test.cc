@@ -157,6 +157,7 @@ TEST_P(HclApply, GoldenRealFrames) {
   const std::vector<Frame> frames = real_frames();
   ASSERT_FALSE(frames.empty());
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   rvk_hcl_classes_default(&cs);
   std::map<std::string, std::string> ref;  // restatement's hashes
   for (const Frame& f : frames) {

@@ -170,6 +170,7 @@ rvk_hcl_classes random_set(std::mt19937& rng, int count) {
 
 std::vector<rvk_hcl_classes> class_sets() {
   std::vector<rvk_hcl_classes> sets(1);
+  sets[0].struct_size = sizeof(sets[0]);
   rvk_hcl_classes_default(&sets[0]);
   std::mt19937 rng(4);
   sets.push_back(random_set(rng, 15));

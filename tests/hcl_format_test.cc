@@ -29,6 +29,7 @@ struct Saved {
 
 Saved make_saved(int by, int bu, int bv) {
   Saved s;
+  s.classes.struct_size = sizeof s.classes;
   rvk_hcl_classes_default(&s.classes);
   int64_t n = 0;
   EXPECT_EQ(rvk_hcl_table_size(by, bu, bv, &n), RVK_OK);

@@ -66,6 +66,7 @@ TEST_F(SplitBadInput, EveryErrorCode) {
   c = good(); c.format = 3; expect(c, RVK_ERR_BAD_FORMAT, "format 3");
 
   rvk_split_params p;
+  p.struct_size = sizeof p;
   rvk_split_params_default(&p);
   c = good(); c.params = &p;
   for (uint32_t bad_size : {0u, 3u, 6u, static_cast<uint32_t>(sizeof p) + 4, 0xFFFFFFFFu}) {
@@ -80,6 +81,7 @@ TEST_F(SplitBadInput, EveryErrorCode) {
       {&rvk_split_params::field_hue_max, INT32_MIN},     {&rvk_split_params::max_non_color_saturation, INT32_MAX},
   };
   for (const auto& b : bad_params) {
+    p.struct_size = sizeof p;
     rvk_split_params_default(&p);
     p.*(b.field) = b.value;
     expect(c, RVK_ERR_BAD_PARAM, "parameter out of range");
@@ -94,7 +96,9 @@ TEST_F(SplitBadInput, EveryErrorCode) {
 TEST_F(SplitBadInput, SmallerOlderParamsGetDefaultsForMissingFields) {
   // An "older" struct that ends after black_white_delimiter: the hue range takes the defaults.
   rvk_split_params full, older;
+  full.struct_size = sizeof full;
   rvk_split_params_default(&full);
+  older.struct_size = sizeof older;
   rvk_split_params_default(&older);
   full.black_white_delimiter = older.black_white_delimiter = 90;
   older.struct_size = offsetof(rvk_split_params, field_hue_min);
@@ -111,6 +115,7 @@ TEST(SplitDefaults, DefaultsFunction) {
   EXPECT_EQ(rvk_split_params_default(nullptr), RVK_ERR_NULL_POINTER);
   rvk_split_params p;
   std::memset(&p, 0xFF, sizeof p);
+  p.struct_size = sizeof p;
   ASSERT_EQ(rvk_split_params_default(&p), RVK_OK);
   EXPECT_EQ(p.struct_size, sizeof p);
   EXPECT_EQ(p.max_non_color_saturation, 40);

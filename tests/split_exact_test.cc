@@ -84,6 +84,7 @@ struct Exhaustive {
 
 rvk_split_params make_params(int sat, int delim, int hmin, int hmax) {
   rvk_split_params p;
+  p.struct_size = sizeof p;
   rvk_split_params_default(&p);
   p.max_non_color_saturation = sat;
   p.black_white_delimiter = delim;

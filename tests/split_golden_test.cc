@@ -41,6 +41,7 @@ TEST(SplitGolden, FileIsFromTheRestatement) {
   const std::vector<Frame> frames = real_frames();
   ASSERT_FALSE(frames.empty());
   rvk_split_params p;
+  p.struct_size = sizeof p;
   rvk_split_params_default(&p);
   std::ostringstream text;
   text << "# SHA-256 of rvk_yuv422_split outputs (W*H bytes, row by row) at default parameters,\n"

@@ -27,6 +27,7 @@ const char* const kPlaneName[4] = {"gray", "class", "saturation", "hue"};
 
 rvk_split_params make_params(int t, int d, int hmin, int hmax) {
   rvk_split_params p;
+  p.struct_size = sizeof p;
   rvk_split_params_default(&p);
   p.max_non_color_saturation = t;
   p.black_white_delimiter = d;

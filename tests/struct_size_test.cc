@@ -6,6 +6,7 @@
 // caller's buffers are exactly struct_size bytes, surrounded by sentinels).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -24,7 +25,8 @@ struct Older {
   static constexpr size_t kPad = 64;
   template <class T>
   Older(const T& full, size_t bytes) : mem(bytes + 2 * kPad, 0xC3), n(bytes) {
-    std::memcpy(mem.data() + kPad, &full, bytes < sizeof full ? bytes : sizeof full);
+    const auto* bytes_of_full = reinterpret_cast<const uint8_t*>(&full);
+    std::copy(bytes_of_full, bytes_of_full + (bytes < sizeof full ? bytes : sizeof full), mem.begin() + kPad);
     const uint32_t s = static_cast<uint32_t>(bytes);
     std::memcpy(mem.data() + kPad, &s, 4);
   }
@@ -72,6 +74,7 @@ std::vector<uint8_t> split(const void* params) {
 
 TEST(StructSize, SplitParams) {
   rvk_split_params user, defaults;
+  defaults.struct_size = sizeof defaults;
   rvk_split_params_default(&defaults);
   user = defaults;
   user.max_non_color_saturation = 12;
@@ -114,6 +117,7 @@ TEST(StructSize, CnsParams) {
     return dst;
   };
   rvk_cns_params user, defaults;
+  defaults.struct_size = sizeof defaults;
   rvk_cns_params_default(&defaults);
   user = defaults;
   user.min_contrast = 90;
@@ -140,6 +144,7 @@ TEST(StructSize, CnsParams) {
 
 TEST(StructSize, HclClasses) {
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   rvk_hcl_classes_default(&cs);
   cs.count = 3;
   const size_t head = offsetof(rvk_hcl_classes, classes);
@@ -291,7 +296,8 @@ bool same(const rvk_ball_check_result& a, const rvk_ball_check_result& b) {
 
 TEST(StructSize, BallCheckParams) {
   BallFixture f;
-  rvk_ball_check_params defaults, user;
+  rvk_ball_check_params defaults{}, user{};
+  defaults.struct_size = sizeof defaults;
   rvk_ball_check_params_default(&defaults);
   user = defaults;
   user.brightness_bonus = 0.25;
@@ -418,6 +424,7 @@ Generated generate(const rvk_ball_texture* tex, const void* grid) {
   g.bits.resize(RVK_BALL_PATTERN_COUNT / 8);
   rvk_ball_table_bits(t, g.bits.data(), static_cast<int64_t>(g.bits.size()));
   std::memset(&g.info, 0, sizeof g.info);
+  g.info.struct_size = sizeof g.info;
   rvk_ball_table_info_get(t, &g.info);
   rvk_ball_table_destroy(t);
   return g;
@@ -427,6 +434,7 @@ int32_t cancel(void*, double) { return 1; }
 
 TEST(StructSize, BallGrid) {
   rvk_ball_grid preset, user;
+  preset.struct_size = sizeof preset;
   ASSERT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &preset), RVK_OK);  // the documented default
   // A grid that stays cheap whatever suffix of it takes the defaults (-180 ... 179 step 1):
   // a single a value, b from 177, c from 170.
@@ -480,6 +488,7 @@ TEST(StructSize, BallTexture) {
   const std::vector<uint8_t> texels = pattern(8 * 4, 9);
   const rvk_ball_texture tex{sizeof(rvk_ball_texture), 8, 4, 0, texels.data(), 8};
   rvk_ball_grid g;
+  g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
   g.a_min_deg = g.a_max_deg = g.b_min_deg = g.b_max_deg = g.c_min_deg = g.c_max_deg = 0;
   EXPECT_EQ(generate(&tex, &g).status, RVK_OK);
@@ -496,19 +505,64 @@ TEST(StructSize, BallTexture) {
   }
 }
 
-// ---- rvk_ball_table_info (output, documented as always written whole) ------------------------
+// ---- structs the library fills: sized by the caller ----------------------------------------
 
-TEST(StructSize, BallTableInfoIsWrittenWhole) {
+// Every valid struct_size below sizeof gets exactly the bytes [4, size) of the whole struct (as
+// a sizeof call gives them), bytes beyond are untouched and struct_size is not written.
+template <class T, class Fill>
+void check_sized_fill(const char* name, Fill fill, uint32_t min_size = 4) {
+  T whole;
+  std::memset(&whole, 0x5A, sizeof whole);
+  whole.struct_size = sizeof whole;
+  ASSERT_EQ(fill(&whole), RVK_OK) << name;
+  EXPECT_EQ(whole.struct_size, sizeof whole) << name;
+  for (uint32_t size = min_size; size <= sizeof(T); size += 4) {
+    if (size != 4 && size % alignof(T) != 0) continue;
+    alignas(T) unsigned char buf[sizeof(T) + 16];
+    std::memset(buf, 0xC3, sizeof buf);
+    std::memcpy(buf, &size, sizeof size);
+    ASSERT_EQ(fill(reinterpret_cast<T*>(buf)), RVK_OK) << name << " size " << size;
+    uint32_t kept = 0;
+    std::memcpy(&kept, buf, sizeof kept);
+    EXPECT_EQ(kept, size) << name;
+    EXPECT_EQ(std::memcmp(buf + 4, reinterpret_cast<const unsigned char*>(&whole) + 4, size - 4), 0)
+        << name << " size " << size;
+    for (size_t k = size; k < sizeof buf; ++k)
+      ASSERT_EQ(buf[k], 0xC3) << name << " size " << size << ": byte " << k << " written";
+  }
+}
+
+TEST(StructSize, FillFunctionsStayInsideTheCallersStruct) {
+  check_sized_fill<rvk_split_params>("split", [](rvk_split_params* p) { return rvk_split_params_default(p); });
+  check_sized_fill<rvk_cns_params>("cns", [](rvk_cns_params* p) { return rvk_cns_params_default(p); });
+  check_sized_fill<rvk_ball_check_params>(
+      "ball_check", [](rvk_ball_check_params* p) { return rvk_ball_check_params_default(p); });
+  check_sized_fill<rvk_hcl_classes>(
+      "hcl_classes", [](rvk_hcl_classes* p) { return rvk_hcl_classes_default(p); },
+      static_cast<uint32_t>(offsetof(rvk_hcl_classes, classes) + 5 * sizeof(rvk_hcl_class)));
+  for (int32_t preset : {RVK_BALL_GRID_FULL_1DEG, RVK_BALL_GRID_BHUMAN2016})
+    check_sized_fill<rvk_ball_grid>(
+        "grid", [preset](rvk_ball_grid* g) { return rvk_ball_grid_preset(preset, g); });
   rvk_ball_table* t = nullptr;
   ASSERT_EQ(rvk_ball_table_create(&t), RVK_OK);
+  rvk_ball_table_insert(t, 12345);
+  check_sized_fill<rvk_ball_table_info>(
+      "info", [t](rvk_ball_table_info* i) { return rvk_ball_table_info_get(t, i); });
   rvk_ball_table_info info;
-  std::memset(&info, 0xC3, sizeof info);
-  info.struct_size = 8;  // ignored: the header says struct_size is set to sizeof
+  info.struct_size = sizeof info;
   ASSERT_EQ(rvk_ball_table_info_get(t, &info), RVK_OK);
-  EXPECT_EQ(info.struct_size, sizeof info);
-  EXPECT_EQ(info.surface, RVK_BALL_SURFACE_NONE);
+  EXPECT_EQ(info.surface, RVK_BALL_SURFACE_EDITED);
+  EXPECT_EQ(info.pattern_count, 1u);
   EXPECT_EQ(info.grid.blur_count, 0);
   rvk_ball_table_destroy(t);
+  // The documented defaults, independently of the library's own constants.
+  rvk_cns_params c = {sizeof c, -1};
+  ASSERT_EQ(rvk_cns_params_default(&c), RVK_OK);
+  EXPECT_EQ(c.min_contrast, 10);
+  rvk_ball_check_params b = {sizeof b, 0, 0};
+  ASSERT_EQ(rvk_ball_check_params_default(&b), RVK_OK);
+  EXPECT_EQ(b.brightness_bonus, 1.5);
+  EXPECT_EQ(b.min_contrast, 0.4);
 }
 
 }  // namespace

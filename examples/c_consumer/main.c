@@ -63,6 +63,7 @@ int main(void) {
 
   /* Ball table (procedural ball, B-Human's 2016 grid) and a check of one candidate. */
   CHECK(rvk_ball_table_create(&table));
+  grid.struct_size = sizeof grid;
   CHECK(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid));
   CHECK(rvk_ball_table_generate(table, NULL, &grid, 0, NULL, NULL));
   CHECK(rvk_ball_table_count(table, &patterns));

@@ -44,6 +44,7 @@ int main() try {
   rvk_ball_table* balls = nullptr;
   check(rvk_ball_table_create(&balls), "ball table");
   rvk_ball_grid grid;
+  grid.struct_size = sizeof grid;
   check(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid), "grid");
   check(rvk_ball_table_generate(balls, nullptr, &grid, 0, nullptr, nullptr), "generate");
   const rvk_ball_candidate cand{130.0 * w / 640 - 0.5, 420.0 * h / 480 - 0.5, 40.0 * h / 480};

@@ -24,6 +24,13 @@
  *    it lacks; a larger one is refused with RVK_ERR_BAD_STRUCT_SIZE, since this library cannot
  *    know what its extra fields mean. Structs without meaningful defaults (rvk_camera,
  *    rvk_ball_texture) must have exactly their size.
+ *  - Structs the library fills (the *_default functions, rvk_ball_grid_preset,
+ *    rvk_ball_table_info_get and the result structs) are sized by the caller, never by the
+ *    library: set struct_size first (`rvk_cns_params p = {sizeof p};`); the library writes only
+ *    the fields inside that size (an older, smaller struct gets the fields it has), never writes
+ *    struct_size itself, and refuses a struct_size outside the rule above with
+ *    RVK_ERR_BAD_STRUCT_SIZE, writing nothing. So a newer library never writes past an older
+ *    caller's struct.
  *  - Re-entrant and thread-safe. Kernels do not allocate, start threads or keep state; the only
  *    global state is the one-time CPU detection and the ISA restriction (rvk_set_isa).
  *  - Floating-point environment: on x86 the SIMD paths set MXCSR to its default (round to
@@ -192,8 +199,9 @@ typedef struct rvk_split_params {
   int32_t field_hue_max;            /* 0 ... 255, default 215 (min > max wraps through 0) */
 } rvk_split_params;
 
-/* Fills *params with struct_size = sizeof(rvk_split_params) and the defaults above (checked by
- * eye on real NAO frames). RVK_ERR_NULL_POINTER if params is NULL. */
+/* Sets the fields inside params->struct_size (set by the caller, see the top of this header) to
+ * the defaults above (checked by eye on real NAO frames).
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_STRUCT_SIZE. */
 RVK_API int32_t rvk_split_params_default(rvk_split_params* params);
 
 /* The split itself: formula, outputs and errors as described at the top of this section. */
@@ -274,14 +282,17 @@ typedef struct rvk_hcl_classes {
   rvk_hcl_class classes[RVK_HCL_MAX_CLASSES];
 } rvk_hcl_classes;
 
-/* Fills *classes with struct_size = sizeof(rvk_hcl_classes) and the default set, in this order
+/* Fills a caller's class set with the default one: classes->struct_size (set by the caller) must
+ * be a multiple of 4, at least offsetof(rvk_hcl_classes, classes) + 5 * sizeof(rvk_hcl_class)
+ * and at most sizeof(rvk_hcl_classes); count = 5, the five entries below, and any further
+ * entries inside struct_size zeroed (struct_size itself is not written). In this order
  * (generic ranges, not tuned to any frame set):
  *   RVK_HCL_CLASS_WHITE  H 0...255  C 0...30   L 140...255
  *   RVK_HCL_CLASS_BLACK  H 0...255  C 0...30   L 0...60
  *   RVK_HCL_CLASS_FIELD  H 50...120 C 16...255 L 16...220   (70 ... 169 degrees: greens)
  *   RVK_HCL_CLASS_ORANGE H 5...30   C 60...255 L 40...230   (7 ... 42 degrees)
  *   RVK_HCL_CLASS_YELLOW H 31...50  C 60...255 L 60...245   (44 ... 70 degrees)
- * RVK_ERR_NULL_POINTER if classes is NULL. */
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_STRUCT_SIZE. */
 RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes);
 
 /* *bytes = 2^(bits_y + bits_u + bits_v), the size of a table.
@@ -392,8 +403,8 @@ typedef struct rvk_cns_params {
   int32_t min_contrast; /* sigma, 0 ... 255, default 10 (gray levels) */
 } rvk_cns_params;
 
-/* Fills *params with struct_size = sizeof(rvk_cns_params) and min_contrast = 10.
- * RVK_ERR_NULL_POINTER if params is NULL. */
+/* Sets the fields inside params->struct_size (set by the caller) to the default, min_contrast
+ * = 10. Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_STRUCT_SIZE. */
 RVK_API int32_t rvk_cns_params_default(rvk_cns_params* params);
 
 /* The whole image: writes every output pixel (2 * width bytes of each of height rows of dst;
@@ -627,8 +638,9 @@ typedef struct rvk_ball_grid {
 #define RVK_BALL_GRID_FULL_1DEG 1   /* a, b, c: -180 ... 179 step 1, no blur (4604 patterns) */
 #define RVK_BALL_GRID_BHUMAN2016 2  /* a, b, c: -60 ... 60 step 2, 25 blur pairs (9608) */
 
-/* Fills *grid (struct_size included) with a preset above.
- * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_PARAM (unknown preset). */
+/* Sets the fields inside grid->struct_size (set by the caller) to a preset above (unused blur
+ * entries 0). Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_PARAM (unknown preset),
+ * RVK_ERR_BAD_STRUCT_SIZE. */
 RVK_API int32_t rvk_ball_grid_preset(int32_t preset, rvk_ball_grid* grid);
 
 /* Progress callback: fraction in [0, 1], non-decreasing, called from the calling thread only
@@ -687,7 +699,8 @@ typedef struct rvk_ball_table_info {
   rvk_ball_grid grid;       /* the grid used (zeros unless generated) */
 } rvk_ball_table_info;
 
-/* Fills *info (info->struct_size is set to sizeof). Errors: RVK_ERR_NULL_POINTER. */
+/* Fills the fields inside info->struct_size (set by the caller). Errors: RVK_ERR_NULL_POINTER,
+ * RVK_ERR_BAD_STRUCT_SIZE. */
 RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_table_info* info);
 
 /* Serialized format (version 1), all integers little-endian, doubles as IEEE-754 bits:
@@ -797,7 +810,8 @@ typedef struct rvk_ball_check_params {
   double min_contrast;     /* default 0.4; any finite value (<= 0: never rejects, > 1: always) */
 } rvk_ball_check_params;
 
-/* Fills *params with struct_size and the defaults above. Errors: RVK_ERR_NULL_POINTER. */
+/* Sets the fields inside params->struct_size (set by the caller) to the defaults above.
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_STRUCT_SIZE. */
 RVK_API int32_t rvk_ball_check_params_default(rvk_ball_check_params* params);
 
 /* Image-model candidate, pixels (finite; radius > 0). Pixel centres are at integer coordinates:

@@ -15,6 +15,15 @@ uint32_t ball_check_isa_paths() { return RVK_ISA_PORTABLE; }
 
 namespace {
 
+rvk_ball_check_params ball_check_defaults() {
+  rvk_ball_check_params p;
+  std::memset(&p, 0, sizeof p);  // padding after struct_size too: every byte handed over is set
+  p.struct_size = sizeof p;
+  p.brightness_bonus = 1.5;  // SPEC §5
+  p.min_contrast = 0.4;
+  return p;
+}
+
 struct CheckSetup {
   double bonus;
   double min_contrast;
@@ -32,8 +41,7 @@ int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t
   const PlaneRef plane{gray, stride, width, height, 1};
   int32_t st = check_plane_layout(plane);
   if (st != RVK_OK) return st;
-  rvk_ball_check_params p;
-  rvk_ball_check_params_default(&p);
+  rvk_ball_check_params p = ball_check_defaults();
   if ((st = read_params(params, &p)) != RVK_OK) return st;
   setup->result_size = 0;
   if (count != 0) {
@@ -154,10 +162,7 @@ extern "C" {
 
 RVK_API int32_t rvk_ball_check_params_default(rvk_ball_check_params* params) {
   if (!params) return RVK_ERR_NULL_POINTER;
-  params->struct_size = sizeof(rvk_ball_check_params);
-  params->brightness_bonus = 1.5;
-  params->min_contrast = 0.4;
-  return RVK_OK;
+  return rvk::write_struct(rvk::ball_check_defaults(), params);
 }
 
 RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width,

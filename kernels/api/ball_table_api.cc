@@ -65,6 +65,33 @@ int32_t grid_to_job(const rvk_ball_grid& g, rvk::ball::GenerateJob* job) {
 }  // namespace
 
 namespace rvk {
+
+// The presets of rvk.h, whole (struct_size = sizeof, unused blur entries zero).
+static int32_t grid_preset(int32_t preset, rvk_ball_grid* out) {
+  rvk_ball_grid& g = *out;
+  std::memset(&g, 0, sizeof g);
+  g.struct_size = sizeof g;
+  if (preset == RVK_BALL_GRID_FULL_1DEG) {
+    g.a_min_deg = g.b_min_deg = g.c_min_deg = -180;
+    g.a_max_deg = g.b_max_deg = g.c_max_deg = 179;
+    g.a_step_deg = g.b_step_deg = g.c_step_deg = 1;
+  } else if (preset == RVK_BALL_GRID_BHUMAN2016) {
+    g.a_min_deg = g.b_min_deg = g.c_min_deg = -60;
+    g.a_max_deg = g.b_max_deg = g.c_max_deg = 60;
+    g.a_step_deg = g.b_step_deg = g.c_step_deg = 2;
+    static const double offs[5] = {-5, -3, -1, 1, 3};
+    g.blur_count = 25;
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) {
+        g.blur_da_deg[5 * i + j] = offs[i];
+        g.blur_db_deg[5 * i + j] = offs[j];
+      }
+  } else {
+    return RVK_ERR_BAD_PARAM;
+  }
+  return RVK_OK;
+}
+
 uint32_t ball_table_isa_paths() { return ball::ball_row_table().paths(); }
 }  // namespace rvk
 
@@ -151,37 +178,17 @@ RVK_API int32_t rvk_ball_table_bits(const rvk_ball_table* table, uint8_t* bits, 
 
 RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_table_info* info) {
   if (!table || !info) return RVK_ERR_NULL_POINTER;
-  *info = table->info;
-  info->struct_size = sizeof *info;
-  info->pattern_count = table->set.count();
-  return RVK_OK;
+  rvk_ball_table_info full = table->info;
+  full.struct_size = sizeof full;
+  full.pattern_count = table->set.count();
+  return rvk::write_struct(full, info);
 }
 
 RVK_API int32_t rvk_ball_grid_preset(int32_t preset, rvk_ball_grid* grid) {
   if (!grid) return RVK_ERR_NULL_POINTER;
   rvk_ball_grid g;
-  std::memset(&g, 0, sizeof g);
-  g.struct_size = sizeof g;
-  if (preset == RVK_BALL_GRID_FULL_1DEG) {
-    g.a_min_deg = g.b_min_deg = g.c_min_deg = -180;
-    g.a_max_deg = g.b_max_deg = g.c_max_deg = 179;
-    g.a_step_deg = g.b_step_deg = g.c_step_deg = 1;
-  } else if (preset == RVK_BALL_GRID_BHUMAN2016) {
-    g.a_min_deg = g.b_min_deg = g.c_min_deg = -60;
-    g.a_max_deg = g.b_max_deg = g.c_max_deg = 60;
-    g.a_step_deg = g.b_step_deg = g.c_step_deg = 2;
-    static const double offs[5] = {-5, -3, -1, 1, 3};
-    g.blur_count = 25;
-    for (int i = 0; i < 5; ++i)
-      for (int j = 0; j < 5; ++j) {
-        g.blur_da_deg[5 * i + j] = offs[i];
-        g.blur_db_deg[5 * i + j] = offs[j];
-      }
-  } else {
-    return RVK_ERR_BAD_PARAM;
-  }
-  *grid = g;
-  return RVK_OK;
+  const int32_t st = rvk::grid_preset(preset, &g);
+  return st != RVK_OK ? st : rvk::write_struct(g, grid);
 }
 
 RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_texture* texture,
@@ -207,7 +214,7 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
     if (tex.reserved != 0) return RVK_ERR_BAD_PARAM;
   }
   rvk_ball_grid g;
-  rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
+  grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
   int32_t st = read_params(grid, &g);
   if (st != RVK_OK) return st;
   if (threads < 0 || threads > 256) return RVK_ERR_BAD_PARAM;

@@ -19,6 +19,13 @@ namespace {
 
 constexpr uint8_t kBorder = 128;
 
+rvk_cns_params cns_defaults() {
+  rvk_cns_params p;
+  p.struct_size = sizeof p;
+  p.min_contrast = 10;  // SPEC §3
+  return p;
+}
+
 // Checks everything both entry points share; fills *rp on success.
 int32_t check_frame(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
                     const rvk_cns_params* params, uint8_t* dst, int64_t dst_stride,
@@ -29,8 +36,7 @@ int32_t check_frame(const uint8_t* src, int64_t src_stride, int32_t width, int32
                               {dst, dst_stride, width, height, 2}};
   int32_t st = check_planes(planes, 2);
   if (st != RVK_OK) return st;
-  rvk_cns_params p;
-  rvk_cns_params_default(&p);
+  rvk_cns_params p = cns_defaults();
   if ((st = read_params(params, &p)) != RVK_OK) return st;
   if (!in_range(p.min_contrast, 0, 255)) return RVK_ERR_BAD_PARAM;
   if ((st = check_no_overlap(planes, 2)) != RVK_OK) return st;
@@ -61,9 +67,7 @@ extern "C" {
 
 RVK_API int32_t rvk_cns_params_default(rvk_cns_params* params) {
   if (!params) return RVK_ERR_NULL_POINTER;
-  params->struct_size = sizeof(rvk_cns_params);
-  params->min_contrast = 10;
-  return RVK_OK;
+  return rvk::write_struct(rvk::cns_defaults(), params);
 }
 
 RVK_API int32_t rvk_cns(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,

@@ -43,9 +43,26 @@ int64_t hcl_classes_span(const rvk_hcl_classes* user) {
   return size;
 }
 
+void hcl_default_classes(rvk_hcl_classes* out) {
+  std::memset(out, 0, sizeof *out);
+  out->struct_size = sizeof(rvk_hcl_classes);
+  const rvk_hcl_class defaults[kHclDefaultCount] = {
+      {RVK_HCL_CLASS_WHITE, 0, 255, 0, 30, 140, 255},
+      {RVK_HCL_CLASS_BLACK, 0, 255, 0, 30, 0, 60},
+      {RVK_HCL_CLASS_FIELD, 50, 120, 16, 255, 16, 220},
+      {RVK_HCL_CLASS_ORANGE, 5, 30, 60, 255, 40, 230},
+      {RVK_HCL_CLASS_YELLOW, 31, 50, 60, 255, 60, 245},
+  };
+  out->count = kHclDefaultCount;
+  std::memcpy(out->classes, defaults, sizeof defaults);
+}
+
 int32_t hcl_read_classes(const rvk_hcl_classes* user, rvk_hcl_classes* out) {
   std::memset(out, 0, sizeof *out);
-  if (!user) return rvk_hcl_classes_default(out);
+  if (!user) {
+    hcl_default_classes(out);
+    return RVK_OK;
+  }
   uint32_t size = 0;
   int32_t count = 0;
   std::memcpy(&size, user, sizeof size);
@@ -157,18 +174,16 @@ int32_t build(const rvk_hcl_classes& cs, int32_t by, int32_t bu, int32_t bv, int
 extern "C" {
 
 RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes) {
+  using namespace rvk;
   if (!classes) return RVK_ERR_NULL_POINTER;
-  std::memset(classes, 0, sizeof *classes);
-  classes->struct_size = sizeof(rvk_hcl_classes);
-  const rvk_hcl_class defaults[5] = {
-      {RVK_HCL_CLASS_WHITE, 0, 255, 0, 30, 140, 255},
-      {RVK_HCL_CLASS_BLACK, 0, 255, 0, 30, 0, 60},
-      {RVK_HCL_CLASS_FIELD, 50, 120, 16, 255, 16, 220},
-      {RVK_HCL_CLASS_ORANGE, 5, 30, 60, 255, 40, 230},
-      {RVK_HCL_CLASS_YELLOW, 31, 50, 60, 255, 60, 245},
-  };
-  classes->count = 5;
-  std::memcpy(classes->classes, defaults, sizeof defaults);
+  uint32_t size = 0;
+  std::memcpy(&size, classes, sizeof size);
+  if (size % 4 != 0 || size < kHclDefaultsSize || size > sizeof(rvk_hcl_classes))
+    return RVK_ERR_BAD_STRUCT_SIZE;
+  rvk_hcl_classes full;
+  hcl_default_classes(&full);
+  std::memcpy(reinterpret_cast<char*>(classes) + sizeof(uint32_t),
+              reinterpret_cast<const char*>(&full) + sizeof(uint32_t), size - sizeof(uint32_t));
   return RVK_OK;
 }
 

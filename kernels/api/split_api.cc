@@ -9,18 +9,27 @@ const IsaTable<SplitRowFn>& split_table() {
   return table;
 }
 
+namespace {
+
+// The defaults of rvk.h (B-Human's YHS2 settings).
+rvk_split_params split_defaults() {
+  rvk_split_params p;
+  p.struct_size = sizeof p;
+  p.max_non_color_saturation = 40;
+  p.black_white_delimiter = 110;
+  p.field_hue_min = 140;
+  p.field_hue_max = 215;
+  return p;
+}
+
+}  // namespace
 }  // namespace rvk
 
 extern "C" {
 
 RVK_API int32_t rvk_split_params_default(rvk_split_params* params) {
   if (!params) return RVK_ERR_NULL_POINTER;
-  params->struct_size = sizeof(rvk_split_params);
-  params->max_non_color_saturation = 40;
-  params->black_white_delimiter = 110;
-  params->field_hue_min = 140;
-  params->field_hue_max = 215;
-  return RVK_OK;
+  return rvk::write_struct(rvk::split_defaults(), params);
 }
 
 RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t width,
@@ -41,8 +50,7 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
   int32_t st = check_planes(planes, 5);
   if (st != RVK_OK) return st;
   if (format != RVK_FORMAT_YUYV && format != RVK_FORMAT_UYVY) return RVK_ERR_BAD_FORMAT;
-  rvk_split_params p;
-  rvk_split_params_default(&p);
+  rvk_split_params p = split_defaults();
   if ((st = read_params(params, &p)) != RVK_OK) return st;
   if (!in_range(p.max_non_color_saturation, 0, 256) || !in_range(p.black_white_delimiter, 0, 256) ||
       !in_range(p.field_hue_min, 0, 255) || !in_range(p.field_hue_max, 0, 255))

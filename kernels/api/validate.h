@@ -72,6 +72,30 @@ inline int32_t check_no_overlap(const PlaneRef* planes, int n) {
   return RVK_OK;
 }
 
+// The struct_size rule of the header for T: in [4, sizeof(T)] and 4 or a multiple of
+// alignof(T) (4, or 8 for structs with doubles or pointers), so it never ends inside a field.
+template <class T>
+bool struct_size_ok(uint32_t size) {
+  return size >= sizeof(uint32_t) && size <= sizeof(T) &&
+         (size == sizeof(uint32_t) || size % alignof(T) == 0);
+}
+
+// Hands a filled struct to a caller who set user->struct_size: bytes [4, struct_size) of
+// `full` (the fields the caller's, possibly older and smaller, struct has) are copied, struct_size
+// itself is never written, and a struct_size outside the rule writes nothing. This is how every
+// rvk function that fills a caller's struct stays inside it when the library is newer than the
+// caller's header.
+template <class T>
+int32_t write_struct(const T& full, T* user) {
+  static_assert(alignof(T) >= 4, "structs begin with uint32_t struct_size");
+  uint32_t size = 0;
+  std::memcpy(&size, user, sizeof size);
+  if (!struct_size_ok<T>(size)) return RVK_ERR_BAD_STRUCT_SIZE;
+  std::memcpy(reinterpret_cast<char*>(user) + sizeof(uint32_t),
+              reinterpret_cast<const char*>(&full) + sizeof(uint32_t), size - sizeof(uint32_t));
+  return RVK_OK;
+}
+
 // Reads a caller's parameter struct that begins with uint32_t struct_size into `out`, which
 // holds the defaults: NULL keeps them all; a smaller (older) struct overrides only the fields
 // it has; struct_size must be in [4, sizeof(T)] and 4 or a multiple of alignof(T) (4, or 8
@@ -82,8 +106,7 @@ int32_t read_params(const T* user, T* out) {
   if (!user) return RVK_OK;
   uint32_t size = 0;
   std::memcpy(&size, user, sizeof size);
-  if (size < sizeof(uint32_t) || size > sizeof(T) || (size != sizeof(uint32_t) && size % alignof(T) != 0))
-    return RVK_ERR_BAD_STRUCT_SIZE;
+  if (!struct_size_ok<T>(size)) return RVK_ERR_BAD_STRUCT_SIZE;
   const uint32_t keep = out->struct_size;
   std::memcpy(static_cast<void*>(out), static_cast<const void*>(user), size);
   out->struct_size = keep;

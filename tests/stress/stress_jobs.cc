@@ -55,6 +55,7 @@ int32_t cns_job(uint32_t seed, std::vector<uint8_t>* out) {
   std::vector<uint8_t> src(size_t(w) * h);
   fill(&src, seed);
   rvk_cns_params p;
+  p.struct_size = sizeof p;
   rvk_cns_params_default(&p);
   p.min_contrast = static_cast<int32_t>(seed % 40);
   const size_t n = size_t(w) * h * 2;
@@ -192,6 +193,7 @@ int32_t ball_check_job(uint32_t seed, std::vector<uint8_t>* out) {
   const double level[9] = {0, 0, 1, -1, 0, 0, 0, -1, 0};
   std::memcpy(cam.cam_to_upright, level, sizeof level);
   rvk_ball_check_params p;
+  p.struct_size = sizeof p;
   rvk_ball_check_params_default(&p);
   p.min_contrast = 0.1 * (seed % 5);
   rvk_ball_check_result r[2 * kN + 1];

@@ -83,6 +83,7 @@ const rvk_ball_table* demo_table(int32_t* status) {
     st = rvk_ball_table_load_file(table, file);
   } else {
     rvk_ball_grid grid;
+    grid.struct_size = sizeof grid;
     st = rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid);
     if (st == RVK_OK) st = rvk_ball_table_generate(table, nullptr, &grid, 0, nullptr, nullptr);
   }

@@ -103,6 +103,7 @@ int make_ball_table(int argc, char** argv) {
     tex = rvk_ball_texture{sizeof(rvk_ball_texture), w, h, 0, red.data(), w};
   }
   rvk_ball_grid grid;
+  grid.struct_size = sizeof grid;
   rvk_ball_table* table = nullptr;
   int32_t st = rvk_ball_grid_preset(grid_name == "1deg" ? RVK_BALL_GRID_FULL_1DEG : RVK_BALL_GRID_BHUMAN2016,
                                     &grid);

@@ -45,6 +45,7 @@ int run_hcl(const DemoInput& in, const DemoOptions& opt) {
   constexpr int32_t kBits = 8;
 
   rvk_hcl_classes cs;
+  cs.struct_size = sizeof cs;
   int32_t st = rvk_hcl_classes_default(&cs);
   int64_t table_bytes = 0;
   if (st == RVK_OK) st = rvk_hcl_table_size(kBits, kBits, kBits, &table_bytes);

@@ -156,10 +156,12 @@ class ParamStruct(ctypes.Structure):
     attribute names are refused (a typo would otherwise be ignored)."""
 
     _c_name_ = ""     # the typedef name in rvk.h
-    _defaults_ = ""   # the C function filling defaults and struct_size
+    _defaults_ = ""   # the C function filling the defaults (struct_size set first)
 
     def __init__(self, **fields):
         super().__init__()
+        # the caller sizes the struct (rvk.h): this library's struct is the ctypes one
+        ctypes.Structure.__setattr__(self, "struct_size", ctypes.sizeof(self))
         check(getattr(lib, self._defaults_)(ctypes.byref(self)), self._defaults_)
         for k, v in fields.items():
             if k not in self._field_names():
