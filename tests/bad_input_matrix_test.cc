@@ -692,6 +692,9 @@ TEST(BadInputMatrix, BallCheck) {
       CASE("camera short stride", RVK_ERR_STRIDE_TOO_SMALL, auto* rp = res(e); RUN(rvk_ball_check_camera(e.gray.data(), 1, W, H, e.table, &e.cam, &e.cand3, nullptr, rp))),
       CASE("camera struct_size smaller", RVK_ERR_BAD_STRUCT_SIZE, e.cam.struct_size = sizeof e.cam - 8; auto* rp = res(e); RUN(CAM(&e.cam, &e.cand3, nullptr, rp))),
       CASE("camera struct_size larger", RVK_ERR_BAD_STRUCT_SIZE, e.cam.struct_size = sizeof e.cam + 8; auto* rp = res(e); RUN(CAM(&e.cam, &e.cand3, nullptr, rp))),
+      // struct sizes come before parameter values (rvk.h): a bad camera size wins over a bad bonus
+      CASE("camera struct_size before params", RVK_ERR_BAD_STRUCT_SIZE, e.cam.struct_size = 8;
+           e.bparams.brightness_bonus = -1; auto* rp = res(e); RUN(CAM(&e.cam, &e.cand3, &e.bparams, rp))),
       CASE("camera reserved", RVK_ERR_BAD_PARAM, e.cam.reserved = 1; auto* rp = res(e); RUN(CAM(&e.cam, &e.cand3, nullptr, rp))),
       CASE("camera fx 0", RVK_ERR_BAD_PARAM, e.cam.fx = 0; auto* rp = res(e); RUN(CAM(&e.cam, &e.cand3, nullptr, rp))),
       CASE("camera fy NaN", RVK_ERR_BAD_PARAM, e.cam.fy = kNaN; auto* rp = res(e); RUN(CAM(&e.cam, &e.cand3, nullptr, rp))),

@@ -307,9 +307,11 @@ RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_
  * arrays of max(2^(bits_u+bits_v), 32) entries. If a thread cannot be started its share runs on
  * the calling thread (same bytes). The result does not depend on threads or on the ISA.
  * Errors, in this order: RVK_ERR_NULL_POINTER (table), RVK_ERR_BAD_PARAM (bit widths),
- * RVK_ERR_BUFFER_TOO_SMALL (table_bytes < the table size), RVK_ERR_BAD_STRUCT_SIZE,
- * RVK_ERR_BAD_PARAM (count, an id or a bound out of range, c_min > c_max or l_min > l_max,
- * threads outside 0 ... 64), RVK_ERR_OVERLAP (the class set lies inside the table),
+ * RVK_ERR_BUFFER_TOO_SMALL (table_bytes < the table size), RVK_ERR_BAD_STRUCT_SIZE (not a
+ * multiple of 4, below offsetof(rvk_hcl_classes, classes) or above sizeof), RVK_ERR_BAD_PARAM
+ * (count outside 0 ... RVK_HCL_MAX_CLASSES), RVK_ERR_BAD_STRUCT_SIZE (the count entries do not
+ * fit in struct_size: the size rule depends on count, so count is read first), RVK_ERR_BAD_PARAM
+ * (an id or a bound out of range, c_min > c_max or l_min > l_max, threads outside 0 ... 64), RVK_ERR_OVERLAP (the class set lies inside the table),
  * RVK_ERR_OUT_OF_MEMORY (nothing written then). */
 RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits_y,
                                     int32_t bits_u, int32_t bits_v, int32_t threads,
@@ -892,7 +894,8 @@ RVK_API int32_t rvk_ball_check_batch(const uint8_t* gray, int64_t stride, int32_
 
 /* Camera model: as rvk_ball_check, with the samples placed by the camera model above.
  * Errors: as rvk_ball_check, plus RVK_ERR_NULL_POINTER (camera), RVK_ERR_BAD_STRUCT_SIZE
- * (camera->struct_size != sizeof(rvk_camera)), RVK_ERR_BAD_PARAM (camera fields, see
+ * (camera->struct_size != sizeof(rvk_camera), checked with the other struct sizes, before any
+ * parameter value), RVK_ERR_BAD_PARAM (camera fields, see
  * rvk_camera; candidate not finite, z <= 0, radius <= 0), RVK_ERR_OVERLAP (also the camera). */
 RVK_API int32_t rvk_ball_check_camera(const uint8_t* gray, int64_t stride, int32_t width,
                                       int32_t height, const struct rvk_ball_table* table,

@@ -34,7 +34,8 @@ struct CheckSetup {
 int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
                      const rvk_ball_table* table, const void* candidates,
                      const rvk_ball_check_result* results, int32_t count,
-                     const rvk_ball_check_params* params, CheckSetup* setup) {
+                     const rvk_ball_check_params* params, const rvk_camera* camera,
+                     CheckSetup* setup) {
   if (!gray || !table) return RVK_ERR_NULL_POINTER;
   if (count != 0 && (!candidates || !results)) return RVK_ERR_NULL_POINTER;
   if (width <= 0 || height <= 0 || count < 0) return RVK_ERR_BAD_SIZE;
@@ -50,6 +51,11 @@ int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t
     if (size < sizeof(uint32_t) || size > sizeof(rvk_ball_check_result) || size % 4 != 0)
       return RVK_ERR_BAD_STRUCT_SIZE;
     setup->result_size = size;
+  }
+  if (camera) {  // the camera's fields are checked with the other parameters (check_camera)
+    uint32_t size = 0;
+    std::memcpy(&size, camera, sizeof size);
+    if (size != sizeof(rvk_camera)) return RVK_ERR_BAD_STRUCT_SIZE;
   }
   if (!(p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0) ||
       !std::isfinite(p.min_contrast))
@@ -117,7 +123,7 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
   using namespace ball;
   CheckSetup setup;
   int32_t st = check_common(gray, stride, width, height, table, cands, results, count, params,
-                            &setup);
+                            camera, &setup);
   if (st != RVK_OK) return st;
   if (camera && (st = check_camera(camera)) != RVK_OK) return st;
   for (int32_t k = 0; k < count; ++k)
