@@ -102,7 +102,8 @@ TEST_P(CnsParity, PageGuardedRows) {
 // boundaries (lengths around every multiple of the SIMD chunk and of the vector widths, several
 // start columns as in ROI calls): the input rows hold exactly the bytes [x0-1, x1+1) and the
 // output exactly [2*x0, 2*x1), each ending at (or starting after) an inaccessible page, so one
-// byte read or written outside faults; the result equals the portable row kernel.
+// byte read or written outside faults (also with read_end allowing up to 40 more input bytes,
+// which then end at the page); the result equals the portable row kernel.
 TEST_P(CnsParity, RowKernelChunkBoundariesGuarded) {
   const rvk::CnsRowFn ref_fn = rvk::kRowTable.get(RVK_ISA_PORTABLE), fn = rvk::kRowTable.get(isa());
   ASSERT_NE(fn, nullptr);
@@ -114,9 +115,11 @@ TEST_P(CnsParity, RowKernelChunkBoundariesGuarded) {
   std::mt19937 rng(17);
   for (int32_t n : lengths)
     for (int32_t x0 : {1, 2, 9, 200})
+      for (int32_t extra : {0, 1, 15, 40})  // readable bytes beyond x1 + 1 (CnsRowParams::read_end)
       for (bool at_end : {true, false}) {
+        if (extra != 0 && !at_end) continue;  // the guard page after the row is what counts
         const int32_t x1 = x0 + n;
-        const size_t in_bytes = static_cast<size_t>(n) + 2, out_bytes = 2 * static_cast<size_t>(n);
+        const size_t in_bytes = static_cast<size_t>(n) + 2 + extra, out_bytes = 2 * static_cast<size_t>(n);
         rvk_test::GuardedRow a(in_bytes, at_end), b(in_bytes, at_end), d(in_bytes, at_end);
         rvk_test::GuardedRow out(out_bytes, at_end);
         for (size_t i = 0; i < in_bytes; ++i) {
@@ -130,13 +133,14 @@ TEST_P(CnsParity, RowKernelChunkBoundariesGuarded) {
         const uint8_t *r0 = a.data() - (x0 - 1), *r1 = b.data() - (x0 - 1),
                       *r2 = d.data() - (x0 - 1);
         for (int32_t bias : {0, 25600, 256 * 255 * 255}) {
-          const rvk::CnsRowParams p{bias};
+          const rvk::CnsRowParams p{bias, extra == 0 ? 0 : x1 + 1 + extra};
           std::vector<uint8_t> want(2 * static_cast<size_t>(x1));
           ref_fn(r0, r1, r2, x0, x1, p, want.data());
           std::memset(out.data(), 0x77, out_bytes);
           fn(r0, r1, r2, x0, x1, p, out.data() - 2 * x0);
           ASSERT_EQ(0, std::memcmp(out.data(), want.data() + 2 * x0, out_bytes))
-              << "n=" << n << " x0=" << x0 << " bias=" << bias << " at_end=" << at_end;
+              << "n=" << n << " x0=" << x0 << " bias=" << bias << " at_end=" << at_end
+              << " extra=" << extra;
         }
       }
 }

@@ -41,6 +41,7 @@ int32_t check_frame(const uint8_t* src, int64_t src_stride, int32_t width, int32
   if (!in_range(p.min_contrast, 0, 255)) return RVK_ERR_BAD_PARAM;
   if ((st = check_no_overlap(planes, 2)) != RVK_OK) return st;
   rp->bias = 256 * p.min_contrast * p.min_contrast;
+  rp->read_end = width;  // every input row holds width bytes
   return RVK_OK;
 }
 

@@ -117,12 +117,12 @@ inline int pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
 
 template <bool kZero>
 void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, int32_t x1,
-         int32_t bias, uint8_t* dst) {
+         int32_t bias, int32_t read_end, uint8_t* dst) {
   Cols c;
   for (int32_t xc = x0; xc < x1; xc += cns_math::kSimdChunk) {
     const int32_t n = x1 - xc < cns_math::kSimdChunk ? x1 - xc : cns_math::kSimdChunk;
     const int32_t need = (n + kPixels - 1) / kPixels * kPixels + 2;  // columns pixels() reads
-    const int32_t avail = x1 - xc + 2;  // input columns xc-1 .. x1 may be read
+    const int32_t avail = (read_end > x1 + 1 ? read_end : x1 + 1) - (xc - 1);  // readable columns
     const int32_t base = xc - 1;
     // whole blocks of columns where the row holds all their bytes, then the rest staged
     const int32_t direct = need < avail - kPixels + 1 ? need : avail - kPixels + 1;
@@ -155,9 +155,9 @@ void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, in
 void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, int32_t x1,
              const CnsRowParams& p, uint8_t* dst) {
   if (p.bias == 0)
-    row<true>(r0, r1, r2, x0, x1, p.bias, dst);
+    row<true>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
   else
-    row<false>(r0, r1, r2, x0, x1, p.bias, dst);
+    row<false>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
 }
 
 // The row kernel's g_pair on (s, V) directly (as both sx and sy; gx is kept).

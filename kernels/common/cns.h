@@ -15,12 +15,17 @@ namespace rvk {
 // Parameters as the row kernels see them (validated by the ABI layer).
 struct CnsRowParams {
   int32_t bias;  // 256 * min_contrast^2, min_contrast in [0, 255]
+  // Input bytes [x0-1, max(x1+1, read_end)) of each row may be read (the frame function passes
+  // the frame width: a rectangle's last block then loads straight from the frame instead of
+  // being staged through the stack). 0: exactly [x0-1, x1+1).
+  int32_t read_end = 0;
 };
 
 // One output row y (1 <= y <= H-2): r0, r1, r2 are input rows y-1, y, y+1 (pixel 0 of each);
 // computes the interior output pixels x in [x0, x1), 1 <= x0 <= x1 <= W-1, into dst (pixel 0
-// of the output row, 2 bytes per pixel). Reads exactly bytes [x0-1, x1+1) of each input row and
-// writes exactly bytes [2*x0, 2*x1) of dst. Borders are the frame function's business.
+// of the output row, 2 bytes per pixel). Reads only bytes [x0-1, max(x1+1, p.read_end)) of
+// each input row and writes exactly bytes [2*x0, 2*x1) of dst. Borders are the frame
+// function's business.
 using CnsRowFn = void (*)(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0,
                           int32_t x1, const CnsRowParams& p, uint8_t* dst);
 

@@ -110,10 +110,16 @@ inline void block(const uint8_t* p0, const uint8_t* p1, const uint8_t* p2, int32
 
 template <bool kZero>
 void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, int32_t x1,
-         int32_t bias, uint8_t* dst) {
+         int32_t bias, int32_t read_end, uint8_t* dst) {
   int32_t x = x0;
   for (; x1 - x >= kPixels; x += kPixels)
     block<kZero>(r0 + x - 1, r1 + x - 1, r2 + x - 1, bias, dst + 2 * x);
+  if (x < x1 && x - 1 + kPixels + 2 <= read_end) {  // readable in place: only the output staged
+    uint8_t out[2 * kPixels];
+    block<kZero>(r0 + x - 1, r1 + x - 1, r2 + x - 1, bias, out);
+    std::memcpy(dst + 2 * x, out, 2 * static_cast<size_t>(x1 - x));
+    return;
+  }
   if (x < x1) {  // the last partial block, staged through the stack
     const size_t n = static_cast<size_t>(x1 - x);
     uint8_t in[3][kPixels + 2] = {};
@@ -131,9 +137,9 @@ void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, in
 void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, int32_t x1,
              const CnsRowParams& p, uint8_t* dst) {
   if (p.bias == 0)
-    row<true>(r0, r1, r2, x0, x1, p.bias, dst);
+    row<true>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
   else
-    row<false>(r0, r1, r2, x0, x1, p.bias, dst);
+    row<false>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
 }
 
 void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
