@@ -27,4 +27,10 @@ foreach(src ${RVK_BENCH_SOURCES})
     target_link_libraries(rvk_${name} PRIVATE PNG::PNG)
     target_compile_definitions(rvk_${name} PRIVATE RVK_WITH_PNG=1)
   endif()
+  # Smoke test: the binary starts, states its banner and registers its benchmarks (timings
+  # themselves are never tests; bench/run_all.sh runs them).
+  if(RVK_BUILD_TESTS)
+    add_test(NAME bench_registers_${name} COMMAND rvk_${name} --benchmark_list_tests=true)
+    set_tests_properties(bench_registers_${name} PROPERTIES LABELS bench TIMEOUT 120)
+  endif()
 endforeach()

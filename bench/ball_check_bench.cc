@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "bench/support/bench_util.h"
 #include "rvk/rvk.h"
 
 namespace {
@@ -136,4 +137,11 @@ BENCHMARK(BM_CameraBatch)->Name("ball_check/camera_batch")->Arg(1)->Arg(64)->Arg
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  rvk_bench::add_banner("ball_check", RVK_KERNEL_BALL_CHECK);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kernels/dispatch/dispatch.h"
+#include "bench/support/bench_util.h"
 #include "rvk/rvk.h"
 #include "tests/ball_table_reference.h"
 
@@ -160,7 +161,7 @@ void register_all() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::printf("compiler: %s, flags: %s\n", RVK_COMPILER, RVK_CXX_FLAGS);
+  rvk_bench::add_banner("ball_table", RVK_KERNEL_BALL_TABLE);
   register_all();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

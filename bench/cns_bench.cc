@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/support/bench_util.h"
 #include "rvk/rvk.h"
 
 #ifdef RVK_WITH_ORACLES
@@ -183,8 +184,7 @@ const int kWidths[] = {320, 640, 1280};
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext("compiler", RVK_COMPILER);
-  benchmark::AddCustomContext("cxx_flags", RVK_CXX_FLAGS);
+  rvk_bench::add_banner("cns", RVK_KERNEL_CNS);
   benchmark::AddCustomContext("b_human_reference",
                               "0.285 ms average for the ball candidates' CNS on the NAO Atom "
                               "(published; other machine, context only)");

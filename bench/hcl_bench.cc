@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/support/bench_util.h"
 #include "rvk/rvk.h"
 
 namespace {
@@ -208,8 +209,10 @@ int main(int argc, char** argv) {
         ->UseRealTime()->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("memcpy/" + size).c_str(), bm_memcpy, &f)->UseRealTime()->Unit(benchmark::kMicrosecond);
   }
-  benchmark::AddCustomContext("rvk_cxx_flags", RVK_CXX_FLAGS);
-  benchmark::AddCustomContext("rvk_compiler", RVK_COMPILER);
+  rvk_bench::add_banner("hcl_apply", RVK_KERNEL_HCL_APPLY);
+  uint32_t build_paths = 0;
+  for (int32_t isa : rvk_bench::kernel_isas(RVK_KERNEL_HCL_BUILD)) build_paths |= static_cast<uint32_t>(isa);
+  benchmark::AddCustomContext("rvk_hcl_build_paths", rvk_bench::isa_list(build_paths));
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/support/bench_util.h"
 #include "rvk/rvk.h"
 
 #if defined(RVK_WITH_ORACLES)
@@ -249,8 +250,7 @@ void register_all() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   register_all();
-  benchmark::AddCustomContext("rvk_compiler", RVK_COMPILER);
-  benchmark::AddCustomContext("rvk_cxx_flags", RVK_CXX_FLAGS);
+  rvk_bench::add_banner("histogram", RVK_KERNEL_HISTOGRAM);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

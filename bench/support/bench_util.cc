@@ -158,6 +158,18 @@ void add_context(const std::string& key, const std::string& value) {
 }
 
 void add_banner(const std::string& family, int32_t kernel, const std::vector<Frame>& frames) {
+  add_banner(family, kernel);
+  std::string src;
+  bool synthetic = false;
+  for (const Frame& f : frames) {
+    src += (src.empty() ? "" : "; ") + size_name(f.width, f.height) + ": " + f.source;
+    synthetic |= !f.real;
+  }
+  add_context("frames", src);
+  if (synthetic) add_context("WARNING", "synthetic frames: ../shared is absent");
+}
+
+void add_banner(const std::string& family, int32_t kernel) {
   add_context("cpu_model", cpu_model());
   add_context("rvk_version", rvk_version_string());
   add_context("rvk_isas_compiled", isa_list(rvk_isas_compiled()));
@@ -180,14 +192,6 @@ void add_banner(const std::string& family, int32_t kernel, const std::vector<Fra
   lib += "; neon/: -ffp-contract=off";
 #endif
   add_context("rvk_isa_flags", lib);
-  std::string src;
-  bool synthetic = false;
-  for (const Frame& f : frames) {
-    src += (src.empty() ? "" : "; ") + size_name(f.width, f.height) + ": " + f.source;
-    synthetic |= !f.real;
-  }
-  add_context("frames", src);
-  if (synthetic) add_context("WARNING", "synthetic frames: ../shared is absent");
 }
 
 std::vector<char*> default_min_time(int argc, char** argv, const char* seconds,

@@ -82,8 +82,10 @@ class ScopedIsa {
 
 // Adds the banner to the benchmark context: CPU model, rvk version, ISAs compiled and
 // supported, the paths `kernel` has, compiler and flags, the library's per-ISA flags, and the
-// source of each frame. Call after benchmark::Initialize.
+// source of each frame. Call before benchmark::RunSpecifiedBenchmarks.
 void add_banner(const std::string& family, int32_t kernel, const std::vector<Frame>& frames);
+// The same without the frames (binaries that load their own inputs state them themselves).
+void add_banner(const std::string& family, int32_t kernel);
 void add_context(const std::string& key, const std::string& value);
 
 // Inserts "--benchmark_min_time=<seconds>" before the caller's flags unless they give one, so
