@@ -185,6 +185,7 @@ const int kWidths[] = {320, 640, 1280};
 
 int main(int argc, char** argv) {
   rvk_bench::add_banner("cns", RVK_KERNEL_CNS);
+  for (int w : kWidths) frame(w);  // loaded now, so their sources are in the context
   benchmark::AddCustomContext("b_human_reference",
                               "0.285 ms average for the ball candidates' CNS on the NAO Atom "
                               "(published; other machine, context only)");

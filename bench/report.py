@@ -159,7 +159,9 @@ def header(path, context, use_real_time):
                     c.get("date", "?"), ",".join("%.2f" % x for x in c.get("load_avg", [])) or "?",
                     "wall-clock time" if use_real_time else "CPU time"))
     lines.append("")
-    lines.append("Frames: %s." % c.get("frames", "?"))
+    frames = c.get("frames") or "; ".join("%s: %s" % (k[len("frame_"):], v) for k, v in sorted(c.items())
+                                          if k.startswith("frame_"))
+    lines.append("Frames: %s." % (frames or "see each benchmark's label"))
     for k in ("peer_gray_equals_rvk", "opencv", "peers", "WARNING", "rvk_isa_env"):
         if k in c and not (k == "rvk_isa_env" and c[k] == "(unset)"):
             lines.append("%s: %s." % (k, c[k]))
