@@ -1,6 +1,6 @@
 // AVX2 YUV 4:2:2 split (SPEC §1), bit-identical to the portable path. One block is 64 input
-// bytes = 32 pixels = 16 pixel pairs; the last partial block is staged through stack buffers (the row loop,
-// shared with the SSSE3 path, is kernels/common/split_row_loop.inc).
+// bytes = 32 pixels = 16 pixel pairs; the last partial block is staged through
+// stack buffers (the row loop, shared with the SSSE3 path, is kernels/common/split_row_loop.inc).
 //
 // Exact math (the same as kernels/ssse3/split.cc except where noted: this path keeps the
 // correctly rounded vsqrtps / vdivps, fast on AVX2 machines; the SSSE3 path avoids them). Per 8

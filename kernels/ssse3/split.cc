@@ -1,6 +1,6 @@
 // SSSE3 YUV 4:2:2 split (SPEC §1), bit-identical to the portable path. One block is 32 input
-// bytes = 16 pixels = 8 pixel pairs; the last partial block is staged through stack buffers (the row loop,
-// shared with the AVX2 path, is kernels/common/split_row_loop.inc).
+// bytes = 16 pixels = 8 pixel pairs; the last partial block is staged through
+// stack buffers (the row loop, shared with the AVX2 path, is kernels/common/split_row_loop.inc).
 // SSSE3 only (no SSE4.1): no packusdw, pminsd, pblendvb; 16-bit and double-precision SSE2 ops.
 //
 // Exact math (the same as kernels/avx2/split.cc except where noted): no division and no square
