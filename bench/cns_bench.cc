@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -32,39 +32,21 @@ struct Gray {
   std::vector<uint8_t> y;
 };
 
-// The Y plane of a real frame of that size, else a deterministic synthetic one.
-Gray load_gray(int w, int h, const char* file) {
-  Gray g;
-  g.w = w;
-  g.h = h;
-  g.y.resize(static_cast<size_t>(w) * h);
-  const char* env = std::getenv("RVK_SHARED_DIR");
-  const std::string path =
-      std::string(env && *env ? env : RVK_DEFAULT_SHARED_DIR) + "/data/real/" + file;
-  std::ifstream in(path, std::ios::binary);
-  std::vector<uint8_t> yuyv(2 * g.y.size());
-  if (in && in.read(reinterpret_cast<char*>(yuyv.data()), yuyv.size())) {
-    for (size_t i = 0; i < g.y.size(); ++i) g.y[i] = yuyv[2 * i];
-    g.source = std::string("real ") + file;
-  } else {
-    uint32_t s = 12345;
-    for (int yy = 0; yy < h; ++yy)
-      for (int x = 0; x < w; ++x) {
-        s = s * 1664525u + 1013904223u;
-        g.y[yy * w + x] = static_cast<uint8_t>((x * 255 / w + yy) / 2 + ((s >> 24) & 15));
-      }
-    g.source = "synthetic";
+// The Y plane of the standard frame of that width (bench_util's load_frame).
+Gray load_gray(int w) {
+  for (const rvk_bench::SizeSpec& sz : rvk_bench::standard_sizes()) {
+    if (sz.width != w) continue;
+    const rvk_bench::Frame f = rvk_bench::load_frame(sz.width, sz.height, sz.preferred);
+    return Gray{f.width, f.height, f.source, rvk_bench::gray_plane(f)};
   }
-  return g;
+  std::abort();  // only the standard widths are registered
 }
 
 const Gray& frame(int w) {
   static std::map<int, Gray> cache;
   auto it = cache.find(w);
   if (it != cache.end()) return it->second;
-  Gray g = w == 320   ? load_gray(320, 240, "dnt_straightwalk_000005_320x240.yuyv")
-           : w == 640 ? load_gray(640, 480, "htwk_benchmark_image_640x480.yuyv")
-                      : load_gray(1280, 960, "dnt_4VGA_000001_1280x960.yuyv");
+  Gray g = load_gray(w);
   benchmark::AddCustomContext("frame_" + std::to_string(g.w) + "x" + std::to_string(g.h), g.source);
   return cache.emplace(w, std::move(g)).first->second;
 }

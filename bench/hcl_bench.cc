@@ -6,8 +6,8 @@
 //   hcl_build/<isa>/<bits>/<threads>t, hcl_build_scalar_reference/<bits>,
 //   hcl_apply/<isa>/<W>x<H>, hcl_planes/portable/<W>x<H>, split_all/<isa>/<W>x<H>, memcpy/<W>x<H>
 //
-// Frames: RVK_DEFAULT_SHARED_DIR/data/real (320x240, 640x480, 1280x960 NAO frames), or a
-// synthetic frame of that size if absent. The scalar reference is compiled with this file's
+// Frames: bench_util's load_frame (the real 320x240, 640x480, 1280x960 NAO frames of ../shared, or
+// rvk's demo frame when it is absent; the label says which). The scalar reference is compiled with this file's
 // flags (RVK_CXX_FLAGS, printed in the context), not separately at -O2.
 #include <benchmark/benchmark.h>
 
@@ -15,8 +15,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -25,31 +23,16 @@
 
 namespace {
 
-struct Frame {
-  std::string name;
-  int w, h;
-  std::vector<uint8_t> yuyv;
-};
+using rvk_bench::Frame;
 
-Frame load_frame(const char* file, int w, int h) {
-  Frame f{file, w, h, {}};
-  std::ifstream in(std::string(RVK_DEFAULT_SHARED_DIR) + "/data/real/" + file, std::ios::binary);
-  if (in) f.yuyv.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (f.yuyv.size() != static_cast<size_t>(2 * w * h)) {  // synthetic: smooth colour ramps
-    f.name = "synthetic";
-    f.yuyv.resize(static_cast<size_t>(2 * w * h));
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < 2 * w; ++x)
-        f.yuyv[static_cast<size_t>(y) * 2 * w + x] =
-            static_cast<uint8_t>((x & 1) ? (x % 4 == 1 ? y * 255 / h : x * 255 / (2 * w)) : (x + y) & 255);
-  }
-  return f;
-}
-
+// The standard frames (bench_util's load_frame), loaded once.
 std::vector<Frame>& frames() {
-  static std::vector<Frame> f = {load_frame("dnt_straightwalk_000005_320x240.yuyv", 320, 240),
-                                 load_frame("htwk_benchmark_image_640x480.yuyv", 640, 480),
-                                 load_frame("dnt_4VGA_000001_1280x960.yuyv", 1280, 960)};
+  static std::vector<Frame> f = [] {
+    std::vector<Frame> v;
+    for (const rvk_bench::SizeSpec& sz : rvk_bench::standard_sizes())
+      v.push_back(rvk_bench::load_frame(sz.width, sz.height, sz.preferred));
+    return v;
+  }();
   return f;
 }
 
@@ -124,9 +107,9 @@ void bm_build_scalar(benchmark::State& st, int bits) {
 }
 
 void set_counters(benchmark::State& st, const Frame& f) {
-  st.SetBytesProcessed(st.iterations() * 2 * f.w * f.h);
-  st.SetItemsProcessed(st.iterations() * f.w * f.h);
-  st.SetLabel(f.name);
+  st.SetBytesProcessed(st.iterations() * 2 * f.width * f.height);
+  st.SetItemsProcessed(st.iterations() * f.width * f.height);
+  st.SetLabel(f.source);
 }
 
 void bm_apply(benchmark::State& st, int32_t isa, const Frame* f) {
@@ -140,19 +123,19 @@ void bm_apply(benchmark::State& st, int32_t isa, const Frame* f) {
     rvk_hcl_table_build(nullptr, 6, 6, 6, 0, t.data(), t.size());
     return t;
   }();
-  std::vector<uint8_t> src = f->yuyv, dst(static_cast<size_t>(f->w) * f->h);
+  std::vector<uint8_t> src = f->yuyv, dst(static_cast<size_t>(f->width) * f->height);
   for (auto _ : st) {
-    rvk_hcl_apply(src.data(), 2 * f->w, f->w, f->h, RVK_FORMAT_YUYV, table.data(), table.size(), 6, 6, 6, dst.data(), f->w);
+    rvk_hcl_apply(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, table.data(), table.size(), 6, 6, 6, dst.data(), f->width);
     benchmark::ClobberMemory();
   }
   set_counters(st, *f);
 }
 
 void bm_planes(benchmark::State& st, const Frame* f) {
-  const size_t n = static_cast<size_t>(f->w) * f->h;
+  const size_t n = static_cast<size_t>(f->width) * f->height;
   std::vector<uint8_t> src = f->yuyv, h(n), c(n), l(n);
   for (auto _ : st) {
-    rvk_hcl_planes(src.data(), 2 * f->w, f->w, f->h, RVK_FORMAT_YUYV, h.data(), f->w, c.data(), f->w, l.data(), f->w);
+    rvk_hcl_planes(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, h.data(), f->width, c.data(), f->width, l.data(), f->width);
     benchmark::ClobberMemory();
   }
   set_counters(st, *f);
@@ -164,10 +147,10 @@ void bm_split_all(benchmark::State& st, int32_t isa, const Frame* f) {
     st.SkipWithError("ISA not available");
     return;
   }
-  const size_t n = static_cast<size_t>(f->w) * f->h;
+  const size_t n = static_cast<size_t>(f->width) * f->height;
   std::vector<uint8_t> src = f->yuyv, g(n), c(n), s(n), h(n);
   for (auto _ : st) {
-    rvk_yuv422_split(src.data(), 2 * f->w, f->w, f->h, RVK_FORMAT_YUYV, nullptr, g.data(), f->w, c.data(), f->w, s.data(), f->w, h.data(), f->w);
+    rvk_yuv422_split(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, nullptr, g.data(), f->width, c.data(), f->width, s.data(), f->width, h.data(), f->width);
     benchmark::ClobberMemory();
   }
   set_counters(st, *f);
@@ -198,7 +181,7 @@ int main(int argc, char** argv) {
         ->UseRealTime()->Unit(benchmark::kMillisecond);
   }
   for (const Frame& f : frames()) {
-    const std::string size = std::to_string(f.w) + "x" + std::to_string(f.h);
+    const std::string size = std::to_string(f.width) + "x" + std::to_string(f.height);
     for (const auto& isa : isas)
       benchmark::RegisterBenchmark(("hcl_apply/" + std::string(isa.second) + "/" + size).c_str(), bm_apply, isa.first, &f)
           ->UseRealTime()->Unit(benchmark::kMicrosecond);

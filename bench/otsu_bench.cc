@@ -36,33 +36,15 @@ struct Plane {
   std::vector<uint8_t> y;
 };
 
-// Y of the first real frame of this size, else a deterministic synthetic field-like plane.
+// Y of the frame of this size (bench_util's load_frame). At 640x480 the berlinunited frame, as in
+// every Otsu run so far, so the README's figures stay comparable.
 Plane load_plane(int32_t w, int32_t h) {
-  Plane p{w, h, "synthetic", std::vector<uint8_t>(static_cast<size_t>(w) * h)};
-  const char* names[] = {"berlinunited_green-src_640x480.yuyv", "dnt_4VGA_000001_1280x960.yuyv",
-                         "dnt_straightwalk_000005_320x240.yuyv"};
-  for (const char* n : names) {
-    const std::string want = "_" + std::to_string(w) + "x" + std::to_string(h) + ".yuyv";
-    const std::string name(n);
-    if (name.size() < want.size() || name.compare(name.size() - want.size(), want.size(), want))
-      continue;
-    const std::string path = std::string(RVK_DEFAULT_SHARED_DIR) + "/data/real/" + name;
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) continue;
-    std::vector<uint8_t> yuyv(p.y.size() * 2);
-    const size_t got = std::fread(yuyv.data(), 1, yuyv.size(), f);
-    std::fclose(f);
-    if (got != yuyv.size()) continue;
-    for (size_t i = 0; i < p.y.size(); ++i) p.y[i] = yuyv[2 * i];
-    p.source = name;
-    return p;
-  }
-  std::mt19937 rng(5);
-  for (int32_t yy = 0; yy < h; ++yy)
-    for (int32_t x = 0; x < w; ++x)
-      p.y[static_cast<size_t>(yy) * w + x] =
-          static_cast<uint8_t>(((x / 40 + yy / 40) % 5 == 0 ? 200 : 90) + rng() % 16);
-  return p;
+  std::string preferred;
+  for (const rvk_bench::SizeSpec& sz : rvk_bench::standard_sizes())
+    if (sz.width == w && sz.height == h) preferred = sz.preferred;
+  if (w == 640 && h == 480) preferred = "berlinunited_green-src_640x480.yuyv";
+  const rvk_bench::Frame f = rvk_bench::load_frame(w, h, preferred);
+  return Plane{w, h, f.source, rvk_bench::gray_plane(f)};
 }
 
 std::vector<Plane>& planes() {

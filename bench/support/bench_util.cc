@@ -119,6 +119,12 @@ Frame load_frame(int32_t width, int32_t height, const std::string& preferred) {
   return f;
 }
 
+std::vector<uint8_t> gray_plane(const Frame& f) {
+  std::vector<uint8_t> y(static_cast<size_t>(f.width) * f.height);
+  for (size_t i = 0; i < y.size(); ++i) y[i] = f.yuyv[2 * i];  // YUYV: Y at even bytes
+  return y;
+}
+
 const std::vector<SizeSpec>& standard_sizes() {
   static const std::vector<SizeSpec> sizes = {
       {320, 240, "dnt_straightwalk_000005_320x240.yuyv"},

@@ -53,6 +53,9 @@ std::string shared_dir();
 // `source` says which. width must be even.
 Frame load_frame(int32_t width, int32_t height, const std::string& preferred);
 
+// The Y plane of a frame (width x height bytes, stride width): the gray input of CNS, Otsu, ...
+std::vector<uint8_t> gray_plane(const Frame& f);
+
 // The standard sizes of every rvk benchmark (SPEC §6) and the real frame preferred for each.
 struct SizeSpec {
   int32_t width, height;
