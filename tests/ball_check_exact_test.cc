@@ -248,11 +248,14 @@ TEST(BallCheckExact, CameraModelMatchesRestatement) {
     const std::vector<uint8_t> img = random_image(rng, w, h, w);
     std::uniform_real_distribution<double> uf(150, 600), uang(-0.6, 0.6), ulat(-0.6, 0.6),
         udist(0.3, 6), urad(0.03, 0.2), ub(0, 3), uc(0, 0.8);
-    rvk_camera cam = level_camera(uf(rng), uf(rng), w / 2.0 + uang(rng) * 20, h / 2.0 + uang(rng) * 20);
+    // One draw per declarator: argument and operand evaluation order is unspecified, and the
+    // cameras must be the same on every target.
+    const double fx = uf(rng), fy = uf(rng), dcx = uang(rng), dcy = uang(rng);
+    rvk_camera cam = level_camera(fx, fy, w / 2.0 + dcx * 20, h / 2.0 + dcy * 20);
     // Tilt the camera: U = U_level * Rx(pitch) (a pitched camera, a little roll).
-    const Eigen::Matrix3d R =
-        (Eigen::AngleAxisd(uang(rng), Eigen::Vector3d::UnitX()) *
-         Eigen::AngleAxisd(uang(rng) * 0.2, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+    const double pitch = uang(rng), roll = uang(rng) * 0.2;
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())).toRotationMatrix();
     Eigen::Matrix3d L;
     for (int i = 0; i < 9; ++i) L(i / 3, i % 3) = cam.cam_to_upright[i];
     const Eigen::Matrix3d U = L * R;

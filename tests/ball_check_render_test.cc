@@ -67,7 +67,10 @@ TEST(BallCheckRender, AcceptsRenderedBalls) {
     p.radius = radius(rng);
     p.cx = p.radius + 2 + unit(rng) * (s.w - 2 * p.radius - 4);
     p.cy = p.radius + 2 + unit(rng) * (s.h - 2 * p.radius - 4);
-    rvk_test::rotation_xyz(angle(rng) * kPi / 180, angle(rng) * kPi / 180, angle(rng) * kPi / 180, p.rot);
+    // One draw per statement: the order of evaluation of function arguments is unspecified (and
+    // differs between GCC's x86-64 and AArch64 targets), the scenes must not.
+    const double ax = angle(rng), ay = angle(rng), az = angle(rng);
+    rvk_test::rotation_xyz(ax * kPi / 180, ay * kPi / 180, az * kPi / 180, p.rot);
     p.white = white(rng);
     p.black = black(rng);
     p.bottom_gain = gain(rng);

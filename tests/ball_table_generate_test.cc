@@ -144,7 +144,8 @@ TEST(BallTableApprox, Atan2ErrorBound) {
   for (int i = 0; i < 500000; ++i) {
     approx::VD y, x;
     for (int l = 0; l < 4; ++l) {
-      y[l] = U(rng) * std::pow(10.0, -6 * std::fabs(U(rng)));
+      const double mantissa = U(rng), exponent = U(rng);  // in this order on every target
+      y[l] = mantissa * std::pow(10.0, -6 * std::fabs(exponent));
       x[l] = U(rng);
     }
     check(y, x);

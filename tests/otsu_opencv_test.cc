@@ -102,8 +102,10 @@ TEST(OtsuOpenCV, RandomImages) {
     const int w = 1 + static_cast<int>(rng() % 400), h = 1 + static_cast<int>(rng() % 300);
     std::vector<uint8_t> y(static_cast<size_t>(w) * h);
     const int kind = iter % 5;
-    std::normal_distribution<double> dark(60 + rng() % 40, 5 + rng() % 20);
-    std::normal_distribution<double> bright(150 + rng() % 60, 5 + rng() % 30);
+    // One draw per declarator (constructor arguments are evaluated in an unspecified order).
+    const double dark_mean = 60.0 + rng() % 40, dark_sigma = 5.0 + rng() % 20;
+    const double bright_mean = 150.0 + rng() % 60, bright_sigma = 5.0 + rng() % 30;
+    std::normal_distribution<double> dark(dark_mean, dark_sigma), bright(bright_mean, bright_sigma);
     const int levels = 2 + static_cast<int>(rng() % 5);
     for (auto& v : y) {
       double x;

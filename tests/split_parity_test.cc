@@ -311,9 +311,10 @@ TEST_P(SplitParity, ExhaustiveFieldArcs) {
   const int w = 2 * 65536;
   std::vector<uint8_t> src(static_cast<size_t>(2 * w));
   std::mt19937 rng(7);
-  for (int k = 0; k < 65536; ++k)
-    put_pair(&src[4 * static_cast<size_t>(k)], RVK_FORMAT_YUYV, rng() & 255, k & 255, rng() & 255,
-             k >> 8);
+  for (int k = 0; k < 65536; ++k) {
+    const int y0 = static_cast<int>(rng() & 255), y1 = static_cast<int>(rng() & 255);  // in order
+    put_pair(&src[4 * static_cast<size_t>(k)], RVK_FORMAT_YUYV, y0, k & 255, y1, k >> 8);
+  }
   for (int lo = 0; lo < 256; ++lo)
     for (int span : {0, 127, 128, 200, 255}) {
       if (span != 0 && span != 200 && lo % 17 != 3) continue;  // half circle, full circle
