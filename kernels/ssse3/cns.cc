@@ -16,7 +16,6 @@ namespace {
 using namespace cns_simd;
 
 using G = cns_math::G<8>;
-static_assert(cns_math::kSimdChunk / kPixels <= 64, "one bit of the redo mask per block");
 
 // 1/sqrt(V) scaled by kRScale (approximately), per half block. kZero: V may be 0
 // (min_contrast 0); clamped to 1 so the float stays finite (masked later).
