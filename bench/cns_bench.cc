@@ -26,19 +26,12 @@
 
 namespace {
 
-struct Gray {
-  int w = 0, h = 0;
-  std::string source;
-  std::vector<uint8_t> y;
-};
+using Gray = rvk_bench::GrayFrame;
 
-// The Y plane of the standard frame of that width (bench_util's load_frame).
+// The Y plane of the standard frame of that width.
 Gray load_gray(int w) {
-  for (const rvk_bench::SizeSpec& sz : rvk_bench::standard_sizes()) {
-    if (sz.width != w) continue;
-    const rvk_bench::Frame f = rvk_bench::load_frame(sz.width, sz.height, sz.preferred);
-    return Gray{f.width, f.height, f.source, rvk_bench::gray_plane(f)};
-  }
+  for (const rvk_bench::SizeSpec& sz : rvk_bench::standard_sizes())
+    if (sz.width == w) return rvk_bench::load_gray(sz.width, sz.height, sz.preferred);
   std::abort();  // only the standard widths are registered
 }
 
@@ -47,14 +40,14 @@ const Gray& frame(int w) {
   auto it = cache.find(w);
   if (it != cache.end()) return it->second;
   Gray g = load_gray(w);
-  benchmark::AddCustomContext("frame_" + std::to_string(g.w) + "x" + std::to_string(g.h), g.source);
+  benchmark::AddCustomContext("frame_" + std::to_string(g.width) + "x" + std::to_string(g.height), g.source);
   return cache.emplace(w, std::move(g)).first->second;
 }
 
-std::string size_name(const Gray& g) { return std::to_string(g.w) + "x" + std::to_string(g.h); }
+std::string size_name(const Gray& g) { return std::to_string(g.width) + "x" + std::to_string(g.height); }
 
 void set_bytes(benchmark::State& st, const Gray& g) {
-  st.SetBytesProcessed(static_cast<int64_t>(st.iterations()) * g.w * g.h * 2);
+  st.SetBytesProcessed(static_cast<int64_t>(st.iterations()) * g.width * g.height * 2);
 }
 
 void bm_full(benchmark::State& st, int32_t isa, int w) {
@@ -65,7 +58,7 @@ void bm_full(benchmark::State& st, int32_t isa, int w) {
     return;
   }
   for (auto _ : st) {
-    rvk_cns(g.y.data(), g.w, g.w, g.h, nullptr, out.data(), 2 * g.w);
+    rvk_cns(g.y.data(), g.width, g.width, g.height, nullptr, out.data(), 2 * g.width);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -85,13 +78,13 @@ std::vector<rvk_rect> candidate_boxes(int w, int h) {
 void bm_rois(benchmark::State& st, int32_t isa) {
   const Gray& g = frame(640);
   std::vector<uint8_t> out(2 * g.y.size());
-  const std::vector<rvk_rect> rects = candidate_boxes(g.w, g.h);
+  const std::vector<rvk_rect> rects = candidate_boxes(g.width, g.height);
   if (rvk_set_isa(isa) != RVK_OK) {
     st.SkipWithError("ISA not supported");
     return;
   }
   for (auto _ : st) {
-    rvk_cns_rois(g.y.data(), g.w, g.w, g.h, nullptr, rects.data(), 20, out.data(), 2 * g.w);
+    rvk_cns_rois(g.y.data(), g.width, g.width, g.height, nullptr, rects.data(), 20, out.data(), 2 * g.width);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -116,7 +109,7 @@ void bm_memcpy(benchmark::State& st, int w) {
 void bm_opencv(benchmark::State& st, int w) {
   const Gray& g = frame(w);
   cv::setNumThreads(1);
-  const cv::Mat img(g.h, g.w, CV_8U, const_cast<uint8_t*>(g.y.data()));
+  const cv::Mat img(g.height, g.width, CV_8U, const_cast<uint8_t*>(g.y.data()));
   cv::Mat f, sx, sy, m, f2, m2, mm, var, sd, gx, gy, ox, oy, out;
   const double scale = 128.0 * std::sqrt(2.0) / 16.0, sigma2 = 100.0;
   for (auto _ : st) {

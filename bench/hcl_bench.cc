@@ -6,9 +6,9 @@
 //   hcl_build/<isa>/<bits>/<threads>t, hcl_build_scalar_reference/<bits>,
 //   hcl_apply/<isa>/<W>x<H>, hcl_planes/portable/<W>x<H>, split_all/<isa>/<W>x<H>, memcpy/<W>x<H>
 //
-// Frames: bench_util's load_frame (the real 320x240, 640x480, 1280x960 NAO frames of ../shared, or
-// rvk's demo frame when it is absent; the label says which). The scalar reference is compiled with this file's
-// flags (RVK_CXX_FLAGS, printed in the context), not separately at -O2.
+// Frames: bench_util's load_frame (the real 320x240, 640x480, 1280x960 NAO frames of ../shared,
+// or rvk's demo frame when it is absent; the label says which). The scalar reference is compiled
+// with this file's flags (RVK_CXX_FLAGS, printed in the context), not separately at -O2.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -30,21 +30,15 @@
 
 namespace {
 
-struct Plane {
-  int32_t width, height;
-  std::string source;
-  std::vector<uint8_t> y;
-};
+using Plane = rvk_bench::GrayFrame;
 
-// Y of the frame of this size (bench_util's load_frame). At 640x480 the berlinunited frame, as in
-// every Otsu run so far, so the README's figures stay comparable.
+// Y of the standard frame of this size, but at 640x480 the berlinunited frame, as in every Otsu
+// run so far, so the README's figures stay comparable.
 Plane load_plane(int32_t w, int32_t h) {
-  std::string preferred;
+  std::string preferred = w == 640 && h == 480 ? "berlinunited_green-src_640x480.yuyv" : "";
   for (const rvk_bench::SizeSpec& sz : rvk_bench::standard_sizes())
-    if (sz.width == w && sz.height == h) preferred = sz.preferred;
-  if (w == 640 && h == 480) preferred = "berlinunited_green-src_640x480.yuyv";
-  const rvk_bench::Frame f = rvk_bench::load_frame(w, h, preferred);
-  return Plane{w, h, f.source, rvk_bench::gray_plane(f)};
+    if (preferred.empty() && sz.width == w && sz.height == h) preferred = sz.preferred;
+  return rvk_bench::load_gray(w, h, preferred);
 }
 
 std::vector<Plane>& planes() {

@@ -119,10 +119,11 @@ Frame load_frame(int32_t width, int32_t height, const std::string& preferred) {
   return f;
 }
 
-std::vector<uint8_t> gray_plane(const Frame& f) {
-  std::vector<uint8_t> y(static_cast<size_t>(f.width) * f.height);
-  for (size_t i = 0; i < y.size(); ++i) y[i] = f.yuyv[2 * i];  // YUYV: Y at even bytes
-  return y;
+GrayFrame load_gray(int32_t width, int32_t height, const std::string& preferred) {
+  const Frame f = load_frame(width, height, preferred);
+  GrayFrame g{width, height, f.source, std::vector<uint8_t>(static_cast<size_t>(width) * height)};
+  for (size_t i = 0; i < g.y.size(); ++i) g.y[i] = f.yuyv[2 * i];  // YUYV: Y at even bytes
+  return g;
 }
 
 const std::vector<SizeSpec>& standard_sizes() {

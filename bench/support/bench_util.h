@@ -53,8 +53,13 @@ std::string shared_dir();
 // `source` says which. width must be even.
 Frame load_frame(int32_t width, int32_t height, const std::string& preferred);
 
-// The Y plane of a frame (width x height bytes, stride width): the gray input of CNS, Otsu, ...
-std::vector<uint8_t> gray_plane(const Frame& f);
+// The Y plane of load_frame(width, height, preferred): the gray input of CNS, Otsu, ...
+struct GrayFrame {
+  int32_t width = 0, height = 0;
+  std::string source;     // as Frame::source
+  std::vector<uint8_t> y;  // width x height bytes, stride width
+};
+GrayFrame load_gray(int32_t width, int32_t height, const std::string& preferred);
 
 // The standard sizes of every rvk benchmark (SPEC §6) and the real frame preferred for each.
 struct SizeSpec {
