@@ -499,9 +499,9 @@ RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t w
 
 /* The same histogram and Otsu results through a caller's scratch buffer: a 256 KiB table that
  * counts two adjacent pixels per increment, 1.25x to 1.75x faster than rvk_histogram on real
- * camera frames of 640x480 and 1280x960 (measured on a shared Zen 4; flat images ~2x; noise of
- * two random levels ~0.85x, slower). Regions under 98 304 pixels are counted as rvk_histogram
- * does, without the scratch. No allocation, nothing kept between calls:
+ * camera frames of 640x480 and 1280x960 (measured on a shared Zen 4 and on an Intel Xeon; flat
+ * images ~2x; noise of two random levels ~0.85x, slower). Regions under 98 304 pixels are
+ * counted as rvk_histogram does, without the scratch. No allocation, nothing kept between calls:
  *
  *   rvk_histogram_scratch_bytes(): the bytes of scratch these functions need (262208 in this
  *     version; always ask, it may change). Never fails.
