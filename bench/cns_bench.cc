@@ -2,6 +2,11 @@
 //   cns/full/<isa>/<W>x<H>        rvk_cns on the Y plane of a real NAO frame
 //   cns/rois20x64/<isa>/640x480   rvk_cns_rois, 20 candidate boxes of 64x64
 //   memcpy_out/<W>x<H>            memcpy of the W*H*2 output bytes (the baseline)
+//   cns/full_cold/<isa>/640x480   rvk_cns, each call on the next frame of a ring of gray frames
+//                                 larger than any last-level cache here (256 MiB), as the camera's
+//                                 DMA leaves a frame the CPU has not touched; outputs stay hot
+//   memcpy_cold/640x480           memcpy of each ring frame (W*H bytes) into one hot buffer: the
+//                                 cold rows' baseline
 //   opencv_cns_chain/<W>x<H>      OpenCV composed: Sobel x, y, Gaussian 3x3 of I and I^2,
 //                                 sqrt, divide, convert, merge (cv::setNumThreads(1))
 // After the run a table of ratios to memcpy_out (same run) is printed, with B-Human's
@@ -103,6 +108,58 @@ void bm_memcpy(benchmark::State& st, int w) {
   set_bytes(st, g);
 }
 
+// The cold-input ring: copies of the frame's Y plane, kRingBytes in all, one per call in turn.
+constexpr size_t kRingBytes = size_t{256} << 20;
+
+struct Ring {
+  std::vector<uint8_t> bytes;
+  size_t frame = 0, count = 0;
+  const uint8_t* at(size_t i) const { return bytes.data() + (i % count) * frame; }
+};
+
+const Ring& ring(int w) {
+  static std::map<int, Ring> cache;
+  auto it = cache.find(w);
+  if (it != cache.end()) return it->second;
+  const Gray& g = frame(w);
+  Ring r;
+  r.frame = g.y.size();
+  r.count = kRingBytes / r.frame + 1;
+  r.bytes.resize(r.frame * r.count);
+  for (size_t i = 0; i < r.count; ++i) std::memcpy(r.bytes.data() + i * r.frame, g.y.data(), r.frame);
+  return cache.emplace(w, std::move(r)).first->second;
+}
+
+void bm_full_cold(benchmark::State& st, int32_t isa, int w) {
+  const Gray& g = frame(w);
+  const Ring& r = ring(w);
+  std::vector<uint8_t> out(2 * g.y.size());
+  if (rvk_set_isa(isa) != RVK_OK) {
+    st.SkipWithError("ISA not supported");
+    return;
+  }
+  size_t i = 0;
+  for (auto _ : st) {
+    rvk_cns(r.at(i++), g.width, g.width, g.height, nullptr, out.data(), 2 * g.width);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  rvk_set_isa(RVK_ISA_AUTO);
+  set_bytes(st, g);
+}
+
+void bm_memcpy_cold(benchmark::State& st, int w) {
+  const Ring& r = ring(w);
+  std::vector<uint8_t> out(r.frame);
+  size_t i = 0;
+  for (auto _ : st) {
+    std::memcpy(out.data(), r.at(i++), r.frame);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetBytesProcessed(static_cast<int64_t>(st.iterations() * r.frame));
+}
+
 #ifdef RVK_WITH_ORACLES
 // The same job composed from OpenCV calls, in float: (sqrt(2)/16) * 128 * Sobel / sqrt(Var +
 // sigma^2), Var = G*(I^2) - (G*I)^2 with G the 3x3 Gaussian [1 2 1]^T [1 2 1] / 16.
@@ -183,6 +240,14 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(
           ("cns/rois20x64/" + std::string(rvk_isa_name(isa)) + "/640x480").c_str(), bm_rois, isa)
           ->Unit(benchmark::kMicrosecond);
+  for (int32_t isa : kIsas)
+    if (rvk_isas_supported() & static_cast<uint32_t>(isa))
+      benchmark::RegisterBenchmark(
+          ("cns/full_cold/" + std::string(rvk_isa_name(isa)) + "/640x480").c_str(), bm_full_cold,
+          isa, 640)
+          ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("memcpy_cold/640x480", bm_memcpy_cold, 640)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RatioReporter rep;
@@ -194,11 +259,12 @@ int main(int argc, char** argv) {
     for (const auto& kv : t) {
       const std::string& name = kv.first;
       const std::string size = name.substr(name.rfind('/') + 1);
-      const auto base = t.find("memcpy_out/" + size);
+      const bool cold = name.find("_cold/") != std::string::npos;
+      const auto base = t.find((cold ? "memcpy_cold/" : "memcpy_out/") + size);
       const auto cv = t.find("opencv_cns_chain/" + size);
       if (base == t.end()) continue;
-      std::printf("  %-32s %10.1f us  %7.1fx memcpy_out", name.c_str(), kv.second / 1e3,
-                  kv.second / base->second);
+      std::printf("  %-32s %10.1f us  %7.1fx %s", name.c_str(), kv.second / 1e3,
+                  kv.second / base->second, cold ? "memcpy_cold" : "memcpy_out");
       if (cv != t.end() && name.rfind("cns/full/", 0) == 0)
         std::printf("  %6.1fx faster than opencv_cns_chain", cv->second / kv.second);
       std::printf("\n");

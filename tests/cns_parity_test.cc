@@ -15,6 +15,7 @@
 namespace rvk {
 namespace {
 const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE(cns_row);
+const IsaTable<CnsRowsFn> kRowsTable = RVK_ISA_TABLE(cns_rows);
 }  // namespace
 }  // namespace rvk
 
@@ -141,6 +142,45 @@ TEST_P(CnsParity, RowKernelChunkBoundariesGuarded) {
           ASSERT_EQ(0, std::memcmp(out.data(), want.data() + 2 * x0, out_bytes))
               << "n=" << n << " x0=" << x0 << " bias=" << bias << " at_end=" << at_end
               << " extra=" << extra;
+        }
+      }
+}
+
+// The multi-row kernel directly (its rolling per-row sums), on random row and column ranges of
+// frames whose every input and output row ends at (or starts right after) an inaccessible page,
+// with read_end at the row's end or exactly x1 + 1: equal to the portable one, and no byte of
+// the output outside [2*x0, 2*x1) of rows [y0, y1) changes.
+TEST_P(CnsParity, RowsKernelRangesGuarded) {
+  const rvk::CnsRowsFn ref_fn = rvk::kRowsTable.get(RVK_ISA_PORTABLE), fn = rvk::kRowsTable.get(isa());
+  ASSERT_NE(fn, nullptr);
+  const int32_t c = rvk::cns_math::kSimdChunk;
+  std::mt19937 rng(29);
+  for (int32_t w : {3, 4, 9, 17, 33, 40, c + 1, c + 9, 2 * c + 3})
+    for (auto mode : {rvk_test::GuardedPlane::kEndAtPage, rvk_test::GuardedPlane::kStartAtPage})
+      for (int trial = 0; trial < 6; ++trial) {
+        const int h = 3 + trial % 5;
+        rvk_test::GuardedPlane src(static_cast<size_t>(w), h, mode);
+        rvk_test::GuardedPlane out(2 * static_cast<size_t>(w), h, mode);
+        for (int y = 0; y < h; ++y)
+          for (int32_t x = 0; x < w; ++x) {
+            const uint32_t r = rng();
+            src.row(y)[x] = static_cast<uint8_t>(trial % 2 ? r : (x * 5 + y * 3 + r % 7) & 255);
+          }
+        const int32_t y0 = 1 + static_cast<int32_t>(rng() % static_cast<uint32_t>(h - 2));
+        const int32_t y1 = y0 + static_cast<int32_t>(rng() % static_cast<uint32_t>(h - 1 - y0 + 1));
+        const int32_t x0 = 1 + static_cast<int32_t>(rng() % static_cast<uint32_t>(w - 2));
+        const int32_t x1 = x0 + static_cast<int32_t>(rng() % static_cast<uint32_t>(w - 1 - x0 + 1));
+        for (int32_t bias : {0, 25600}) {
+          const rvk::CnsRowParams p{bias, trial % 3 == 0 ? x1 + 1 : w};
+          std::vector<uint8_t> want(2 * static_cast<size_t>(w) * h, 0x5A);
+          ref_fn(src.data(), src.stride(), y0, y1, x0, x1, p, want.data(), 2 * w);
+          for (int y = 0; y < h; ++y) std::memset(out.row(y), 0x5A, 2 * static_cast<size_t>(w));
+          fn(src.data(), src.stride(), y0, y1, x0, x1, p, out.data(), out.stride());
+          for (int y = 0; y < h; ++y)
+            ASSERT_EQ(0, std::memcmp(out.row(y), want.data() + 2 * static_cast<size_t>(w) * y,
+                                     2 * static_cast<size_t>(w)))
+                << "w=" << w << " h=" << h << " rows " << y0 << ".." << y1 << " cols " << x0
+                << ".." << x1 << " bias=" << bias << " row " << y;
         }
       }
 }

@@ -1,6 +1,6 @@
-// rvk_cns, rvk_cns_rois: validate, pick the ISA once, fill borders, loop the row kernel over
-// the frame or over each clipped rectangle (same row kernel on a column range, so a rectangle
-// gets exactly the full-image bytes).
+// rvk_cns, rvk_cns_rois: validate, pick the ISA once, fill borders, run the rows kernel over the
+// frame's interior or over each clipped rectangle's (the same kernel on a row and column range,
+// so a rectangle gets exactly the full-image bytes).
 #include <cstring>
 
 #include "kernels/api/validate.h"
@@ -8,8 +8,8 @@
 
 namespace rvk {
 
-const IsaTable<CnsRowFn>& cns_table() {
-  static const IsaTable<CnsRowFn> table = RVK_ISA_TABLE(cns_row);
+const IsaTable<CnsRowsFn>& cns_table() {
+  static const IsaTable<CnsRowsFn> table = RVK_ISA_TABLE(cns_rows);
   return table;
 }
 
@@ -45,20 +45,25 @@ int32_t check_frame(const uint8_t* src, int64_t src_stride, int32_t width, int32
   return RVK_OK;
 }
 
-// Output row y, pixels [x0, x1) (already clipped to the frame): borders and interior.
-void cns_span(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height, int32_t y,
-              int32_t x0, int32_t x1, CnsRowFn row, const CnsRowParams& rp, uint8_t* out) {
-  if (y == 0 || y == height - 1 || width < 3) {
-    std::memset(out + 2 * static_cast<int64_t>(x0), kBorder, 2 * static_cast<size_t>(x1 - x0));
-    return;
+// Output rows [y0, y1), pixels [x0, x1) (already clipped to the frame): borders and interior.
+void cns_region(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
+                int32_t y0, int32_t y1, int32_t x0, int32_t x1, CnsRowsFn rows,
+                const CnsRowParams& rp, uint8_t* dst, int64_t dst_stride) {
+  const size_t span = 2 * static_cast<size_t>(x1 - x0);
+  // interior rows: [iy0, iy1); the rest are border rows
+  const int32_t iy0 = width < 3 ? y1 : (y0 > 1 ? y0 : 1);
+  const int32_t iy1 = width < 3 ? y1 : (y1 < height - 1 ? y1 : height - 1);
+  for (int32_t y = y0; y < y1; ++y) {
+    uint8_t* out = dst + y * dst_stride;
+    if (y < iy0 || y >= iy1) {
+      std::memset(out + 2 * static_cast<int64_t>(x0), kBorder, span);
+      continue;
+    }
+    if (x0 == 0) out[0] = out[1] = kBorder;
+    if (x1 == width) out[2 * (width - 1)] = out[2 * (width - 1) + 1] = kBorder;
   }
-  if (x0 == 0) out[0] = out[1] = kBorder;
-  if (x1 == width) out[2 * (width - 1)] = out[2 * (width - 1) + 1] = kBorder;
   const int32_t i0 = x0 > 1 ? x0 : 1, i1 = x1 < width - 1 ? x1 : width - 1;
-  if (i0 < i1) {
-    const uint8_t* r1 = src + y * src_stride;
-    row(r1 - src_stride, r1, r1 + src_stride, i0, i1, rp, out);
-  }
+  if (i0 < i1 && iy0 < iy1) rows(src, src_stride, iy0, iy1, i0, i1, rp, dst, dst_stride);
 }
 
 }  // namespace
@@ -77,10 +82,9 @@ RVK_API int32_t rvk_cns(const uint8_t* src, int64_t src_stride, int32_t width, i
   CnsRowParams rp;
   const int32_t st = check_frame(src, src_stride, width, height, params, dst, dst_stride, &rp);
   if (st != RVK_OK) return st;
-  const CnsRowFn row = cns_table().select();
+  const CnsRowsFn rows = cns_table().select();
   ScopedDefaultFloatEnv fenv;
-  for (int32_t y = 0; y < height; ++y)
-    cns_span(src, src_stride, width, height, y, 0, width, row, rp, dst + y * dst_stride);
+  cns_region(src, src_stride, width, height, 0, height, 0, width, rows, rp, dst, dst_stride);
   return RVK_OK;
 }
 
@@ -101,7 +105,7 @@ RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t wid
     if (plane_span(planes[0]) < 0) return RVK_ERR_SIZE_OVERFLOW;
     if ((st = check_no_overlap(planes, 2)) != RVK_OK) return st;
   }
-  const CnsRowFn row = cns_table().select();
+  const CnsRowsFn rows = cns_table().select();
   ScopedDefaultFloatEnv fenv;
   for (int32_t i = 0; i < rect_count; ++i) {
     const rvk_rect r = rects[i];
@@ -111,9 +115,8 @@ RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t wid
                   ye = static_cast<int64_t>(r.y) + r.height;
     const int64_t x1 = xe < width ? xe : width, y1 = ye < height ? ye : height;
     if (x0 >= x1 || y0 >= y1) continue;
-    for (int64_t y = y0; y < y1; ++y)
-      cns_span(src, src_stride, width, height, static_cast<int32_t>(y), static_cast<int32_t>(x0),
-               static_cast<int32_t>(x1), row, rp, dst + y * dst_stride);
+    cns_region(src, src_stride, width, height, static_cast<int32_t>(y0), static_cast<int32_t>(y1),
+               static_cast<int32_t>(x0), static_cast<int32_t>(x1), rows, rp, dst, dst_stride);
   }
   return RVK_OK;
 }

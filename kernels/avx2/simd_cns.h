@@ -53,6 +53,24 @@ inline V32 add32(V32 a, int32_t k) {
   const __m256i kk = _mm256_set1_epi32(k);
   return {_mm256_add_epi32(a.lo, kk), _mm256_add_epi32(a.hi, kk)};
 }
+inline V32 sub32(V32 a, V32 b) {
+  return {_mm256_sub_epi32(a.lo, b.lo), _mm256_sub_epi32(a.hi, b.hi)};
+}
+inline V32 shl4_32(V32 a) { return {_mm256_slli_epi32(a.lo, 4), _mm256_slli_epi32(a.hi, 4)}; }
+// x^2 per pixel as 32 bits (V32 layout), x unsigned 16-bit: low and high product halves
+// interleaved.
+inline V32 square_u16(V16 x) {
+  return interleave(_mm256_mullo_epi16(x, x), _mm256_mulhi_epu16(x, x));
+}
+// A V32 as 2 * 8 int32 at p (lo, then hi; 32-byte aligned) and back.
+inline V32 load32(const int32_t* p) {
+  return {_mm256_load_si256(reinterpret_cast<const __m256i*>(p)),
+          _mm256_load_si256(reinterpret_cast<const __m256i*>(p + 8))};
+}
+inline void store32(int32_t* p, const V32& v) {
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p), v.lo);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(p + 8), v.hi);
+}
 
 // Approximate 1/sqrt(x), one Newton step without the 1/2 (folded into `scale`), times scale.
 // x >= 1. rsqrtps differs between CPU vendors; the caller corrects the result exactly.

@@ -32,6 +32,29 @@ using CnsRowFn = void (*)(const uint8_t* r0, const uint8_t* r1, const uint8_t* r
 RVK_DECLARE_ALL_ISAS(void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2,
                                   int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst))
 
+// Output rows y in [y0, y1) (1 <= y0 <= y1 <= H-1), interior pixels [x0, x1) as cns_row, of the
+// frame whose input row y starts at src + y * src_stride and output row y at dst + y *
+// dst_stride (pixel 0 of each). Reads bytes [x0-1, max(x1+1, p.read_end)) of input rows y0-1
+// ... y1 and writes exactly bytes [2*x0, 2*x1) of output rows y0 ... y1-1. The SIMD paths keep
+// per-row intermediate sums across rows (cns_row_loop.inc); the result is cns_row's, row by row.
+using CnsRowsFn = void (*)(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1,
+                           int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst,
+                           int64_t dst_stride);
+
+RVK_DECLARE_ALL_ISAS(void cns_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1,
+                                   int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst,
+                                   int64_t dst_stride))
+
+// cns_rows from a one-row kernel (the paths whose rows are independent).
+inline void cns_rows_by_row(CnsRowFn row, const uint8_t* src, int64_t src_stride, int32_t y0,
+                            int32_t y1, int32_t x0, int32_t x1, const CnsRowParams& p,
+                            uint8_t* dst, int64_t dst_stride) {
+  for (int32_t y = y0; y < y1; ++y) {
+    const uint8_t* r1 = src + y * src_stride;
+    row(r1 - src_stride, r1, r1 + src_stride, x0, x1, p, dst + y * dst_stride);
+  }
+}
+
 // Test hook: g(s[i], v[i]) for i < n, n a multiple of 16 (whole vectors of every ISA, so no
 // tail), |s| <= 1020, 2 s^2 <= v <= kMaxV (every pair the sums give: V - bias >= 2 sx^2 and
 // 2 sy^2 by the Parseval form below). The SIMD paths run exactly the code the row kernel runs

@@ -1,90 +1,115 @@
-// The CNS row loop of the SSSE3 and AVX2 paths, written once: column transforms of a chunk into a
-// stack buffer, the horizontal filters and V per block, g through the ISA's g_pair, and the
-// chunk's last partial blocks staged through the stack (inputs zero padded, outputs copied).
-// Only the vector width and g_pair differ between the two ISAs.
+// The CNS row loop of the SSSE3 and AVX2 paths, written once. Horizontal filters first, once per
+// input row: for each column x of a chunk, a = (1 2 1) I, d = (-1 0 1) I and q = (1 2 1) I^2
+// (32 bits) of that row, kept for the last three input rows in a ring of stack buffers; an output
+// row then only combines the three rows' values vertically at the same column:
+//   sx = d(y-1) + 2 d(y) + d(y+1),  sy = a(y+1) - a(y-1),  S1 = a(y-1) + 2 a(y) + a(y+1),
+//   S2 = q(y-1) + 2 q(y) + q(y+1),  V = 16 S2 - S1^2 + bias
+// (every input row's horizontal work is done once, not three times), and g goes through the ISA's
+// g_pair. A frame call walks vertical strips of kSimdChunk columns, all rows of a strip in turn.
+// The last partial block of input columns is staged through the stack (zero padded), the last
+// partial block of outputs likewise (exactly the needed bytes copied out).
+//
+// Ranges (exact in the lanes used): |d| <= 255, a <= 1020 and |sx|, |sy| <= 1020, S1 <= 4080
+// (16 bits); q <= 4 * 255^2, S2 <= 16 * 255^2 and S1^2 < 2^24, V < 2^25 (32 bits, cns.h).
 //
 // Included by kernels/{ssse3,avx2}/cns.cc inside namespace rvk::<isa>, after `using namespace
 // cns_simd;`, so it compiles with that ISA's flags. Requires from the including file: <cstring>,
 // kernels/common/cns.h, the cns_simd primitives (V16, V32, kPixels, load_u8, load16, store16,
-// add, sub, twice, interleave, sum_sq, add32, twice32) and
+// load32, store32, add, sub, twice, interleave, sum_sq, add32, sub32, twice32, shl4_32,
+// square_u16) and
 //   template <bool kZero, bool kFix> int g_pair(const V32& q, const V32& v, uint8_t* out);
-// (kFix = false returns non-zero iff the block needs the corrected rerun). Defines cns_row in the
-// including namespace.
+// (kFix = false returns non-zero iff the block needs the corrected rerun). Defines cns_row and
+// cns_rows in the including namespace.
 
 static_assert(cns_math::kSimdChunk % kPixels == 0, "chunks are whole blocks");
 
 namespace {
 
-// Column transforms v0 = u + 2m + d, v1 = d - u, v2 = u - 2m + d of one chunk (cns.h), column j
-// of the buffer being input column (chunk start - 1 + j).
-constexpr int32_t kCols = cns_math::kSimdChunk + kPixels;
-struct Cols {
-  int16_t v[3][kCols];
+constexpr int32_t kChunk = cns_math::kSimdChunk;
+
+// The horizontal filters of one input row over one chunk, block b at [b * kPixels, ...); q in
+// the V32 layout of each block (lo half, then hi half).
+struct HRow {
+  alignas(32) int16_t a[kChunk];
+  alignas(32) int16_t d[kChunk];
+  alignas(32) int32_t q[kChunk];
 };
 
-// Columns j .. j+kPixels-1 from kPixels bytes at u, m, d (the same columns of rows y-1, y, y+1).
-inline void columns(const uint8_t* u, const uint8_t* m, const uint8_t* d, Cols* c, int32_t j) {
-  const V16 a = load_u8(u), b = load_u8(m), e = load_u8(d);
-  const V16 ae = add(a, e), b2 = twice(b);
-  store16(c->v[0] + j, add(ae, b2));
-  store16(c->v[1] + j, sub(e, a));
-  store16(c->v[2] + j, sub(ae, b2));
+// Input pixels x .. x + kPixels - 1 of one row r (bytes r[x-1 .. x+kPixels] are read): the
+// horizontal filters into block j of h.
+inline void horizontal(const uint8_t* r, HRow* h, int32_t j) {
+  const V16 l = load_u8(r - 1), c = load_u8(r), rt = load_u8(r + 1);
+  store16(h->a + j, add(add(l, rt), twice(c)));
+  store16(h->d + j, sub(rt, l));
+  store32(h->q + j, add32(sum_sq(l, c), sum_sq(c, rt)));
 }
 
-// Output pixels i .. i+kPixels-1 of the chunk from buffer columns i .. i+kPixels+1; writes
-// 2 kPixels bytes at out.
-template <bool kZero, bool kFix>
-inline int pixels(const Cols& c, int32_t i, int32_t bias, uint8_t* out) {
-  // h0 = (1 2 1), h1 = (-1 0 1), h2 = (1 -2 1) across v0, v1, v2: p_ij = h_i(v_j)
-  const int16_t *c0 = c.v[0] + i, *c1 = c.v[1] + i, *c2 = c.v[2] + i;
-  const V16 l0 = load16(c0), m0 = load16(c0 + 1), r0 = load16(c0 + 2);
-  const V16 l1 = load16(c1), m1 = load16(c1 + 1), r1 = load16(c1 + 2);
-  const V16 l2 = load16(c2), m2 = load16(c2 + 1), r2 = load16(c2 + 2);
-  const V16 sx = sub(r0, l0), p20 = sub(add(l0, r0), twice(m0));
-  const V16 e1 = add(l1, r1), t1 = twice(m1);
-  const V16 sy = add(e1, t1), p21 = sub(e1, t1), p11x2 = twice(sub(r1, l1));
-  const V16 e2 = add(l2, r2), t2 = twice(m2);
-  const V16 p02 = add(e2, t2), p22 = sub(e2, t2), p12 = sub(r2, l2);
-  // V = 2 (sx^2 + sy^2 + p21^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2 + bias; the
-  // (sx, sy) pairs feed g too
-  const V32 q = interleave(sx, sy);
-  const V32 v = add32(add32(twice32(add32(sum_sq(q), sum_sq(p21, p12))),
-                            add32(sum_sq(p20, p22), sum_sq(p02, p11x2))),
-                      bias);
-  return g_pair<kZero, kFix>(q, v, out);
+// Block j of the chunk's input columns for row r, x the block's first column: straight from the
+// row when its bytes [x-1, x+kPixels] lie inside [.., end), else staged (zero padded).
+inline void horizontal_block(const uint8_t* r, int32_t x, int32_t end, HRow* h, int32_t j) {
+  if (x + kPixels < end) return horizontal(r + x, h, j);
+  uint8_t in[kPixels + 2] = {};
+  if (end > x - 1) std::memcpy(in, r + x - 1, static_cast<size_t>(end - (x - 1)));
+  horizontal(in + 1, h, j);
 }
 
+// Output block j of a row from the filters of rows y-1 (u) and y (m) and the input bytes of row
+// y+1 (at r, as for horizontal), whose filters go to w on the way; writes 2 kPixels bytes at out.
 template <bool kZero>
-void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, int32_t x1,
-         int32_t bias, int32_t read_end, uint8_t* dst) {
-  Cols c;
-  for (int32_t xc = x0; xc < x1; xc += cns_math::kSimdChunk) {
-    const int32_t n = x1 - xc < cns_math::kSimdChunk ? x1 - xc : cns_math::kSimdChunk;
-    const int32_t need = (n + kPixels - 1) / kPixels * kPixels + 2;  // columns pixels() reads
-    const int32_t avail = (read_end > x1 + 1 ? read_end : x1 + 1) - (xc - 1);  // readable columns
-    const int32_t base = xc - 1;
-    // whole blocks of columns where the row holds all their bytes, then the rest staged
-    const int32_t direct = need < avail - kPixels + 1 ? need : avail - kPixels + 1;
-    int32_t j = 0;
-    for (; j < direct; j += kPixels) columns(r0 + base + j, r1 + base + j, r2 + base + j, &c, j);
-    for (; j < need; j += kPixels) {  // the last partial block, through the stack (zero padded)
-      uint8_t in[3][kPixels] = {};
-      if (avail > j) {
-        const size_t k = static_cast<size_t>(avail - j);
-        std::memcpy(in[0], r0 + base + j, k);
-        std::memcpy(in[1], r1 + base + j, k);
-        std::memcpy(in[2], r2 + base + j, k);
+inline void vertical(const HRow& u, const HRow& m, const uint8_t* r, HRow* w, int32_t j,
+                     int32_t bias, uint8_t* out) {
+  const V16 l = load_u8(r - 1), c = load_u8(r), rt = load_u8(r + 1);
+  const V16 aw = add(add(l, rt), twice(c)), dw = sub(rt, l);
+  const V32 qw = add32(sum_sq(l, c), sum_sq(c, rt));
+  store16(w->a + j, aw);
+  store16(w->d + j, dw);
+  store32(w->q + j, qw);
+  const V16 au = load16(u.a + j);
+  const V16 sx = add(add(load16(u.d + j), dw), twice(load16(m.d + j)));
+  const V16 sy = sub(aw, au);
+  const V16 s1 = add(add(au, aw), twice(load16(m.a + j)));
+  const V32 s2 = add32(add32(load32(u.q + j), qw), twice32(load32(m.q + j)));
+  const V32 v = add32(sub32(shl4_32(s2), square_u16(s1)), bias);
+  const V32 q = interleave(sx, sy);
+  if (__builtin_expect(g_pair<kZero, false>(q, v, out) != 0, 0))
+    g_pair<kZero, true>(q, v, out);  // rare: again, corrected
+}
+
+// Output rows y0 .. y1-1, pixels [x0, x1), of the frame whose input row y is row(y) and whose
+// output row y starts at out(y) (pixel 0). Reads bytes [x0-1, max(x1+1, read_end)) of input
+// rows y0-1 .. y1.
+template <bool kZero, class RowIn, class RowOut>
+void rows(RowIn row, RowOut out, int32_t y0, int32_t y1, int32_t x0, int32_t x1, int32_t bias,
+          int32_t read_end) {
+  HRow ring[3];
+  const int32_t end = read_end > x1 + 1 ? read_end : x1 + 1;  // readable bytes of each row
+  for (int32_t xc = x0; xc < x1; xc += kChunk) {
+    const int32_t n = x1 - xc < kChunk ? x1 - xc : kChunk;
+    auto fill = [&](int32_t y) {
+      HRow* h = &ring[(y + 3) % 3];  // y >= -1
+      const uint8_t* r = row(y);
+      for (int32_t j = 0; j < n; j += kPixels) horizontal_block(r, xc + j, end, h, j);
+    };
+    fill(y0 - 1);
+    fill(y0);
+    // whole blocks whose input bytes [x-1, x+kPixels] the rows hold
+    const int32_t direct = end - kPixels - xc > 0 ? end - kPixels - xc : 0;
+    for (int32_t y = y0; y < y1; ++y) {
+      const HRow &u = ring[(y + 2) % 3], &m = ring[y % 3];
+      HRow* w = &ring[(y + 1) % 3];
+      const uint8_t* r = row(y + 1) + xc;
+      uint8_t* o = out(y) + 2 * static_cast<int64_t>(xc);
+      int32_t j = 0;
+      for (; n - j >= kPixels && j < direct; j += kPixels)
+        vertical<kZero>(u, m, r + j, w, j, bias, o + 2 * j);
+      for (; j < n; j += kPixels) {  // the rest staged through the stack (inputs zero padded)
+        uint8_t in[kPixels + 2] = {}, tmp[2 * kPixels];
+        const int32_t x = xc + j;
+        std::memcpy(in, r + j - 1, static_cast<size_t>((end < x + kPixels + 1 ? end : x + kPixels + 1) - (x - 1)));
+        vertical<kZero>(u, m, in + 1, w, j, bias, tmp);
+        const int32_t k = n - j < kPixels ? n - j : kPixels;
+        std::memcpy(o + 2 * j, tmp, 2 * static_cast<size_t>(k));
       }
-      columns(in[0], in[1], in[2], &c, j);
-    }
-    int32_t i = 0;
-    for (; n - i >= kPixels; i += kPixels)
-      if (__builtin_expect(pixels<kZero, false>(c, i, bias, dst + 2 * (xc + i)) != 0, 0))
-        pixels<kZero, true>(c, i, bias, dst + 2 * (xc + i));  // rare: again, corrected
-    if (i < n) {  // the last partial block of outputs, corrected, staged through the stack
-      uint8_t out[2 * kPixels];
-      pixels<kZero, true>(c, i, bias, out);
-      std::memcpy(dst + 2 * (xc + i), out, 2 * static_cast<size_t>(n - i));
     }
   }
 }
@@ -93,9 +118,21 @@ void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, in
 
 void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, int32_t x1,
              const CnsRowParams& p, uint8_t* dst) {
+  const uint8_t* r[3] = {r0, r1, r2};
+  auto row = [&r](int32_t y) { return r[y + 1]; };  // output row 0 of three input rows
+  auto out = [dst](int32_t) { return dst; };
   if (p.bias == 0)
-    row<true>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
+    rows<true>(row, out, 0, 1, x0, x1, p.bias, p.read_end);
   else
-    row<false>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
+    rows<false>(row, out, 0, 1, x0, x1, p.bias, p.read_end);
 }
 
+void cns_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1, int32_t x0,
+              int32_t x1, const CnsRowParams& p, uint8_t* dst, int64_t dst_stride) {
+  auto row = [src, src_stride](int32_t y) { return src + y * src_stride; };
+  auto out = [dst, dst_stride](int32_t y) { return dst + y * dst_stride; };
+  if (p.bias == 0)
+    rows<true>(row, out, y0, y1, x0, x1, p.bias, p.read_end);
+  else
+    rows<false>(row, out, y0, y1, x0, x1, p.bias, p.read_end);
+}

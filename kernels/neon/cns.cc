@@ -142,6 +142,11 @@ void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0
     row<false>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
 }
 
+void cns_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1, int32_t x0,
+              int32_t x1, const CnsRowParams& p, uint8_t* dst, int64_t dst_stride) {
+  cns_rows_by_row(cns_row, src, src_stride, y0, y1, x0, x1, p, dst, dst_stride);
+}
+
 void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
   for (int32_t i = 0; i + kPixels <= n; i += kPixels) {
     const Q32 vv = {{vld1q_s32(v + i), vld1q_s32(v + i + 4), vld1q_s32(v + i + 8),

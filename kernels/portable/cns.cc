@@ -22,6 +22,11 @@ void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0
   }
 }
 
+void cns_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1, int32_t x0,
+              int32_t x1, const CnsRowParams& p, uint8_t* dst, int64_t dst_stride) {
+  cns_rows_by_row(cns_row, src, src_stride, y0, y1, x0, x1, p, dst, dst_stride);
+}
+
 void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
   for (int32_t i = 0; i < n; ++i) g[i] = static_cast<int8_t>(cns_math::g(s[i], v[i]));
 }

@@ -47,6 +47,20 @@ inline V32 add32(V32 a, int32_t k) {
   const __m128i kk = _mm_set1_epi32(k);
   return {_mm_add_epi32(a.lo, kk), _mm_add_epi32(a.hi, kk)};
 }
+inline V32 sub32(V32 a, V32 b) { return {_mm_sub_epi32(a.lo, b.lo), _mm_sub_epi32(a.hi, b.hi)}; }
+inline V32 shl4_32(V32 a) { return {_mm_slli_epi32(a.lo, 4), _mm_slli_epi32(a.hi, 4)}; }
+// x^2 per pixel as 32 bits (V32 layout), x unsigned 16-bit: low and high product halves
+// interleaved.
+inline V32 square_u16(V16 x) { return interleave(_mm_mullo_epi16(x, x), _mm_mulhi_epu16(x, x)); }
+// A V32 as 2 * 4 int32 at p (lo, then hi) and back.
+inline V32 load32(const int32_t* p) {
+  return {_mm_load_si128(reinterpret_cast<const __m128i*>(p)),
+          _mm_load_si128(reinterpret_cast<const __m128i*>(p + 4))};
+}
+inline void store32(int32_t* p, const V32& v) {
+  _mm_store_si128(reinterpret_cast<__m128i*>(p), v.lo);
+  _mm_store_si128(reinterpret_cast<__m128i*>(p + 4), v.hi);
+}
 
 // Approximate 1/sqrt(x), one Newton step without the 1/2 (folded into `scale`), times scale.
 // x >= 1. rsqrtps differs between CPU vendors; the caller corrects the result exactly.
