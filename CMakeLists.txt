@@ -19,10 +19,26 @@ endif()
 option(RVK_ENABLE_SSSE3 "Compile the SSSE3 paths (x86)" ON)
 option(RVK_ENABLE_AVX2 "Compile the AVX2 paths (x86)" ON)
 option(RVK_ENABLE_NEON "Compile the NEON paths (AArch64)" ON)
-option(RVK_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(RVK_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
-option(RVK_BUILD_TOOLS "Build tools/rvk-demo" ON)
-option(RVK_WITH_ORACLES "Use OpenCV and libyuv as test oracles and benchmark peers" ON)
+# The tests, benchmarks, demo and test oracles are AUTO when rvk is the top-level project: each
+# is built when its dependencies are found, and the configure output says which are on and why
+# not (ON: required, a missing dependency is an error; OFF: skipped). Embedded with
+# add_subdirectory, they default to OFF. The library itself needs only a C++17 compiler and
+# threads, so `cmake -S . -B build` works on a machine without GoogleTest, Google Benchmark,
+# OpenCV, libyuv or libpng.
+if(PROJECT_IS_TOP_LEVEL)
+  set(RVK_EXTRAS_DEFAULT AUTO)
+else()
+  set(RVK_EXTRAS_DEFAULT OFF)
+endif()
+set(RVK_BUILD_TESTS ${RVK_EXTRAS_DEFAULT} CACHE STRING "Build the GoogleTest suite (AUTO: if GoogleTest is found)")
+set(RVK_BUILD_BENCHMARKS ${RVK_EXTRAS_DEFAULT} CACHE STRING
+    "Build the Google Benchmark binaries (AUTO: if Google Benchmark is found)")
+set(RVK_BUILD_TOOLS ${RVK_EXTRAS_DEFAULT} CACHE STRING "Build tools/rvk-demo (AUTO: if libpng is found)")
+set(RVK_WITH_ORACLES AUTO CACHE STRING
+    "Use OpenCV and libyuv as test oracles and benchmark peers (AUTO: if both are found)")
+foreach(v RVK_BUILD_TESTS RVK_BUILD_BENCHMARKS RVK_BUILD_TOOLS RVK_WITH_ORACLES)
+  set_property(CACHE ${v} PROPERTY STRINGS AUTO ON OFF)
+endforeach()
 option(RVK_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; instruments the library)" OFF)
 
 # Which ISA folders apply to this target processor.
@@ -57,6 +73,57 @@ if(RVK_BUILD_FUZZERS)
 endif()
 add_subdirectory(kernels)
 include(cmake/install.cmake)
+
+# Resolves an AUTO/ON/OFF setting to ON or OFF (a normal variable of the same name, which the
+# subdirectories see): AUTO is ON iff `found`; ON with `found` false is an error.
+function(rvk_resolve var found what hint)
+  set(value "${${var}}")
+  if(value STREQUAL "AUTO")
+    if(found)
+      message(STATUS "rvk: ${what}: ON")
+      set(${var} ON PARENT_SCOPE)
+    else()
+      message(STATUS "rvk: ${what}: OFF (${hint} not found; -D${var}=ON makes that an error)")
+      set(${var} OFF PARENT_SCOPE)
+    endif()
+  elseif(value)
+    if(NOT found)
+      message(FATAL_ERROR "rvk: ${var}=ON but ${hint} was not found")
+    endif()
+    message(STATUS "rvk: ${what}: ON")
+    set(${var} ON PARENT_SCOPE)
+  else()
+    message(STATUS "rvk: ${what}: OFF (${var}=${value})")
+    set(${var} OFF PARENT_SCOPE)
+  endif()
+endfunction()
+
+# An AUTO/ON/OFF setting that needs one CMake package: looked up only if wanted.
+function(rvk_resolve_package var package what hint)
+  set(found OFF)
+  if(${var})
+    find_package(${package} QUIET)
+    set(found ${${package}_FOUND})
+  endif()
+  rvk_resolve(${var} "${found}" "${what}" "${hint}")
+  set(${var} ${${var}} PARENT_SCOPE)
+endfunction()
+rvk_resolve_package(RVK_BUILD_TESTS GTest "tests" "GoogleTest (Debian: libgtest-dev)")
+rvk_resolve_package(RVK_BUILD_BENCHMARKS benchmark "benchmarks" "Google Benchmark (Debian: libbenchmark-dev)")
+rvk_resolve_package(RVK_BUILD_TOOLS PNG "demo (tools/rvk-demo)" "libpng (Debian: libpng-dev)")
+set(rvk_found OFF)
+if(RVK_WITH_ORACLES AND (RVK_BUILD_TESTS OR RVK_BUILD_BENCHMARKS))
+  find_package(OpenCV QUIET COMPONENTS core imgproc)
+  find_library(LIBYUV_LIBRARY NAMES yuv)
+  find_path(LIBYUV_INCLUDE_DIR libyuv.h)
+  if(OpenCV_FOUND AND LIBYUV_LIBRARY AND LIBYUV_INCLUDE_DIR)
+    set(rvk_found ON)
+  endif()
+elseif(NOT (RVK_BUILD_TESTS OR RVK_BUILD_BENCHMARKS) AND NOT RVK_WITH_ORACLES STREQUAL "OFF")
+  set(RVK_WITH_ORACLES OFF)  # nothing would use them
+endif()
+rvk_resolve(RVK_WITH_ORACLES "${rvk_found}" "OpenCV/libyuv test oracles and benchmark peers"
+            "OpenCV (libopencv-dev) or libyuv (libyuv-dev)")
 
 if(RVK_BUILD_TOOLS)
   add_subdirectory(tools/rvk-demo)

@@ -6,13 +6,17 @@
 #   scripts/deps.sh fuzz   clang + its sanitizer/libFuzzer runtime
 #   scripts/deps.sh abi    libabigail (abidw, abidiff)
 #   scripts/deps.sh aarch64  the arm64 cross toolchain, arm64 GoogleTest/Benchmark/libpng, qemu-user
+#                            (adds the arm64 architecture to dpkg; apt may upgrade host packages
+#                            so that their amd64 and arm64 versions match)
+# When another apt/dpkg process holds the dpkg lock (unattended-upgrades on a fresh machine),
+# every apt-get waits for it up to RVK_APT_LOCK_TIMEOUT seconds (default 600) instead of failing.
 set -euo pipefail
 stage=${1:-test}
 pkgs=(build-essential cmake pkg-config libpng-dev libeigen3-dev)
 case "$stage" in
   demo) ;;
   test) pkgs+=(libgtest-dev libbenchmark-dev libopencv-dev libyuv-dev qemu-user python3-numpy python3-pytest
-               python3-venv python3-pip binutils) ;;
+               python3-venv python3-pip python3-wheel binutils) ;;
   fuzz) pkgs=(clang libclang-rt-14-dev) ;;
   abi) pkgs=(abigail-tools) ;;
   aarch64)
@@ -30,5 +34,6 @@ echo "Installing: ${missing[*]}"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO=sudo
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+lock=(-o DPkg::Lock::Timeout="${RVK_APT_LOCK_TIMEOUT:-600}")
+$SUDO apt-get "${lock[@]}" update -qq
+$SUDO apt-get "${lock[@]}" install -y -qq --no-install-recommends "${missing[@]}"

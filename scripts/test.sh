@@ -18,7 +18,9 @@ banner() { printf '\n==== %s ====\n' "$*"; }
 
 if has release; then
   banner "release: build and ctest"
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  # Everything on (a missing dependency is an error here, not a silently skipped test).
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRVK_BUILD_TESTS=ON -DRVK_BUILD_BENCHMARKS=ON \
+    -DRVK_BUILD_TOOLS=ON -DRVK_WITH_ORACLES=ON >/dev/null
   cmake --build build -j"$jobs"
   (cd build && ctest -j"$jobs" -LE slow --output-on-failure --timeout 1800)
 fi
