@@ -73,6 +73,9 @@ target_include_directories(rvk_static PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
   "$<INSTALL_INTERFACE:include>")
 target_link_libraries(rvk_static PUBLIC Threads::Threads)
+# The archive holds C++ objects: a consumer that links with the C compiler (project(app C))
+# needs the C++ runtime and libm too (with a C++ link driver they are there already).
+target_link_libraries(rvk_static INTERFACE "$<$<NOT:$<LINK_LANGUAGE:CXX>>:stdc++>" m)
 set_target_properties(rvk_static PROPERTIES OUTPUT_NAME rvk)
 
 # For tests and benchmarks that need the internal headers beside the public ABI.

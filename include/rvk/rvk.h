@@ -26,8 +26,10 @@
  *    rvk_ball_texture) must have exactly their size.
  *  - Structs the library fills (the *_default functions, rvk_ball_grid_preset,
  *    rvk_ball_table_info_get and the result structs) are sized by the caller, never by the
- *    library: set struct_size first (`rvk_cns_params p = {sizeof p};`); the library writes only
- *    the fields inside that size (an older, smaller struct gets the fields it has), never writes
+ *    library: set struct_size first (`rvk_cns_params p; p.struct_size = sizeof p;` and then
+ *    rvk_cns_params_default(&p), clean under -Wall -Wextra in C and C++; an initializer such
+ *    as `= {sizeof p}` trips -Wmissing-field-initializers); the library writes only the fields
+ *    inside that size (an older, smaller struct gets the fields it has), never writes
  *    struct_size itself, and refuses a struct_size outside the rule above with
  *    RVK_ERR_BAD_STRUCT_SIZE, writing nothing. So a newer library never writes past an older
  *    caller's struct.
