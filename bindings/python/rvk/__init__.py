@@ -1,9 +1,10 @@
 """rvk: robot vision kernels (SIMD image kernels for robot-soccer vision) from Python.
 
-A pure-Python ctypes binding of librvk's C ABI (include/rvk/rvk.h). The library is searched
-in: $RVK_LIBRARY (a file, or a folder holding it), this package's folder, the source tree's
-build/kernels, then the system (ctypes.util.find_library("rvk")); its ABI version must equal
-rvk.ABI_VERSION.
+A ctypes binding of librvk's C ABI (include/rvk/rvk.h); pip install builds librvk and ships
+it in this package's folder. The library is searched, by absolute paths only, in:
+$RVK_LIBRARY (a file, or a folder holding it), this package's folder, the source tree's
+build/kernels, the absolute folders of $LD_LIBRARY_PATH, then the loader cache (ldconfig -p);
+its ABI version must equal rvk.ABI_VERSION.
 
     import rvk
     planes = rvk.split(frame)            # frame: numpy uint8 (H, 2W) YUYV

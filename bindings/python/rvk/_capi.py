@@ -13,7 +13,6 @@ without building ctypes arrays; ``const char*`` is ``c_char_p``; a struct pointe
 """
 
 import ctypes
-import ctypes.util
 import os
 import sys
 from ctypes import POINTER, c_char_p, c_double, c_int32, c_int64, c_uint32, c_uint64, c_void_p
@@ -300,6 +299,11 @@ class HclClasses(ParamStruct):
         ("classes", HclClass * RVK_HCL_MAX_CLASSES),
     ]
 
+    @classmethod
+    def default(cls):
+        """The library's default class set (white, black, field, orange, yellow), as HclClasses()."""
+        return cls()
+
     def entries(self):
         """Copies of classes[0 ... count-1] (count clamped to 0 ... RVK_HCL_MAX_CLASSES)."""
         n = max(0, min(self.count, RVK_HCL_MAX_CLASSES))
@@ -543,15 +547,17 @@ def library_names():
 
 
 def search_paths():
-    """(origin, path) of the explicit candidates, in search order: $RVK_LIBRARY (a file, or a
-    folder holding librvk), the package folder, then <repo>/build/kernels when the package sits
-    in an rvk source tree. (The system search, ctypes.util.find_library, comes after these.)"""
+    """(origin, path) of the explicit candidates, in search order, every path absolute:
+    $RVK_LIBRARY (a file, or a folder holding librvk; made absolute against the current
+    directory, as the user named it), else the package folder (where pip install puts the
+    library it builds), then <repo>/build/kernels when the package sits in an rvk source tree.
+    (The system steps, system_candidates(), come after these.)"""
     env = os.environ.get("RVK_LIBRARY")
     if env:
-        p = Path(env)
+        p = Path(os.path.abspath(env))
         if p.is_dir():
             return [("RVK_LIBRARY", str(p / n)) for n in library_names()]
-        return [("RVK_LIBRARY", env)]
+        return [("RVK_LIBRARY", str(p))]
     out = [("package folder", str(_HERE / n)) for n in library_names()]
     repo = _HERE.parents[2]
     if (repo / "include" / "rvk" / "rvk.h").is_file():
@@ -560,8 +566,13 @@ def search_paths():
 
 
 def open_library(path, origin="", expected_abi=ABI_VERSION):
-    """Loads one library file and checks its ABI version; raises LibraryError."""
+    """Loads one library file, given by its absolute path, and checks its ABI version; raises
+    LibraryError. A bare or relative name is refused: the dynamic loader would search for it
+    (LD_LIBRARY_PATH, whose empty elements mean the current directory) or resolve it against
+    the current directory, and could load a planted file."""
     where = "%s (%s)" % (path, origin) if origin else str(path)
+    if not os.path.isabs(str(path)):
+        raise LibraryError("rvk: refusing to load %s: not an absolute path" % where)
     try:
         cdll = ctypes.CDLL(str(path))
     except OSError as e:
@@ -581,18 +592,61 @@ def open_library(path, origin="", expected_abi=ABI_VERSION):
 
 
 def ld_library_path_candidates():
-    """librvk.so.<ABI> in each $LD_LIBRARY_PATH folder (Linux), in order: part of the system
-    step, looked at before ctypes.util.find_library because on Linux that only sees
-    $LD_LIBRARY_PATH through binutils (ld -t, objdump) and the unversioned librvk.so, which a
-    runtime-only install (a robot) may lack; dlopen itself would search these folders first."""
+    """librvk.so.<ABI> in each absolute $LD_LIBRARY_PATH folder (Linux), in order. Empty
+    elements (which the dynamic loader reads as the current directory: `/x:`, `:`, `:/x`,
+    `/x::/y`) and relative folders are skipped, so a library planted in whatever directory
+    Python runs in is never picked up."""
     if not sys.platform.startswith("linux"):
         return []
-    dirs = [d for d in os.environ.get("LD_LIBRARY_PATH", "").split(os.pathsep) if d]
+    dirs = [d for d in os.environ.get("LD_LIBRARY_PATH", "").split(os.pathsep) if os.path.isabs(d)]
     return [os.path.join(d, library_names()[0]) for d in dirs]
 
 
+def ldconfig_candidates(ldconfig_output=None):
+    """Absolute paths of librvk.so.<ABI> in the loader's cache (`ldconfig -p`, the system
+    libraries: /usr/lib, /usr/local/lib after `ldconfig`, /etc/ld.so.conf.d), for this
+    machine's word size. Never a bare name (ctypes.util.find_library returns one, which the
+    loader would then search for along LD_LIBRARY_PATH, current directory included)."""
+    if not sys.platform.startswith("linux"):
+        return []
+    if ldconfig_output is None:
+        for exe in ("/sbin/ldconfig", "/usr/sbin/ldconfig"):
+            if os.path.isfile(exe):
+                break
+        else:
+            return []
+        try:
+            import subprocess
+            ldconfig_output = subprocess.run([exe, "-p"], capture_output=True, text=True,
+                                             env={"LC_ALL": "C", "LANG": "C"}, timeout=30).stdout
+        except (OSError, subprocess.SubprocessError):
+            return []
+    want = library_names()[0]
+    bits64 = sys.maxsize > 2 ** 32
+    out = []
+    for line in ldconfig_output.splitlines():
+        name, sep, path = line.strip().partition(" => ")
+        if not sep or name.split(" (")[0] != want:
+            continue
+        flags = name.partition(" (")[2]
+        if bits64 != ("64" in flags):
+            continue
+        path = path.strip()
+        if os.path.isabs(path) and path not in out:
+            out.append(path)
+    return out
+
+
+def system_candidates():
+    """(origin, absolute path) of the system steps: $LD_LIBRARY_PATH's absolute folders, then the
+    loader cache."""
+    return ([("LD_LIBRARY_PATH", p) for p in ld_library_path_candidates()]
+            + [("system", p) for p in ldconfig_candidates()])
+
+
 def find_and_open():
-    """The first existing candidate is loaded (and must be right: no silent fall-through)."""
+    """The first existing candidate is loaded (and must be right: no silent fall-through).
+    Only absolute paths are ever handed to the loader."""
     env_set = bool(os.environ.get("RVK_LIBRARY"))
     tried = []
     for origin, path in search_paths():
@@ -602,15 +656,15 @@ def find_and_open():
     if env_set:
         raise LibraryError("rvk: RVK_LIBRARY=%s does not name an rvk library file (or a folder "
                            "holding %s)" % (os.environ["RVK_LIBRARY"], " or ".join(library_names())))
-    for path in ld_library_path_candidates():
+    for origin, path in system_candidates():
         if os.path.isfile(path):
-            return open_library(path, "LD_LIBRARY_PATH"), path
-    system = ctypes.util.find_library("rvk")
-    if system:
-        return open_library(system, "system"), system
-    raise LibraryError("rvk: librvk not found. Searched: $RVK_LIBRARY (unset), %s, and the system "
-                       "library path. Build it (cmake -S . -B build && cmake --build build) or "
-                       "set RVK_LIBRARY to the library file." % ", ".join(tried))
+            return open_library(path, origin), path
+        tried.append(path)
+    raise LibraryError("rvk: librvk not found. Searched: $RVK_LIBRARY (unset), %s, the absolute "
+                       "folders of $LD_LIBRARY_PATH and the loader cache (ldconfig -p). Install the "
+                       "package with pip (it builds and ships the library), build it (cmake -S . -B "
+                       "build && cmake --build build) or set RVK_LIBRARY to the library file."
+                       % ", ".join(tried))
 
 
 class _Unavailable:

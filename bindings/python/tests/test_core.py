@@ -89,8 +89,8 @@ def test_abi_mismatch_is_refused():
 
 
 def test_not_an_rvk_library_is_refused():
-    import ctypes.util
-    libm = ctypes.util.find_library("m")
+    libm = next((p for p in ("/lib/x86_64-linux-gnu/libm.so.6", "/lib/aarch64-linux-gnu/libm.so.6",
+                              "/lib64/libm.so.6", "/usr/lib/libm.so.6") if os.path.isfile(p)), None)
     if not libm:
         pytest.skip("no libm to try")
     with pytest.raises(rvk.LibraryError, match="not an rvk library"):
