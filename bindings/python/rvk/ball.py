@@ -1,7 +1,9 @@
 """rvk.BallTable and rvk.ball_check: the ball-pattern table and the ball check (SPEC §5).
 
-    table = rvk.BallTable.generate()                   # procedural ball, B-Human's 2016 grid
-    table = rvk.BallTable.generate(tex, grid="1deg")   # a texture (2-D uint8, white >= 128)
+    table = rvk.BallTable.generate()                   # procedural ball, the C default: the 1° grid
+    table = rvk.BallTable.generate(tex, grid="2016")   # a texture (gray/RGB/RGBA array or PNG path)
+    table = rvk.BallTable.load_bhuman("ballPatterns.dat")  # B-Human's pattern file
+    table = rvk.BallTable.from_patterns([0x12345, ...])
     data = table.save(); same = rvk.BallTable.load(data)
     r = rvk.ball_check(gray, table, cx, cy, radius)    # BallCheck(verdict_name="accepted", ...)
     rs = rvk.ball_check_batch(gray, table, [(cx, cy, r), ...])
@@ -9,11 +11,13 @@
 A pattern is 20 bits, sample 0 in bit 19 (1 = white); rvk.ball_sample_points() gives the 20
 sample directions. Verdicts (BallCheck.verdict / .verdict_name): 0 "accepted", 1 "outside"
 (a sample outside the image), 2 "no_threshold" (fewer than two distinct brightness values),
-3 "low_contrast", 4 "pattern" (not in the table).
+3 "low_contrast", 4 "not_in_table" (the pattern is not in the table; "pattern", its old
+name, is still accepted by BallCheck.verdict_name comparisons through VERDICT_ALIASES).
 """
 
 import ctypes
 import os
+import struct
 import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -26,7 +30,8 @@ from ._capi import (BallCandidate, BallCandidate3d, BallCheckParams, BallCheckRe
 SAMPLE_COUNT = _capi.RVK_BALL_SAMPLE_COUNT
 PATTERN_COUNT = _capi.RVK_BALL_PATTERN_COUNT
 TABLE_BYTES = _capi.RVK_BALL_TABLE_BYTES
-VERDICT_NAMES = ("accepted", "outside", "no_threshold", "low_contrast", "pattern")
+VERDICT_NAMES = ("accepted", "outside", "no_threshold", "low_contrast", "not_in_table")
+VERDICT_ALIASES = {"pattern": "not_in_table"}  # earlier names
 SURFACE_NAMES = ("none", "procedural", "texture", "edited")
 GRID_PRESETS = {"1deg": _capi.RVK_BALL_GRID_FULL_1DEG, "2016": _capi.RVK_BALL_GRID_BHUMAN2016}
 # A level camera's camera-to-upright rotation (upright x = camera z, y = -camera x, z = -camera y).
@@ -121,25 +126,43 @@ class BallTableInfo:
     grid: dict              # grid_dict() of the grid used (zeros unless generated)
 
 
+def _red_channel(texture):
+    """A 2-D uint8 array of the texture's red channel: gray (H, W) as is, RGB / RGBA (H, W, 3|4)
+    channel 0; rows that are not contiguous or run backwards are copied once."""
+    if texture.dtype != np.uint8:
+        raise TypeError("texture: expected dtype uint8, got %s" % texture.dtype)
+    if texture.ndim == 3 and texture.shape[2] in (3, 4):
+        texture = texture[:, :, 0]
+    elif texture.ndim != 2:
+        raise ValueError("texture: expected a uint8 array of shape (H, W), (H, W, 3) or (H, W, 4), "
+                         "got shape %s" % (texture.shape,))
+    h, w = texture.shape
+    if (w > 1 and texture.strides[1] != 1) or (h > 1 and texture.strides[0] < w):
+        texture = np.ascontiguousarray(texture)  # a one-time copy (a channel, or flipped rows)
+    return texture
+
+
 def _texture(texture, exports):
     """(BallTexture struct, object kept alive) or (None, None) for the procedural model."""
     if texture is None:
         return None, None
+    if isinstance(texture, (str, os.PathLike)):
+        from ._png import read_png_red
+        try:
+            tw, th, red = read_png_red(texture)
+        except ValueError as e:
+            raise ValueError("texture: %s: %s" % (os.fspath(texture), e)) from None
+        texture = (red, tw, th)
     if np is not None and isinstance(texture, np.ndarray):
-        if texture.ndim != 2:
-            raise ValueError("texture: expected a 2-D uint8 array (H, W), got shape %s"
-                             % (texture.shape,))
-        if texture.dtype != np.uint8:
-            raise TypeError("texture: expected dtype uint8, got %s" % texture.dtype)
-        if texture.shape[1] > 1 and texture.strides[1] != 1:
-            texture = np.ascontiguousarray(texture)  # a one-time copy (e.g. a channel of RGB)
+        texture = _red_channel(texture)
         src, st, w, h = plane_in(texture, "texture", 1, None, None, None, exports)
     elif isinstance(texture, tuple) and len(texture) == 3:  # (bytes-like, width, height)
         data, tw, th = texture
         src, st, w, h = plane_in(data, "texture", 1, tw, th, None, exports)
     else:
-        raise TypeError("texture: expected None (the procedural ball), a 2-D uint8 numpy array or "
-                        "(bytes, width, height), got %s" % type(texture).__name__)
+        raise TypeError("texture: expected None (the procedural ball), a uint8 numpy array (gray "
+                        "(H, W), RGB or RGBA (H, W, 3|4): the red channel is used), a PNG file path "
+                        "or (bytes, width, height), got %s" % type(texture).__name__)
     t = BallTexture(struct_size=ctypes.sizeof(BallTexture), width=w, height=h, reserved=0,
                     data=src, stride=st)
     return t, texture
@@ -184,14 +207,17 @@ class BallTable:
         return self._handle
 
     @classmethod
-    def generate(cls, texture=None, grid="2016", threads=0, progress=None):
+    def generate(cls, texture=None, grid="1deg", threads=0, progress=None):
         """Generates a table (rvk_ball_table_generate): every rotation of the grid on the surface.
 
         texture   None: the built-in procedural truncated icosahedron; else an equirectangular
-                  8-bit texture, white iff >= 128: a 2-D numpy uint8 array (rows may be strided;
-                  a non-contiguous row, e.g. rgb[..., 0], is copied once), or (bytes, W, H).
-        grid      "2016" (default: B-Human's 2016 grid, -60 ... 60 step 2, 25 blur pairs; about
-                  0.1 s), "1deg" (every 1 degree, 360^3 rotations: seconds to minutes), a dict
+                  8-bit texture whose red channel is read, white iff >= 128: a numpy uint8 array
+                  gray (H, W), RGB (H, W, 3) or RGBA (H, W, 4) (rows may be strided or run
+                  backwards, e.g. tex[::-1]: such rows and a channel of RGB are copied once), the
+                  path of a PNG file (8-bit), or (bytes, W, H).
+        grid      "1deg" (default, as the C library's NULL grid: every 1 degree, 360^3 rotations,
+                  4604 patterns with B-Human's texture: seconds on all cores), "2016" (B-Human's
+                  2016 grid, -60 ... 60 step 2, 25 blur pairs; about 0.1 s), a dict
                   {'a': (min, max, step), 'b': ..., 'c': ..., 'blur': [(da, db), ...]} in degrees,
                   or an rvk.BallGrid.
         threads   0 = all cores, 1 = the calling thread only, at most 256 (the GIL is released).
@@ -235,10 +261,68 @@ class BallTable:
 
     @classmethod
     def load_file(cls, path):
-        """load() of a file (rvk_ball_table_load_file); rvk.Error RVK_ERR_IO if unreadable."""
+        """load() of a file (rvk_ball_table_load_file); FileNotFoundError if there is no such
+        file, rvk.Error RVK_ERR_IO if it is unreadable."""
+        _require_file(path)
         table = cls()
         check(lib.rvk_ball_table_load_file(table, os.fsencode(path)), "rvk_ball_table_load_file")
         return table
+
+    @classmethod
+    def from_patterns(cls, patterns):
+        """A table holding exactly `patterns` (an integer array or sequence of values in
+        0 ... 2^20 - 1; duplicates are fine); surface "edited"."""
+        if np is not None:
+            a = np.asarray(patterns)
+            if a.size and a.dtype.kind not in "iu":
+                raise TypeError("patterns: expected integers, got dtype %s" % a.dtype)
+            values = [int(v) for v in np.unique(a.reshape(-1))] if a.size else []
+        else:
+            values = list(patterns)
+        table = cls()
+        for i, v in enumerate(values):
+            p = _pattern(v, "patterns[%d]" % i)
+            if p is None:
+                raise ValueError("patterns[%d]: %r is not in 0 ... 2**20 - 1" % (i, v))
+            check(lib.rvk_ball_table_insert(table, p), "rvk_ball_table_insert")
+        return table
+
+    @classmethod
+    def load_bhuman(cls, source):
+        """A table from B-Human's ballPatterns.dat format: a little-endian uint32 count, then
+        count patterns of 3 bytes each, little-endian (bits 0 ... 19 used). `source` is a path
+        or the file's bytes. The patterns are taken as rvk patterns (sample 0 in bit 19), so
+        the file must come from the same 20 sample points. ValueError if the length does not
+        match the count or a pattern has bits above 19; FileNotFoundError for a missing file."""
+        if isinstance(source, (str, os.PathLike)):
+            _require_file(source)
+            with open(source, "rb") as f:
+                data = f.read()
+        else:
+            data = bytes(source)
+        if len(data) < 4:
+            raise ValueError("ballPatterns.dat: %d bytes, fewer than the 4-byte count" % len(data))
+        (count,) = struct.unpack_from("<I", data)
+        if len(data) != 4 + 3 * count:
+            raise ValueError("ballPatterns.dat: count %d needs %d bytes, got %d"
+                             % (count, 4 + 3 * count, len(data)))
+        body = data[4:]
+        values = [body[3 * i] | body[3 * i + 1] << 8 | body[3 * i + 2] << 16 for i in range(count)]
+        for i, v in enumerate(values):
+            if v >= PATTERN_COUNT:
+                raise ValueError("ballPatterns.dat: pattern %d is 0x%06x, more than 20 bits" % (i, v))
+        return cls.from_patterns(values)
+
+    def save_bhuman(self, path=None):
+        """The patterns in B-Human's ballPatterns.dat format (see load_bhuman): bytes, or
+        written to `path` when given."""
+        pats = [int(p) for p in self.patterns()]
+        data = struct.pack("<I", len(pats)) + b"".join(struct.pack("<I", p)[:3] for p in pats)
+        if path is None:
+            return data
+        with open(path, "wb") as f:
+            f.write(data)
+        return None
 
     def save(self):
         """The table in rvk's versioned, checksummed format (RVK_BALL_TABLE_BYTES bytes)."""
@@ -309,15 +393,17 @@ class BallTable:
                                                     ctypes.addressof(out)), "rvk_ball_table_contains_batch")
         return [bool(v) for v in out]
 
+    @property
     def bits(self):
-        """The set as 2^20 bits (131072 bytes; bit p & 7 of byte p >> 3 is pattern p), bytes."""
+        """The set as 2^20 bits (131072 bytes; bit p & 7 of byte p >> 3 is pattern p), bytes.
+        A property, like HclTable.bits and .info (calling it, table.bits(), still works)."""
         buf = ctypes.create_string_buffer(PATTERN_COUNT // 8)
         check(lib.rvk_ball_table_bits(self, ctypes.addressof(buf), len(buf)), "rvk_ball_table_bits")
-        return buf.raw
+        return _CallableBytes(buf.raw)
 
     def patterns(self):
         """The patterns in ascending order: numpy uint32 array (a list without numpy)."""
-        raw = self.bits()
+        raw = self.bits
         if np is not None:
             flags = np.unpackbits(np.frombuffer(raw, np.uint8), bitorder="little")
             return np.flatnonzero(flags).astype(np.uint32)
@@ -335,7 +421,7 @@ class BallTable:
     def __eq__(self, other):
         if not isinstance(other, BallTable):
             return NotImplemented
-        return self.bits() == other.bits()
+        return self.bits == other.bits
 
     __hash__ = None
 
@@ -345,6 +431,20 @@ class BallTable:
     def __repr__(self):
         i = self.info
         return "rvk.BallTable(%d patterns, surface %s)" % (i.pattern_count, i.surface)
+
+
+class _CallableBytes(bytes):
+    """bytes that can also be called (returning themselves): BallTable.bits was a method."""
+
+    def __call__(self):
+        return bytes(self)
+
+
+def _require_file(path):
+    """FileNotFoundError (with the errno text) unless path names an existing file."""
+    import errno
+    if not os.path.exists(path):
+        raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), os.fspath(path))
 
 
 def _pattern(value, arg):
@@ -401,6 +501,11 @@ class BallCheck:
     @property
     def accepted(self):
         return self.verdict == _capi.RVK_BALL_ACCEPTED
+
+    @property
+    def not_in_table(self):
+        """True when the pattern was computed but is not in the table (verdict 4)."""
+        return self.verdict == _capi.RVK_BALL_REJECT_PATTERN
 
     @classmethod
     def _from_c(cls, r):
@@ -532,5 +637,5 @@ def ball_check_camera_batch(gray, table, camera, candidates, params=None, *, wid
 
 
 __all__ = ["BallCheck", "BallTable", "BallTableInfo", "Camera", "GRID_PRESETS", "LEVEL_CAMERA",
-           "VERDICT_NAMES", "ball_check", "ball_check_batch", "ball_check_camera",
+           "VERDICT_ALIASES", "VERDICT_NAMES", "ball_check", "ball_check_batch", "ball_check_camera",
            "ball_check_camera_batch", "ball_sample_points", "grid_dict", "grid_preset", "make_grid"]

@@ -13,6 +13,7 @@ allocates) and applied per frame (rvk_hcl_apply: one byte look-up per pixel).
 """
 
 import ctypes
+import os
 import operator
 from collections.abc import Mapping
 
@@ -210,6 +211,23 @@ class HclTable:
         finally:
             exports.release()
         return cls._make(cells, ptr, b, cs)
+
+    @classmethod
+    def load_file(cls, path):
+        """load() of the bytes of a file save_file() (or save()) wrote; FileNotFoundError if
+        there is no such file, OSError if it cannot be read, rvk.Error as load()."""
+        with open(path, "rb") as f:
+            data = f.read()
+        return cls.load(data)
+
+    def save_file(self, path):
+        """save() into a file, written whole via "<path>.tmp" and renamed over path (as
+        BallTable.save_file), so a reader never sees half a table."""
+        path = os.fspath(path)
+        tmp = path + ".tmp"
+        with open(tmp, "wb") as f:
+            f.write(self.save())
+        os.replace(tmp, path)
 
     def save(self):
         """The table, its bit widths and class set in rvk's versioned, CRC-checked format

@@ -16,6 +16,7 @@ explicit functions never guess.
 """
 
 import ctypes
+import threading
 from dataclasses import dataclass
 
 from ._arrays import Exports, int32, np, plane_in
@@ -47,14 +48,24 @@ class OtsuResult:
 class HistogramScratch:
     """Scratch memory for histogram(..., scratch=) and otsu_plane(..., scratch=)
     (rvk_histogram_with_scratch / rvk_otsu_plane_with_scratch): allocate once, reuse per frame;
-    one call at a time may use it."""
+    one call at a time may use it. A call that finds it in use by another call (another
+    thread: the GIL is released during the C call) raises RuntimeError instead of computing a
+    wrong histogram; give each thread its own scratch."""
 
     def __init__(self):
         self.nbytes = int(lib.rvk_histogram_scratch_bytes())
         self._buf = ctypes.create_string_buffer(self.nbytes)
+        self._busy = threading.Lock()
 
     def _args(self):
         return ctypes.addressof(self._buf), self.nbytes
+
+    def _claim(self):
+        """Marks the scratch in use for one call (release with self._busy.release())."""
+        if not self._busy.acquire(blocking=False):
+            raise RuntimeError("scratch: this rvk.HistogramScratch is in use by another call "
+                               "(another thread); one call at a time may use a scratch: give "
+                               "each thread its own")
 
 
 def _scratch_args(scratch):
@@ -101,6 +112,8 @@ def histogram(gray, rect=None, *, width=None, height=None, stride=None, scratch=
         out = (ctypes.c_uint32 * HIST_BINS)()
         ptr = ctypes.addressof(out)
     exports = Exports()
+    if sargs is not None:
+        scratch._claim()
     try:
         src, st, w, h = plane_in(gray, "gray", 1, width, height, stride, exports)
         if sargs is None:
@@ -109,6 +122,8 @@ def histogram(gray, rect=None, *, width=None, height=None, stride=None, scratch=
             status = lib.rvk_histogram_with_scratch(src, st, w, h, rref, ptr, *sargs)
     finally:
         exports.release()
+        if sargs is not None:
+            scratch._busy.release()
     if status:
         raise Error(status, "rvk_histogram" if sargs is None else "rvk_histogram_with_scratch")
     return out if np is not None else list(out)
@@ -121,6 +136,8 @@ def otsu_plane(gray, rect=None, *, width=None, height=None, stride=None, scratch
     sargs = _scratch_args(scratch) if scratch is not None else None
     r = _COtsuResult()
     exports = Exports()
+    if sargs is not None:
+        scratch._claim()
     try:
         src, st, w, h = plane_in(gray, "gray", 1, width, height, stride, exports)
         if sargs is None:
@@ -129,6 +146,8 @@ def otsu_plane(gray, rect=None, *, width=None, height=None, stride=None, scratch
             status = lib.rvk_otsu_plane_with_scratch(src, st, w, h, rref, ctypes.byref(r), *sargs)
     finally:
         exports.release()
+        if sargs is not None:
+            scratch._busy.release()
     if status:
         raise Error(status, "rvk_otsu_plane" if sargs is None else "rvk_otsu_plane_with_scratch")
     return OtsuResult._from_c(r)

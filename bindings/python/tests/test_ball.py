@@ -220,8 +220,10 @@ def test_save_load_round_trip_and_files(tmp_path):
     table.save_file(path)
     assert path.read_bytes() == data
     assert rvk.BallTable.load_file(str(path)) == table
-    with pytest.raises(rvk.Error) as e:
+    with pytest.raises(FileNotFoundError):
         rvk.BallTable.load_file(tmp_path / "missing.rvkball")
+    with pytest.raises(rvk.Error) as e:
+        rvk.BallTable.load_file(tmp_path)  # a folder: the C library's RVK_ERR_IO
     assert e.value.status == rvk.ERR_IO
 
 
@@ -263,7 +265,7 @@ def test_lookup_single_batch_insert_and_clear(np):
         table.insert(2 ** 20)
     assert table.patterns().tolist() == [0, 1, 12345, 2 ** 20 - 1]
     rng = np.random.default_rng(4)
-    gen = rvk.BallTable.generate()
+    gen = rvk.BallTable.generate(grid="2016")
     pats = np.concatenate([gen.patterns()[:500], rng.integers(0, 2 ** 20, 2000)])
     got = gen.contains(pats)
     assert got.tolist() == [int(p) in gen for p in pats]
@@ -274,12 +276,12 @@ def test_lookup_single_batch_insert_and_clear(np):
 
 def test_progress_and_cancellation():
     seen = []
-    table = rvk.BallTable.generate(progress=lambda f: seen.append(f))
+    table = rvk.BallTable.generate(grid="2016", progress=lambda f: seen.append(f))
     assert len(table) > 0 and seen[0] == 0.0 and seen[-1] == 1.0
     assert seen == sorted(seen) and all(0 <= f <= 1 for f in seen)
 
     with pytest.raises(rvk.Error) as e:
-        rvk.BallTable.generate(progress=lambda f: f > 0)
+        rvk.BallTable.generate(grid="2016", progress=lambda f: f > 0)
     assert e.value.status == rvk.ERR_CANCELLED
 
     class Boom(Exception):
@@ -292,7 +294,7 @@ def test_progress_and_cancellation():
         if f > 0:
             raise Boom()
     with pytest.raises(Boom):
-        rvk.BallTable.generate(progress=boom)
+        rvk.BallTable.generate(grid="2016", progress=boom)
     assert len(calls) == 2  # the callback is not called again after it raised
     with pytest.raises(TypeError):
         rvk.BallTable.generate(progress=5)
@@ -310,7 +312,7 @@ def test_bad_arguments(np):
         rvk.BallTable.generate(threads=-1)
     assert e.value.status == rvk.ERR_BAD_PARAM
     with pytest.raises(ValueError):
-        rvk.BallTable.generate(np.zeros((4, 4, 3), np.uint8))
+        rvk.BallTable.generate(np.zeros((4, 4, 2), np.uint8))
     with pytest.raises(TypeError):
         rvk.BallTable.generate(np.zeros((4, 4), np.float32))
 
@@ -430,7 +432,7 @@ def test_camera_check_equals_the_restatement(np):
     w, h = 160, 120
     gray = random_gray(rng, w, h)
     plane = np.frombuffer(gray, np.uint8).reshape(h, w)
-    table = rvk.BallTable.generate()
+    table = rvk.BallTable.generate(grid="2016")
     patterns = set(int(p) for p in table.patterns())
     tilt = math.radians(20)  # camera pitched down by 20 degrees
     U = (0, -math.sin(tilt), math.cos(tilt), -1, 0, 0, 0, -math.cos(tilt), -math.sin(tilt))

@@ -40,3 +40,42 @@ def test_threads_give_exact_results():
     for th in threads:
         th.join()
     assert not errors, errors[:10]
+
+
+def test_shared_histogram_scratch_is_refused_not_wrong():
+    """Issue 16 item 8: a HistogramScratch used by two threads at once raised nothing and gave
+    wrong histograms (5 of 200); now a call that finds it busy raises RuntimeError, and every
+    histogram that is returned is right."""
+    import numpy as np
+    import pytest
+    gray = np.random.default_rng(7).integers(0, 256, (960, 1280), dtype=np.uint8)
+    expected = rvk.histogram(gray)
+    s = rvk.HistogramScratch()
+    s._busy.acquire()  # as if another thread's call were running
+    try:
+        with pytest.raises(RuntimeError, match="in use by another call"):
+            rvk.histogram(gray, scratch=s)
+        with pytest.raises(RuntimeError, match="in use by another call"):
+            rvk.otsu_plane(gray, scratch=s)
+    finally:
+        s._busy.release()
+    assert (rvk.histogram(gray, scratch=s) == expected).all()  # usable again afterwards
+    wrong, refused, done = [], [], []
+
+    def work():
+        for _ in range(100):
+            try:
+                h = rvk.histogram(gray, scratch=s)
+            except RuntimeError:
+                refused.append(1)
+                continue
+            done.append(1)
+            if not (h == expected).all():
+                wrong.append(1)
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    assert not wrong and len(done) + len(refused) == 200 and done
