@@ -4,6 +4,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include "kernels/api/error_detail.h"
 #include "kernels/api/validate.h"
 #include "kernels/ball/check.h"
 #include "kernels/ball/table.h"
@@ -36,14 +37,16 @@ int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t
                      const rvk_ball_check_result* results, int32_t count,
                      const rvk_ball_check_params* params, const rvk_camera* camera,
                      CheckSetup* setup) {
-  if (!gray || !table) return RVK_ERR_NULL_POINTER;
-  if (count != 0 && (!candidates || !results)) return RVK_ERR_NULL_POINTER;
-  if (width <= 0 || height <= 0 || count < 0) return RVK_ERR_BAD_SIZE;
-  const PlaneRef plane{gray, stride, width, height, 1};
-  int32_t st = check_plane_layout(plane);
+  if (!gray || !table) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", gray ? "table" : "gray");
+  if (count != 0 && (!candidates || !results))
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", candidates ? "results" : "candidates");
+  int32_t st = check_size_named(width, height);
   if (st != RVK_OK) return st;
+  if (count < 0) return fail(RVK_ERR_BAD_SIZE, "count = %d, allowed >= 0", count);
+  const PlaneRef plane{gray, stride, width, height, 1};
+  if ((st = check_plane_named(plane, "gray")) != RVK_OK) return st;
   rvk_ball_check_params p = ball_check_defaults();
-  if ((st = read_params(params, &p)) != RVK_OK) return st;
+  if ((st = read_params_named(params, &p, "params")) != RVK_OK) return st;
   setup->result_size = 0;
   if (count != 0) {
     uint32_t size = 0;
@@ -57,9 +60,10 @@ int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t
     std::memcpy(&size, camera, sizeof size);
     if (size != sizeof(rvk_camera)) return RVK_ERR_BAD_STRUCT_SIZE;
   }
-  if (!(p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0) ||
-      !std::isfinite(p.min_contrast))
-    return RVK_ERR_BAD_PARAM;
+  if (!(p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0))
+    return fail(RVK_ERR_BAD_PARAM, "params->brightness_bonus = %g, allowed 0 ... 1000", p.brightness_bonus);
+  if (!std::isfinite(p.min_contrast))
+    return fail(RVK_ERR_BAD_PARAM, "params->min_contrast = %g, allowed any finite value", p.min_contrast);
   setup->bonus = p.brightness_bonus;
   setup->min_contrast = p.min_contrast;
   return RVK_OK;
@@ -121,13 +125,14 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
             const rvk_ball_table* table, const rvk_camera* camera, const Cand* cands,
             int32_t count, const rvk_ball_check_params* params, rvk_ball_check_result* results) {
   using namespace ball;
-  CheckSetup setup;
+  CheckSetup setup{};
   int32_t st = check_common(gray, stride, width, height, table, cands, results, count, params,
                             camera, &setup);
   if (st != RVK_OK) return st;
   if (camera && (st = check_camera(camera)) != RVK_OK) return st;
   for (int32_t k = 0; k < count; ++k)
-    if (!valid(cands[k])) return RVK_ERR_BAD_PARAM;
+    if (!valid(cands[k]))
+      return fail(RVK_ERR_BAD_PARAM, "candidate %d: a coordinate is not finite or the radius is not > 0", k);
   if (count == 0) return RVK_OK;
   const int64_t span = results_span(results, setup.result_size, count);
   if (span < 0) return RVK_ERR_SIZE_OVERFLOW;
@@ -175,7 +180,8 @@ RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t widt
                                int32_t height, const struct rvk_ball_table* table,
                                const rvk_ball_candidate* candidate,
                                const rvk_ball_check_params* params, rvk_ball_check_result* result) {
-  if (!candidate || !result) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_check");
+  if (!candidate || !result) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", candidate ? "result" : "candidate");
   return rvk::run(gray, stride, width, height, table, static_cast<const rvk_camera*>(nullptr),
                   candidate, 1, params, result);
 }
@@ -185,6 +191,7 @@ RVK_API int32_t rvk_ball_check_batch(const uint8_t* gray, int64_t stride, int32_
                                      const rvk_ball_candidate* candidates, int32_t count,
                                      const rvk_ball_check_params* params,
                                      rvk_ball_check_result* results) {
+  rvk::detail_begin("rvk_ball_check_batch");
   return rvk::run(gray, stride, width, height, table, static_cast<const rvk_camera*>(nullptr),
                   candidates, count, params, results);
 }
@@ -195,7 +202,9 @@ RVK_API int32_t rvk_ball_check_camera(const uint8_t* gray, int64_t stride, int32
                                       const rvk_ball_candidate_3d* candidate,
                                       const rvk_ball_check_params* params,
                                       rvk_ball_check_result* result) {
-  if (!camera || !candidate || !result) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_check_camera");
+  if (!camera || !candidate || !result)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", !camera ? "camera" : !candidate ? "candidate" : "result");
   return rvk::run(gray, stride, width, height, table, camera, candidate, 1, params, result);
 }
 
@@ -205,7 +214,8 @@ RVK_API int32_t rvk_ball_check_camera_batch(const uint8_t* gray, int64_t stride,
                                             const rvk_ball_candidate_3d* candidates,
                                             int32_t count, const rvk_ball_check_params* params,
                                             rvk_ball_check_result* results) {
-  if (!camera) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_check_camera_batch");
+  if (!camera) return rvk::fail(RVK_ERR_NULL_POINTER, "camera is NULL");
   return rvk::run(gray, stride, width, height, table, camera, candidates, count, params, results);
 }
 

@@ -1,5 +1,6 @@
 // The ball-pattern table ABI (SPEC §5): sample points, set operations, lookups, grid presets.
 // Generation lives in kernels/ball/generate.*, the byte format in kernels/ball/format.*.
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "kernels/api/error_detail.h"
 #include "kernels/api/validate.h"
 #include "kernels/ball/format.h"
 #include "kernels/ball/generate.h"
@@ -195,7 +197,8 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
                                         const rvk_ball_grid* grid, int32_t threads,
                                         rvk_progress_fn progress, void* user) {
   using namespace rvk;
-  if (!table) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_ball_table_generate");
+  if (!table) return fail(RVK_ERR_NULL_POINTER, "table is NULL");
   rvk_ball_texture tex;
   std::memset(&tex, 0, sizeof tex);
   tex.struct_size = sizeof tex;
@@ -203,23 +206,28 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
     // A texture has no meaningful defaults (its pointer and sizes), so only the full struct.
     uint32_t size = 0;
     std::memcpy(&size, texture, sizeof size);
-    if (size != sizeof(rvk_ball_texture)) return RVK_ERR_BAD_STRUCT_SIZE;
+    if (size != sizeof(rvk_ball_texture))
+      return fail(RVK_ERR_BAD_STRUCT_SIZE, "texture->struct_size = %u, allowed exactly sizeof(rvk_ball_texture) = %u",
+                  size, static_cast<unsigned>(sizeof(rvk_ball_texture)));
     int32_t st = read_params(texture, &tex);
     if (st != RVK_OK) return st;
-    if (!tex.data) return RVK_ERR_NULL_POINTER;
+    if (!tex.data) return fail(RVK_ERR_NULL_POINTER, "texture->data is NULL");
     if (tex.width < 1 || tex.height < 1 || tex.width > (1 << 24) || tex.height > (1 << 24))
-      return RVK_ERR_BAD_SIZE;
+      return fail(RVK_ERR_BAD_SIZE, "texture->width = %d, texture->height = %d, allowed 1 ... 2^24 each", tex.width,
+                  tex.height);
     const PlaneRef plane = {tex.data, tex.stride, tex.width, tex.height, 1};
-    if ((st = check_plane_layout(plane)) != RVK_OK) return st;
-    if (tex.reserved != 0) return RVK_ERR_BAD_PARAM;
+    if ((st = check_plane_named(plane, "texture->data")) != RVK_OK) return st;
+    if (tex.reserved != 0) return fail(RVK_ERR_BAD_PARAM, "texture->reserved = %d, allowed 0", tex.reserved);
   }
   rvk_ball_grid g;
   grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
-  int32_t st = read_params(grid, &g);
+  int32_t st = read_params_named(grid, &g, "grid");
   if (st != RVK_OK) return st;
-  if (threads < 0 || threads > 256) return RVK_ERR_BAD_PARAM;
+  if (threads < 0 || threads > 256)
+    return fail(RVK_ERR_BAD_PARAM, "threads = %d, allowed 0 (all cores) ... 256", threads);
   ball::GenerateJob job;
-  if ((st = grid_to_job(g, &job)) != RVK_OK) return st;
+  if ((st = grid_to_job(g, &job)) != RVK_OK)
+    return fail(st, "grid: a range, step or blur offset is out of range (see rvk_ball_grid)");
   for (int k = g.blur_count; k < RVK_BALL_MAX_BLUR; ++k) g.blur_da_deg[k] = g.blur_db_deg[k] = 0;
   if (threads == 0) {
     const unsigned hc = std::thread::hardware_concurrency();
@@ -288,7 +296,8 @@ RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, i
 }
 
 RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char* path) {
-  if (!table || !path) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_table_save_file");
+  if (!table || !path) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[rvk::ball::kTableBytes]);
   if (!buf) return RVK_ERR_OUT_OF_MEMORY;
   rvk::ball::serialize(*table, buf.get());
@@ -299,27 +308,37 @@ RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char
     return RVK_ERR_OUT_OF_MEMORY;
   }
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return RVK_ERR_IO;
+  if (!f) return rvk::fail_io("create", tmp.c_str(), errno);
   const size_t n = static_cast<size_t>(rvk::ball::kTableBytes);
   const bool ok = std::fwrite(buf.get(), 1, n, f) == n;
-  if ((std::fclose(f) != 0) | !ok || std::rename(tmp.c_str(), path) != 0) {
+  int err = ok ? 0 : errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!err && !closed) err = errno;
+  if (err) {
     std::remove(tmp.c_str());
-    return RVK_ERR_IO;
+    return rvk::fail_io("write", tmp.c_str(), err);
+  }
+  if (std::rename(tmp.c_str(), path) != 0) {
+    err = errno;
+    std::remove(tmp.c_str());
+    return rvk::fail_io("rename the written file over", path, err);
   }
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path) {
-  if (!table || !path) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_table_load_file");
+  if (!table || !path) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
   const size_t cap = static_cast<size_t>(rvk::ball::kTableBytes) + 1;  // +1: detect longer files
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[cap]);
   if (!buf) return RVK_ERR_OUT_OF_MEMORY;
   std::FILE* f = std::fopen(path, "rb");
-  if (!f) return RVK_ERR_IO;
+  if (!f) return rvk::fail_io("open", path, errno);
   const size_t n = std::fread(buf.get(), 1, cap, f);
   const bool err = std::ferror(f) != 0;
+  const int read_errno = errno;
   std::fclose(f);
-  if (err) return RVK_ERR_IO;
+  if (err) return rvk::fail_io("read", path, read_errno);
   return rvk::ball::deserialize(buf.get(), static_cast<int64_t>(n), table);
 }
 

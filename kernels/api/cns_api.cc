@@ -3,6 +3,7 @@
 // gets exactly the full-image bytes).
 #include <cstring>
 
+#include "kernels/api/error_detail.h"
 #include "kernels/api/validate.h"
 #include "kernels/common/cns.h"
 
@@ -30,16 +31,18 @@ rvk_cns_params cns_defaults() {
 int32_t check_frame(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
                     const rvk_cns_params* params, uint8_t* dst, int64_t dst_stride,
                     CnsRowParams* rp) {
-  if (!src || !dst) return RVK_ERR_NULL_POINTER;
-  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
+  static const char* const names[2] = {"src", "dst"};
+  if (!src || !dst) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", src ? "dst" : "src");
+  int32_t st = check_size_named(width, height);
+  if (st != RVK_OK) return st;
   const PlaneRef planes[2] = {{src, src_stride, width, height, 1},
                               {dst, dst_stride, width, height, 2}};
-  int32_t st = check_planes(planes, 2);
-  if (st != RVK_OK) return st;
+  if ((st = check_planes_named(planes, names, 2)) != RVK_OK) return st;
   rvk_cns_params p = cns_defaults();
-  if ((st = read_params(params, &p)) != RVK_OK) return st;
-  if (!in_range(p.min_contrast, 0, 255)) return RVK_ERR_BAD_PARAM;
-  if ((st = check_no_overlap(planes, 2)) != RVK_OK) return st;
+  if ((st = read_params_named(params, &p, "params")) != RVK_OK) return st;
+  if (!in_range(p.min_contrast, 0, 255))
+    return fail(RVK_ERR_BAD_PARAM, "params->min_contrast = %d, allowed 0 ... 255", p.min_contrast);
+  if ((st = check_no_overlap_named(planes, names, 2)) != RVK_OK) return st;
   rp->bias = 256 * p.min_contrast * p.min_contrast;
   rp->read_end = width;  // every input row holds width bytes
   return RVK_OK;
@@ -74,6 +77,7 @@ RVK_API int32_t rvk_cns_params_default(rvk_cns_params* params) {
 RVK_API int32_t rvk_cns(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
                         const rvk_cns_params* params, uint8_t* dst, int64_t dst_stride) {
   using namespace rvk;
+  detail_begin("rvk_cns");
   CnsRowParams rp;
   const int32_t st = check_frame(src, src_stride, width, height, params, dst, dst_stride, &rp);
   if (st != RVK_OK) return st;
@@ -88,18 +92,24 @@ RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t wid
                              const rvk_cns_params* params, const rvk_rect* rects,
                              int32_t rect_count, uint8_t* dst, int64_t dst_stride) {
   using namespace rvk;
-  if (!src || !dst || (!rects && rect_count > 0)) return RVK_ERR_NULL_POINTER;
-  if (rect_count < 0) return RVK_ERR_BAD_SIZE;
+  detail_begin("rvk_cns_rois");
+  if (!src || !dst || (!rects && rect_count > 0))
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !dst ? "dst" : "rects (with rect_count > 0)");
+  if (rect_count < 0) return fail(RVK_ERR_BAD_SIZE, "rect_count = %d, allowed >= 0", rect_count);
   CnsRowParams rp;
   int32_t st = check_frame(src, src_stride, width, height, params, dst, dst_stride, &rp);
   if (st != RVK_OK) return st;
   for (int32_t i = 0; i < rect_count; ++i)
-    if (rects[i].width < 0 || rects[i].height < 0) return RVK_ERR_BAD_PARAM;
+    if (rects[i].width < 0 || rects[i].height < 0)
+      return fail(RVK_ERR_BAD_PARAM, "rects[%d] = {x %d, y %d, width %d, height %d}: width and height allowed >= 0",
+                  i, rects[i].x, rects[i].y, rects[i].width, rects[i].height);
   if (rect_count > 0) {
     const PlaneRef planes[2] = {{rects, 0, rect_count, 1, static_cast<int32_t>(sizeof(rvk_rect))},
                                 {dst, dst_stride, width, height, 2}};
-    if (plane_span(planes[0]) < 0) return RVK_ERR_SIZE_OVERFLOW;
-    if ((st = check_no_overlap(planes, 2)) != RVK_OK) return st;
+    static const char* const roi_names[2] = {"rects", "dst"};
+    if (plane_span(planes[0]) < 0)
+      return fail(RVK_ERR_SIZE_OVERFLOW, "rects: %d rectangles run past the end of the address space", rect_count);
+    if ((st = check_no_overlap_named(planes, roi_names, 2)) != RVK_OK) return st;
   }
   const CnsRowFn row = cns_table().select();
   ScopedDefaultFloatEnv fenv;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kernels/api/hcl_api.h"
+#include "kernels/api/error_detail.h"
 #include "kernels/api/validate.h"
 
 namespace rvk {
@@ -41,6 +42,47 @@ int64_t hcl_classes_span(const rvk_hcl_classes* user) {
   uint32_t size = 0;
   std::memcpy(&size, user, sizeof size);
   return size;
+}
+
+// hcl_check_bits and hcl_read_classes with a detail, for the entry points of this file (the
+// table format's load maps their statuses to RVK_ERR_CORRUPT_DATA itself).
+int32_t hcl_check_bits_named(int32_t by, int32_t bu, int32_t bv, int64_t* cells) {
+  const int32_t st = hcl_check_bits(by, bu, bv, cells);
+  return fail_if(st, "bits_y = %d, bits_u = %d, bits_v = %d, allowed 1 ... 8 each and a sum <= 24", by, bu, bv);
+}
+
+int32_t hcl_read_classes(const rvk_hcl_classes* user, rvk_hcl_classes* out);
+
+int32_t hcl_read_classes_named(const rvk_hcl_classes* user, rvk_hcl_classes* out) {
+  const int32_t st = hcl_read_classes(user, out);
+  if (st == RVK_OK) return st;
+  uint32_t size = 0;
+  int32_t count = 0;
+  std::memcpy(&size, user, sizeof size);
+  std::memcpy(&count, reinterpret_cast<const char*>(user) + offsetof(rvk_hcl_classes, count), sizeof count);
+  if (st == RVK_ERR_BAD_STRUCT_SIZE)
+    return fail(st, "classes->struct_size = %u for count = %d, allowed a multiple of 4 from 8 + count * %u up to %u",
+                size, count, static_cast<unsigned>(sizeof(rvk_hcl_class)),
+                static_cast<unsigned>(sizeof(rvk_hcl_classes)));
+  if (!in_range(count, 0, RVK_HCL_MAX_CLASSES))
+    return fail(st, "classes->count = %d, allowed 0 ... %d", count, RVK_HCL_MAX_CLASSES);
+  for (int32_t k = 0; k < count; ++k) {
+    rvk_hcl_class c;
+    std::memcpy(&c, reinterpret_cast<const char*>(user) + offsetof(rvk_hcl_classes, classes) + k * sizeof c,
+                sizeof c);
+    rvk_hcl_classes one;
+    std::memset(&one, 0, sizeof one);
+    one.struct_size = sizeof one;
+    one.count = 1;
+    one.classes[0] = c;
+    rvk_hcl_classes scratch;
+    if (hcl_read_classes(&one, &scratch) != RVK_OK)
+      return fail(st,
+                  "classes->classes[%d] = {id %d, h %d ... %d, c %d ... %d, l %d ... %d}, allowed id 1 ... 15, "
+                  "h 0 ... 255 (wrapping), c and l 0 ... 255 with min <= max",
+                  k, c.id, c.h_min, c.h_max, c.c_min, c.c_max, c.l_min, c.l_max);
+  }
+  return fail(st, "classes: refused");
 }
 
 void hcl_default_classes(rvk_hcl_classes* out) {
@@ -189,9 +231,10 @@ RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes) {
 
 RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_v,
                                    int64_t* bytes) {
-  if (!bytes) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_hcl_table_size");
+  if (!bytes) return rvk::fail(RVK_ERR_NULL_POINTER, "bytes is NULL");
   int64_t cells = 0;
-  const int32_t st = rvk::hcl_check_bits(bits_y, bits_u, bits_v, &cells);
+  const int32_t st = rvk::hcl_check_bits_named(bits_y, bits_u, bits_v, &cells);
   if (st != RVK_OK) return st;
   *bytes = cells;
   return RVK_OK;
@@ -201,15 +244,19 @@ RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits
                                     int32_t bits_u, int32_t bits_v, int32_t threads,
                                     uint8_t* table, int64_t table_bytes) {
   using namespace rvk;
-  if (!table) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_hcl_table_build");
+  if (!table) return fail(RVK_ERR_NULL_POINTER, "table is NULL");
   int64_t cells = 0;
-  int32_t st = hcl_check_bits(bits_y, bits_u, bits_v, &cells);
+  int32_t st = hcl_check_bits_named(bits_y, bits_u, bits_v, &cells);
   if (st != RVK_OK) return st;
-  if (table_bytes < cells) return RVK_ERR_BUFFER_TOO_SMALL;
+  if (table_bytes < cells)
+    return fail(RVK_ERR_BUFFER_TOO_SMALL, "table_bytes = %lld, allowed >= 2^(bits_y + bits_u + bits_v) = %lld",
+                static_cast<long long>(table_bytes), static_cast<long long>(cells));
   rvk_hcl_classes cs;
-  if ((st = hcl_read_classes(classes, &cs)) != RVK_OK) return st;
-  if (!in_range(threads, 0, 64)) return RVK_ERR_BAD_PARAM;
-  if (hcl_ranges_overlap(classes, hcl_classes_span(classes), table, cells)) return RVK_ERR_OVERLAP;
+  if ((st = hcl_read_classes_named(classes, &cs)) != RVK_OK) return st;
+  if (!in_range(threads, 0, 64)) return fail(RVK_ERR_BAD_PARAM, "threads = %d, allowed 0 (all cores) ... 64", threads);
+  if (hcl_ranges_overlap(classes, hcl_classes_span(classes), table, cells))
+    return fail(RVK_ERR_OVERLAP, "table overlaps classes");
   try {
     return build(cs, bits_y, bits_u, bits_v, threads, table);
   } catch (const std::bad_alloc&) {
@@ -224,21 +271,25 @@ RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t wi
                               int64_t table_bytes, int32_t bits_y, int32_t bits_u, int32_t bits_v,
                               uint8_t* dst, int64_t dst_stride) {
   using namespace rvk;
-  if (!src || !table || !dst) return RVK_ERR_NULL_POINTER;
-  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
-  if (width & 1) return RVK_ERR_ODD_WIDTH;
+  static const char* const names[2] = {"src", "dst"};
+  detail_begin("rvk_hcl_apply");
+  if (!src || !table || !dst) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !table ? "table" : "dst");
+  int32_t st = check_size_named(width, height);
+  if (st != RVK_OK || (st = check_even_width(width)) != RVK_OK) return st;
   const PlaneRef planes[2] = {{src, src_stride, width, height, 2},
                               {dst, dst_stride, width, height, 1}};
-  int32_t st = check_planes(planes, 2);
-  if (st != RVK_OK) return st;
-  if (format != RVK_FORMAT_YUYV && format != RVK_FORMAT_UYVY) return RVK_ERR_BAD_FORMAT;
+  if ((st = check_planes_named(planes, names, 2)) != RVK_OK) return st;
+  if ((st = check_format_named(format)) != RVK_OK) return st;
   int64_t cells = 0;
-  if ((st = hcl_check_bits(bits_y, bits_u, bits_v, &cells)) != RVK_OK) return st;
-  if (table_bytes < cells) return RVK_ERR_BUFFER_TOO_SMALL;
-  if ((st = check_no_overlap(planes, 2)) != RVK_OK) return st;
+  if ((st = hcl_check_bits_named(bits_y, bits_u, bits_v, &cells)) != RVK_OK) return st;
+  if (table_bytes < cells)
+    return fail(RVK_ERR_BUFFER_TOO_SMALL, "table_bytes = %lld, allowed >= 2^(bits_y + bits_u + bits_v) = %lld",
+                static_cast<long long>(table_bytes), static_cast<long long>(cells));
+  if ((st = check_no_overlap_named(planes, names, 2)) != RVK_OK) return st;
   const PlaneRef tab{table, cells, static_cast<int32_t>(cells), 1, 1};
-  if (plane_span(tab) < 0) return RVK_ERR_SIZE_OVERFLOW;
-  if (planes_overlap(tab, planes[1])) return RVK_ERR_OVERLAP;
+  if (plane_span(tab) < 0) return fail(RVK_ERR_SIZE_OVERFLOW, "table: %lld bytes do not fit the address space",
+                                       static_cast<long long>(cells));
+  if (planes_overlap(tab, planes[1])) return fail(RVK_ERR_OVERLAP, "dst overlaps table");
 
   const HclApplyParams p{format, bits_y, bits_u, bits_v, table};
   const HclApplyRowFn row = hcl_apply_table().select();
@@ -254,14 +305,15 @@ RVK_API int32_t rvk_hcl_planes(const uint8_t* src, int64_t src_stride, int32_t w
                               {h, h_stride, width, height, 1},
                               {c, c_stride, width, height, 1},
                               {l, l_stride, width, height, 1}};
-  if (!src) return RVK_ERR_NULL_POINTER;
-  if (!h && !c && !l) return RVK_ERR_NO_OUTPUT;
-  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
-  if (width & 1) return RVK_ERR_ODD_WIDTH;
-  int32_t st = check_planes(planes, 4);
-  if (st != RVK_OK) return st;
-  if (format != RVK_FORMAT_YUYV && format != RVK_FORMAT_UYVY) return RVK_ERR_BAD_FORMAT;
-  if ((st = check_no_overlap(planes, 4)) != RVK_OK) return st;
+  static const char* const names[4] = {"src", "h", "c", "l"};
+  detail_begin("rvk_hcl_planes");
+  if (!src) return fail(RVK_ERR_NULL_POINTER, "src is NULL");
+  if (!h && !c && !l) return fail(RVK_ERR_NO_OUTPUT, "every output (h, c, l) is NULL: give at least one");
+  int32_t st = check_size_named(width, height);
+  if (st != RVK_OK || (st = check_even_width(width)) != RVK_OK) return st;
+  if ((st = check_planes_named(planes, names, 4)) != RVK_OK) return st;
+  if ((st = check_format_named(format)) != RVK_OK) return st;
+  if ((st = check_no_overlap_named(planes, names, 4)) != RVK_OK) return st;
   const HclPlanesRowFn row = hcl_planes_table().select();
   for (int32_t y = 0; y < height; ++y)
     row(src + y * src_stride, width, format, h ? h + y * h_stride : nullptr,

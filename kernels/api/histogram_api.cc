@@ -2,6 +2,7 @@
 // loop the row kernel over the region, then the exact Otsu rule of kernels/common/otsu.cc.
 #include <cstring>
 
+#include "kernels/api/error_detail.h"
 #include "kernels/api/validate.h"
 #include "kernels/common/histogram.h"
 #include "kernels/common/otsu.h"
@@ -46,20 +47,25 @@ struct Region {
 // region to count.
 int32_t check_region(const uint8_t* src, int64_t stride, int32_t width, int32_t height,
                      const rvk_rect* rect, Region* out) {
-  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
-  const int32_t st = check_plane_layout(PlaneRef{src, stride, width, height, 1});
+  int32_t st = check_size_named(width, height);
   if (st != RVK_OK) return st;
+  if ((st = check_plane_named(PlaneRef{src, stride, width, height, 1}, "src")) != RVK_OK) return st;
   Region r{src, stride, width, height};
   if (rect) {
     const int64_t x = rect->x, y = rect->y, w = rect->width, h = rect->height;
     if (x < 0 || y < 0 || w < 0 || h < 0 || x + w > width || y + h > height)
-      return RVK_ERR_BAD_PARAM;
+      return fail(RVK_ERR_BAD_PARAM,
+                  "rect = {x %lld, y %lld, width %lld, height %lld}, allowed: inside the %dx%d plane, "
+                  "x, y, width, height >= 0 (not clipped)",
+                  static_cast<long long>(x), static_cast<long long>(y), static_cast<long long>(w),
+                  static_cast<long long>(h), width, height);
     r.data = src + y * stride + x;
     r.width = rect->width;
     r.height = rect->height;
   }
   if (static_cast<uint64_t>(r.width) * static_cast<uint64_t>(r.height) > UINT32_MAX)
-    return RVK_ERR_SIZE_OVERFLOW;
+    return fail(RVK_ERR_SIZE_OVERFLOW, "%dx%d = %llu pixels, allowed <= 2^32 - 1 (the counts are uint32)", r.width,
+                r.height, static_cast<unsigned long long>(r.width) * static_cast<unsigned long long>(r.height));
   *out = r;
   return RVK_OK;
 }
@@ -68,7 +74,8 @@ int32_t check_region(const uint8_t* src, int64_t stride, int32_t width, int32_t 
 int32_t result_size(const rvk_otsu_result* out, uint32_t* size) {
   std::memcpy(size, out, sizeof *size);
   if (*size < 4 || *size > sizeof(rvk_otsu_result) || *size % 4 != 0)
-    return RVK_ERR_BAD_STRUCT_SIZE;
+    return fail(RVK_ERR_BAD_STRUCT_SIZE, "result->struct_size = %u, allowed a multiple of 4 in 4 ... %u", *size,
+                static_cast<unsigned>(sizeof(rvk_otsu_result)));
   return RVK_OK;
 }
 
@@ -104,11 +111,13 @@ void write_result(const OtsuResult& r, rvk_otsu_result* out, uint32_t size) {
 int32_t check_out_and_scratch(const PlaneRef& plane, const void* out, uint32_t out_bytes,
                               const void* scratch, int64_t scratch_bytes) {
   if (planes_overlap(plane, PlaneRef{out, out_bytes, static_cast<int32_t>(out_bytes), 1, 1}))
-    return RVK_ERR_OVERLAP;
-  if (scratch_bytes < kPairScratchBytes) return RVK_ERR_BUFFER_TOO_SMALL;
+    return fail(RVK_ERR_OVERLAP, "the output (hist or result) overlaps src");
+  if (scratch_bytes < kPairScratchBytes)
+    return fail(RVK_ERR_BUFFER_TOO_SMALL, "scratch_bytes = %lld, allowed >= rvk_histogram_scratch_bytes() = %lld",
+                static_cast<long long>(scratch_bytes), static_cast<long long>(kPairScratchBytes));
   const PlaneRef s{scratch, kPairScratchBytes, static_cast<int32_t>(kPairScratchBytes), 1, 1};
   if (planes_overlap(plane, s) || ranges_overlap(scratch, kPairScratchBytes, out, out_bytes))
-    return RVK_ERR_OVERLAP;
+    return fail(RVK_ERR_OVERLAP, "scratch overlaps %s", planes_overlap(plane, s) ? "src" : "the output");
   return RVK_OK;
 }
 
@@ -129,27 +138,31 @@ extern "C" {
 RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t width,
                               int32_t height, const rvk_rect* rect, uint32_t hist[256]) {
   using namespace rvk;
-  if (!src || !hist) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_histogram");
+  if (!src || !hist) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", src ? "hist" : "src");
   Region r;
   const int32_t st = check_region(src, src_stride, width, height, rect, &r);
   if (st != RVK_OK) return st;
   if (planes_overlap(PlaneRef{src, src_stride, width, height, 1},
                      PlaneRef{hist, 1024, 1024, 1, 1}))
-    return RVK_ERR_OVERLAP;
+    return fail(RVK_ERR_OVERLAP, "hist overlaps src");
   histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* result) {
   using namespace rvk;
-  if (!hist || !result) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_otsu_histogram");
+  if (!hist || !result) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", hist ? "result" : "hist");
   uint64_t total = 0;
   for (int v = 0; v < 256; ++v) total += hist[v];
-  if (total > UINT32_MAX) return RVK_ERR_SIZE_OVERFLOW;
+  if (total > UINT32_MAX)
+    return fail(RVK_ERR_SIZE_OVERFLOW, "the counts sum to %llu, allowed <= 2^32 - 1",
+                static_cast<unsigned long long>(total));
   uint32_t size;
   int32_t st = result_size(result, &size);
   if (st != RVK_OK) return st;
-  if (ranges_overlap(hist, 1024, result, size)) return RVK_ERR_OVERLAP;
+  if (ranges_overlap(hist, 1024, result, size)) return fail(RVK_ERR_OVERLAP, "result overlaps hist");
   write_result(otsu_from_histogram(hist), result, size);
   return RVK_OK;
 }
@@ -157,7 +170,8 @@ RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* re
 RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t width,
                                int32_t height, const rvk_rect* rect, rvk_otsu_result* result) {
   using namespace rvk;
-  if (!src || !result) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_otsu_plane");
+  if (!src || !result) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", src ? "result" : "src");
   Region r;
   int32_t st = check_region(src, src_stride, width, height, rect, &r);
   if (st != RVK_OK) return st;
@@ -165,7 +179,7 @@ RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t w
   if ((st = result_size(result, &size)) != RVK_OK) return st;
   if (planes_overlap(PlaneRef{src, src_stride, width, height, 1},
                      PlaneRef{result, size, static_cast<int32_t>(size), 1, 1}))
-    return RVK_ERR_OVERLAP;
+    return fail(RVK_ERR_OVERLAP, "result overlaps src");
   uint32_t hist[256];
   histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
   write_result(otsu_from_histogram(hist), result, size);
@@ -179,7 +193,9 @@ RVK_API int32_t rvk_histogram_with_scratch(const uint8_t* src, int64_t src_strid
                                            uint32_t hist[256], void* scratch,
                                            int64_t scratch_bytes) {
   using namespace rvk;
-  if (!src || !hist || !scratch) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_histogram_with_scratch");
+  if (!src || !hist || !scratch)
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !hist ? "hist" : "scratch");
   Region r;
   int32_t st = check_region(src, src_stride, width, height, rect, &r);
   if (st != RVK_OK) return st;
@@ -195,7 +211,9 @@ RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stri
                                             rvk_otsu_result* result, void* scratch,
                                             int64_t scratch_bytes) {
   using namespace rvk;
-  if (!src || !result || !scratch) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_otsu_plane_with_scratch");
+  if (!src || !result || !scratch)
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !result ? "result" : "scratch");
   Region r;
   int32_t st = check_region(src, src_stride, width, height, rect, &r);
   if (st != RVK_OK) return st;
@@ -212,12 +230,15 @@ RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stri
 
 RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu_result* result) {
   using namespace rvk;
-  if (!result || (!samples && count != 0)) return RVK_ERR_NULL_POINTER;
-  if (count < 0) return RVK_ERR_BAD_SIZE;
+  detail_begin("rvk_otsu_samples");
+  if (!result || (!samples && count != 0))
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !result ? "result" : "samples (with count > 0)");
+  if (count < 0) return fail(RVK_ERR_BAD_SIZE, "count = %d, allowed >= 0", count);
   uint32_t size;
   const int32_t st = result_size(result, &size);
   if (st != RVK_OK) return st;
-  if (ranges_overlap(samples, static_cast<size_t>(count), result, size)) return RVK_ERR_OVERLAP;
+  if (ranges_overlap(samples, static_cast<size_t>(count), result, size))
+    return fail(RVK_ERR_OVERLAP, "result overlaps samples");
   write_result(otsu_from_samples(samples, count), result, size);
   return RVK_OK;
 }

@@ -1,4 +1,5 @@
 // rvk_yuv422_split: validate, pick the ISA once, loop the row kernel over the frame.
+#include "kernels/api/error_detail.h"
 #include "kernels/api/validate.h"
 #include "kernels/common/split.h"
 
@@ -43,19 +44,28 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
                               {cls, cls_stride, width, height, 1},
                               {saturation, saturation_stride, width, height, 1},
                               {hue, hue_stride, width, height, 1}};
-  if (!src) return RVK_ERR_NULL_POINTER;
-  if (!gray && !cls && !saturation && !hue) return RVK_ERR_NO_OUTPUT;
-  if (width <= 0 || height <= 0) return RVK_ERR_BAD_SIZE;
-  if (width & 1) return RVK_ERR_ODD_WIDTH;
-  int32_t st = check_planes(planes, 5);
+  static const char* const names[5] = {"src", "gray", "cls", "saturation", "hue"};
+  detail_begin("rvk_yuv422_split");
+  if (!src) return fail(RVK_ERR_NULL_POINTER, "src is NULL");
+  if (!gray && !cls && !saturation && !hue)
+    return fail(RVK_ERR_NO_OUTPUT, "every output (gray, cls, saturation, hue) is NULL: give at least one");
+  int32_t st = check_size_named(width, height);
   if (st != RVK_OK) return st;
-  if (format != RVK_FORMAT_YUYV && format != RVK_FORMAT_UYVY) return RVK_ERR_BAD_FORMAT;
+  if ((st = check_even_width(width)) != RVK_OK) return st;
+  if ((st = check_planes_named(planes, names, 5)) != RVK_OK) return st;
+  if ((st = check_format_named(format)) != RVK_OK) return st;
   rvk_split_params p = split_defaults();
-  if ((st = read_params(params, &p)) != RVK_OK) return st;
-  if (!in_range(p.max_non_color_saturation, 0, 256) || !in_range(p.black_white_delimiter, 0, 256) ||
-      !in_range(p.field_hue_min, 0, 255) || !in_range(p.field_hue_max, 0, 255))
-    return RVK_ERR_BAD_PARAM;
-  if ((st = check_no_overlap(planes, 5)) != RVK_OK) return st;
+  if ((st = read_params_named(params, &p, "params")) != RVK_OK) return st;
+  if (!in_range(p.max_non_color_saturation, 0, 256))
+    return fail(RVK_ERR_BAD_PARAM, "params->max_non_color_saturation = %d, allowed 0 ... 256",
+                p.max_non_color_saturation);
+  if (!in_range(p.black_white_delimiter, 0, 256))
+    return fail(RVK_ERR_BAD_PARAM, "params->black_white_delimiter = %d, allowed 0 ... 256", p.black_white_delimiter);
+  if (!in_range(p.field_hue_min, 0, 255))
+    return fail(RVK_ERR_BAD_PARAM, "params->field_hue_min = %d, allowed 0 ... 255", p.field_hue_min);
+  if (!in_range(p.field_hue_max, 0, 255))
+    return fail(RVK_ERR_BAD_PARAM, "params->field_hue_max = %d, allowed 0 ... 255", p.field_hue_max);
+  if ((st = check_no_overlap_named(planes, names, 5)) != RVK_OK) return st;
 
   const SplitRowParams rp{format, p.max_non_color_saturation, p.black_white_delimiter,
                           p.field_hue_min, p.field_hue_max};
