@@ -122,6 +122,16 @@ def _numpy_plane(a, arg, bpp, output):
         raise TypeError("%s: expected dtype uint8, got %s" % (arg, a.dtype))
     shape, strides = a.shape, a.strides
     h = shape[0]
+    if a.size == 0 and a.ndim in (2, 3):
+        # An empty plane: numpy gives it strides (0, 0), which say nothing; its size is what is
+        # wrong, and the C library says so (RVK_ERR_BAD_SIZE, width = ..., height = 0).
+        if a.ndim == 3 and shape[2] != bpp:
+            raise ValueError("%s: expected a uint8 array of shape (H, %dW) or (H, W, %d), got shape %s"
+                             % (arg, bpp, bpp, shape))
+        w = shape[1] if a.ndim == 3 else shape[1] // bpp
+        if output and not a.flags.writeable:
+            raise ValueError("%s: the array is read-only" % arg)
+        return a.__array_interface__["data"][0] or 0, w * bpp, w, h
     if a.ndim == 2:
         if shape[1] % bpp:
             raise ValueError("%s: shape %s: a row of %d-byte pixels needs a multiple of %d bytes"
@@ -161,6 +171,17 @@ def _check_size(arg, nbytes, w, h, bpp, stride):
                          % (arg, nbytes, w, h, bpp, stride, span))
 
 
+def _require_buffer(obj, arg):
+    """TypeError unless obj has the buffer protocol (before asking for width=/height=, which
+    would not help a list)."""
+    try:
+        memoryview(obj).release()
+    except TypeError:
+        hint = " (convert it: numpy.asarray(x, numpy.uint8), or bytes(x))" if isinstance(obj, (list, tuple)) else ""
+        raise TypeError("%s: expected a numpy array or a bytes-like object, got %s%s"
+                        % (arg, type(obj).__name__, hint)) from None
+
+
 def plane_in(obj, arg, bpp, width, height, stride, exports):
     """(address, stride, width, height) of an input plane."""
     if np is not None and isinstance(obj, np.ndarray) and obj.ndim >= 2:
@@ -171,6 +192,7 @@ def plane_in(obj, arg, bpp, width, height, stride, exports):
         if stride is not None and stride != st:
             raise ValueError("%s: its row stride is %d, but stride=%r" % (arg, st, stride))
         return ptr, st, w, h
+    _require_buffer(obj, arg)
     if width is None or height is None:
         raise TypeError("%s: a %s needs width= and height= (numpy arrays carry their shape)"
                         % (arg, type(obj).__name__))

@@ -107,24 +107,48 @@ class Error(Exception):
     """A negative rvk status returned by a C function.
 
     Attributes: ``status`` (the int), ``name`` ("RVK_ERR_ODD_WIDTH"), ``message`` (the text of
-    rvk_status_string after the name), ``function`` (the C function that returned it, or None).
+    rvk_status_string after the name), ``function`` (the C function that returned it, or None),
+    ``detail`` (what rvk_last_error_detail said about that call: the argument, its value and
+    the allowed range, or the path and errno text; "" if the library recorded none). The
+    detail is read when the Error is made, right after the failing call on the same thread.
     """
 
-    def __init__(self, status, function=None):
+    def __init__(self, status, function=None, detail=None):
         status = int(status)
         text = lib.rvk_status_string(status).decode("utf-8", "replace")
         name, sep, message = text.partition(": ")
         if not sep or not name.startswith("RVK_"):
             name, message = STATUS_NAMES.get(status, "RVK_STATUS_%d" % status), text
+        if detail is None:
+            detail = last_error_detail(function) if function else ""
         self.status, self.name, self.message, self.function = status, name, message, function
+        self.detail = detail
         super().__init__(status, function)
 
     def __str__(self):
         prefix = self.function + ": " if self.function else ""
-        return "%s%s: %s" % (prefix, self.name, self.message)
+        text = "%s%s: %s" % (prefix, self.name, self.message)
+        if self.detail:
+            d = self.detail
+            if self.function and d.startswith(self.function + ": "):
+                d = d[len(self.function) + 2:]
+            text += " (%s)" % d
+        return text
 
     def __reduce__(self):
-        return (type(self), (self.status, self.function))
+        return (type(self), (self.status, self.function, self.detail))
+
+
+def last_error_detail(function=None):
+    """rvk_last_error_detail() of this thread: "" when the library has none, or (with
+    `function`) when it speaks of another function than `function`."""
+    fn = getattr(lib, "rvk_last_error_detail", None)
+    if not fn:  # an older library
+        return ""
+    d = (fn() or b"").decode("utf-8", "replace")
+    if function and not d.startswith(function + ": "):
+        return ""
+    return d
 
 
 class LibraryError(ImportError):
@@ -467,6 +491,7 @@ _BCP_P, _BCR_P = POINTER(BallCheckParams), POINTER(BallCheckResult)
 
 FUNCTIONS = (
     ("rvk_status_string", cstr, (i32,)),
+    ("rvk_last_error_detail", cstr, ()),
     ("rvk_version_string", cstr, ()),
     ("rvk_abi_version", i32, ()),
     ("rvk_isa_name", cstr, (i32,)),

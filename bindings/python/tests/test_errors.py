@@ -144,3 +144,54 @@ def test_other_argument_errors(np):
         rvk.split(FRAME, out={"hue": np.zeros((H, 2 * W), np.uint8)[:, ::2]}, width=W, height=H)
     with pytest.raises(ValueError, match="out\\['hue'\\]: 23 bytes"):
         rvk.split(FRAME, out={"hue": bytearray(23)}, width=W, height=H)
+
+
+# ---- rvk_last_error_detail in rvk.Error, and messages that say what is wrong (issue 15 item 3)
+
+
+def test_error_carries_the_c_detail(np):
+    with pytest.raises(rvk.Error) as e:
+        rvk.split(np.zeros((4, 6), np.uint8))  # 3 pixels wide
+    assert e.value.detail == "rvk_yuv422_split: width = 3 is odd, allowed: even widths >= 2 (4:2:2 pixel pairs)"
+    assert str(e.value).endswith("(width = 3 is odd, allowed: even widths >= 2 (4:2:2 pixel pairs))")
+    with pytest.raises(rvk.Error) as e:
+        rvk.split(np.zeros((4, 8), np.uint8), params=rvk.SplitParams(field_hue_min=300))
+    assert "params->field_hue_min = 300, allowed 0 ... 255" in str(e.value)
+    import pickle
+    again = pickle.loads(pickle.dumps(e.value))
+    assert again.detail == e.value.detail and str(again) == str(e.value)
+
+
+def test_io_error_names_path_and_errno(tmp_path):
+    with pytest.raises(rvk.Error) as e:
+        rvk.BallTable.load_file(tmp_path)  # a folder
+    assert e.value.status == rvk.ERR_IO
+    assert 'cannot read "%s": Is a directory' % tmp_path in str(e.value)
+    with pytest.raises(FileNotFoundError):
+        rvk.BallTable.load_file(tmp_path / "missing")
+    with pytest.raises(rvk.Error) as e:
+        rvk.BallTable().save_file(tmp_path / "no" / "such" / "dir.rvkball")
+    assert "No such file or directory" in str(e.value) and "dir.rvkball.tmp" in str(e.value)
+
+
+def test_detail_of_another_function_is_not_attached(np):
+    with pytest.raises(rvk.Error):
+        rvk.split(np.zeros((4, 6), np.uint8))
+    assert rvk.Error(rvk.ERR_BAD_PARAM, "rvk_cns").detail == ""  # the detail speaks of rvk_yuv422_split
+
+
+def test_empty_frame_reports_its_size_not_its_strides(np):
+    with pytest.raises(rvk.Error) as e:
+        rvk.split(np.zeros((0, 1280), np.uint8))
+    assert e.value.status == rvk.ERR_BAD_SIZE and "height = 0" in str(e.value)
+    assert "contiguous" not in str(e.value)
+    with pytest.raises(rvk.Error) as e:
+        rvk.cns(np.zeros((0, 5), np.uint8))
+    assert e.value.status == rvk.ERR_BAD_SIZE
+
+
+def test_list_is_refused_before_asking_for_width():
+    for kwargs in ({}, {"width": 2, "height": 1}):
+        with pytest.raises(TypeError, match="expected a numpy array or a bytes-like object, got list") as e:
+            rvk.split([1, 2, 3, 4], **kwargs)
+        assert "width=" not in str(e.value)
