@@ -14,3 +14,15 @@ if(RVK_DOCS_PYTHON)
 else()
   message(STATUS "rvk: no python3: ctest test api_docs_current not added")
 endif()
+
+# ctest test `python_api_docs_current`: docs/python-API.md is what scripts/gen_python_docs.py
+# makes of the Python package's docstrings now (it imports the package with this build's
+# librvk). After changing a docstring: run scripts/gen_python_docs.py and commit the result.
+if(RVK_DOCS_PYTHON AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME python_api_docs_current
+           COMMAND "${RVK_DOCS_PYTHON}" "${PROJECT_SOURCE_DIR}/scripts/gen_python_docs.py"
+                   --output "${PROJECT_BINARY_DIR}/docs/python-API.md"
+                   --expect "${PROJECT_SOURCE_DIR}/docs/python-API.md")
+  set_tests_properties(python_api_docs_current PROPERTIES TIMEOUT 60
+    ENVIRONMENT "RVK_LIBRARY=$<TARGET_FILE:rvk>;PYTHONDONTWRITEBYTECODE=1")
+endif()
