@@ -8,7 +8,8 @@ install(TARGETS rvk rvk_static EXPORT rvkTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES "${PROJECT_SOURCE_DIR}/include/rvk/rvk.h" "${PROJECT_BINARY_DIR}/include/rvk/rvk_version.h"
+install(FILES "${PROJECT_SOURCE_DIR}/include/rvk/rvk.h" "${PROJECT_SOURCE_DIR}/include/rvk/rvk.hpp"
+  "${PROJECT_BINARY_DIR}/include/rvk/rvk_version.h"
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rvk)
 install(EXPORT rvkTargets NAMESPACE rvk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rvk)
 configure_package_config_file(cmake/rvkConfig.cmake.in "${PROJECT_BINARY_DIR}/rvkConfig.cmake"

@@ -9,3 +9,7 @@ add_test(NAME header_cxx17
 add_test(NAME exported_symbols
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:rvk> -DEXPECTED=${PROJECT_SOURCE_DIR}/tests/abi/exported_symbols.txt
           -DHEADER=${PROJECT_SOURCE_DIR}/include/rvk/rvk.h -P ${PROJECT_SOURCE_DIR}/tests/abi/check_symbols.cmake)
+# The C++ layer rvk.hpp compiles on its own under a user's strict flags.
+add_test(NAME header_hpp_cxx17
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -Wall -Wextra -Werror -pedantic -Wshadow -Wconversion -fsyntax-only
+          -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include -x c++ ${PROJECT_SOURCE_DIR}/include/rvk/rvk.hpp)
