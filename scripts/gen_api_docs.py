@@ -18,6 +18,11 @@ The header is read in source order:
   * any other comment is prose of its section; "(... goes here.)" placeholders are dropped.
 Comments are reproduced as preformatted text: their formulas and columns are aligned by hand.
 
+The header's "Output buffers:" table (in "One frame, step by step") must name every writable
+pointer parameter of every RVK_API function (library handles and callback user data aside),
+so that the size of every buffer the library writes is documented; a missing one is reported
+like a missing doc comment.
+
 Every RVK_API function needs a doc comment. The one exception is a section's main function
 documented by the section's introduction (the style of the split section): a function without
 its own comment is accepted when its section has an introduction and it is the only such
@@ -348,6 +353,65 @@ def render(conventions, sections, header_rel):
     return text
 
 
+# ---- the output-buffer table of "One frame, step by step" against the declarations --------
+
+OUTPUT_TABLE_START = "Output buffers:"
+HANDLE_TYPES = ("rvk_ball_table*",)  # library-owned objects, not buffers
+CALLBACK_DATA = ("user",)
+
+
+def writable_pointer_params(text):
+    """{function: [parameter names]} of the writable pointer (or array) parameters of every
+    RVK_API function, library handles and callback user data left out."""
+    code = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    out = {}
+    for m in re.finditer(r"RVK_API\s+[^;{]*?\b(rvk_\w+)\s*\(([^)]*)\)\s*;", code, re.S):
+        names = []
+        for p in (x.strip() for x in m.group(2).split(",")):
+            if ("*" not in p and "[" not in p) or p.startswith("const "):
+                continue
+            name = re.findall(r"(\w+)\s*(?:\[\d*\])?$", p)[0]
+            ptype = re.sub(r"\s+", "", p[:p.rfind(name)])
+            if ptype in HANDLE_TYPES or name in CALLBACK_DATA:
+                continue
+            names.append(name)
+        if names:
+            out[m.group(1)] = names
+    return out
+
+
+def check_output_table(text):
+    """Warnings for writable pointer parameters that the "Output buffers" table of the header
+    does not name (each table entry: the function names, then "param, param: size", continued
+    on indented lines)."""
+    start = text.find(OUTPUT_TABLE_START)
+    if start < 0:
+        return ["no \"%s\" table in the header" % OUTPUT_TABLE_START]
+    table = text[start:text.find("*/", start)]
+    rows, current = [], None
+    for line in table.split("\n")[1:]:
+        body = re.sub(r"^\s*\*", "", line)
+        if re.match(r"^ {1,4}rvk_", body) and (current is None or ":" in " ".join(current)):
+            current = [body]  # a row starts with its function names (one or more lines)
+            rows.append(current)
+        elif current is not None and body.strip():
+            current.append(body)
+    listed = {}
+    for row in rows:
+        joined = " ".join(row)
+        fns = re.findall(r"\brvk_\w+\b(?=[,\s])", joined.split(":")[0])
+        words = set(re.findall(r"\b\w+\b", joined))
+        for f in fns:
+            listed.setdefault(f, set()).update(words)
+    warnings = []
+    for fn, params in writable_pointer_params(text).items():
+        missing = [p for p in params if p not in listed.get(fn, ())]
+        if missing:
+            warnings.append("the Output buffers table does not give the size of %s of %s"
+                            % (", ".join(missing), fn))
+    return warnings
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--header", default=str(REPO / "include" / "rvk" / "rvk.h"))
@@ -359,7 +423,9 @@ def main(argv=None):
         header_rel = header.resolve().relative_to(REPO).as_posix()
     except ValueError:
         header_rel = "include/rvk/rvk.h"
-    conventions, sections, warnings = build(header.read_text(encoding="utf-8"))
+    header_text = header.read_text(encoding="utf-8")
+    conventions, sections, warnings = build(header_text)
+    warnings += check_output_table(header_text)
     text = render(conventions, sections, header_rel)
     out = Path(args.output)
     out.parent.mkdir(parents=True, exist_ok=True)

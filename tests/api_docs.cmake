@@ -1,6 +1,7 @@
 # ctest test `api_docs_current`: docs/API.md is what scripts/gen_api_docs.py makes of
 # include/rvk/rvk.h now (regenerated into the build tree and compared; a diff is printed), and
-# every RVK_API function has a doc comment. After changing rvk.h: run scripts/gen_api_docs.py
+# every RVK_API function has a doc comment, and the "Output buffers" table names every buffer
+# an RVK_API function writes. After changing rvk.h: run scripts/gen_api_docs.py
 # and commit docs/API.md. Needs only a Python 3 interpreter (standard library).
 find_program(RVK_DOCS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(RVK_DOCS_PYTHON NAMES python3)

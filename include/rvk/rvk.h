@@ -166,6 +166,83 @@ typedef struct rvk_rect {
 } rvk_rect;
 
 /* ============================================================================================
+ * One frame, step by step
+ * ============================================================================================
+ *
+ * What a robot's vision thread does with each W x H camera frame (YUYV, 2*W bytes per row),
+ * with every buffer and its size. Allocate once, reuse per frame; every call returns a status
+ * (check it: rvk_status_string(st), rvk_last_error_detail() say what is wrong).
+ *
+ *   Once, at start-up:
+ *     int64_t hcl_bytes;                                     the HCL table: 2^(6+6+6) bytes
+ *     rvk_hcl_table_size(6, 6, 6, &hcl_bytes);
+ *     uint8_t* hcl = malloc(hcl_bytes);
+ *     rvk_hcl_table_build(NULL, 6, 6, 6, 0, hcl, hcl_bytes); default classes, all cores
+ *     rvk_ball_table* balls;                                 the pattern table (library-owned)
+ *     rvk_ball_table_create(&balls);
+ *     rvk_ball_table_load_file(balls, "balls.rvkball");     or rvk_ball_table_generate(...)
+ *     uint8_t gray[W*H], cls[W*H], ids[W*H], grad[2*W*H];    stride W (grad: 2*W)
+ *
+ *   Per frame:
+ *   1. Split: gray and colour class (field / white / black / none).
+ *        rvk_yuv422_split(yuyv, 2*W, W, H, RVK_FORMAT_YUYV, NULL,
+ *                         gray, W, cls, W, NULL, 0, NULL, 0);
+ *   2. HCL apply: a class id (1 ... 15, 0 = none) per pixel from the table.
+ *        rvk_hcl_apply(yuyv, 2*W, W, H, RVK_FORMAT_YUYV, hcl, hcl_bytes, 6, 6, 6, ids, W);
+ *   3. CNS in rectangles around the ball candidates (from the detector's own blob search
+ *      over cls / ids): (gx+128, gy+128) byte pairs, written only inside the rectangles.
+ *        rvk_rect rois[N] = {{cx - r - 2, cy - r - 2, 2*r + 5, 2*r + 5}, ...};
+ *        rvk_cns_rois(gray, W, W, H, NULL, rois, N, grad, 2*W);
+ *   4. Ball check of each candidate (centre and radius refined from the gradients).
+ *        rvk_ball_candidate c = {cx, cy, r};
+ *        rvk_ball_check_result res;
+ *        res.struct_size = sizeof res;
+ *        rvk_ball_check(gray, W, W, H, balls, &c, NULL, &res);
+ *        res.verdict == RVK_BALL_ACCEPTED: a ball.
+ *
+ *   At exit: rvk_ball_table_destroy(balls); free(hcl).
+ *
+ * Output buffers: every buffer an rvk function writes, and its size (W, H: the frame's width
+ * and height in pixels; strides in bytes, each at least the row size shown; the library
+ * writes only the bytes listed, never padding between rows):
+ *
+ *   function                        output: size
+ *   rvk_yuv422_split                gray, cls, saturation, hue: W x H bytes each
+ *   rvk_hcl_table_size              bytes: one int64_t (= 2^(bits_y+bits_u+bits_v))
+ *   rvk_hcl_table_build             table: 2^(bits_y+bits_u+bits_v) bytes (table_bytes >= it)
+ *   rvk_hcl_apply                   dst: W x H bytes
+ *   rvk_hcl_planes                  h, c, l: W x H bytes each
+ *   rvk_hcl_table_save              buf: 128 + 2^(bits_y+bits_u+bits_v) bytes; written: one int64_t
+ *   rvk_hcl_table_load              table: 2^(bits_y+bits_u+bits_v) bytes; classes: one
+ *                                   rvk_hcl_classes; bits_y, bits_u, bits_v: one int32_t each
+ *   rvk_cns, rvk_cns_rois           dst: 2*W x H bytes (W pairs per row; rois: only inside)
+ *   rvk_histogram                   hist: 256 uint32_t (1024 bytes)
+ *   rvk_histogram_with_scratch      hist: 256 uint32_t; scratch: rvk_histogram_scratch_bytes()
+ *   rvk_otsu_histogram, rvk_otsu_plane, rvk_otsu_samples
+ *                                   result: one rvk_otsu_result (up to its struct_size)
+ *   rvk_otsu_plane_with_scratch     result: one rvk_otsu_result; scratch: rvk_histogram_scratch_bytes()
+ *   rvk_ball_sample_points          xyz: 60 doubles (20 x, y, z)
+ *   rvk_ball_table_create           out: one rvk_ball_table* (free with rvk_ball_table_destroy)
+ *   rvk_ball_table_count            count: one uint32_t
+ *   rvk_ball_table_contains         found: one int32_t
+ *   rvk_ball_table_contains_batch   found: count bytes (one per pattern)
+ *   rvk_ball_table_bits             bits: 131072 bytes (2^20 bits)
+ *   rvk_ball_table_info_get         info: one rvk_ball_table_info (up to its struct_size)
+ *   rvk_ball_table_save             buf: RVK_BALL_TABLE_BYTES (131728) bytes; written: one int64_t
+ *   rvk_ball_check, rvk_ball_check_camera
+ *                                   result: one rvk_ball_check_result (up to its struct_size)
+ *   rvk_ball_check_batch, rvk_ball_check_camera_batch
+ *                                   results: count rvk_ball_check_result, each results[0].struct_size
+ *   rvk_split_params_default, rvk_cns_params_default, rvk_ball_check_params_default,
+ *   rvk_hcl_classes_default, rvk_ball_grid_preset
+ *                                   params, classes, grid: the struct, up to its struct_size
+ *   rvk_render_demo_frame           dst: 2*W x H bytes (YUYV)
+ *
+ * (scripts/gen_api_docs.py checks that every writable pointer parameter of every RVK_API
+ * function, other than rvk_ball_table handles and callback user data, is named in this table.)
+ */
+
+/* ============================================================================================
  * §1 YUV 4:2:2 split: gray + colour class (+ saturation, hue) — B-Human's "YHS2"
  * ============================================================================================
  *
