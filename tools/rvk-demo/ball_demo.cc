@@ -14,7 +14,8 @@
 // lies within 0.5 px of the circle) in green if accepted, red if rejected; each of its 20
 // samples as a 3x3 dot, white or black by its pattern bit (b_i > t), mid grey when no
 // threshold exists, inside a 5x5 ring: blue for a sample inside the image, red for one outside
-// (drawn clamped to the border).
+// (drawn clamped to the border); draw_inset's enlarged copy of the first ball's surroundings in
+// the top right corner; below, the legend strip (demo.h, with_legend) naming every mark.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,7 +45,7 @@ const KnownBall kKnownBalls[] = {
 };
 
 const char* verdict_name(int32_t v) {
-  static const char* const n[5] = {"accepted", "outside", "no_threshold", "low_contrast", "pattern"};
+  static const char* const n[5] = {"accepted", "outside", "no_threshold", "low_contrast", "not_in_table"};
   return v >= 0 && v < 5 ? n[v] : "?";
 }
 
@@ -133,6 +134,34 @@ void draw_samples(std::vector<uint8_t>* rgb, int32_t w, int32_t h, const rvk_bal
   }
 }
 
+// The inset: the surroundings of candidate c (its bounding box + 3 px, clipped) scaled up k
+// times (k = 4, or the largest k >= 2 for which it fits in the right half, k * size + 2 <= W / 2
+// and <= H; none if k < 2), nearest neighbour, in the top right corner at (W - k * cw - 1, 1)
+// with a 1-pixel yellow frame around it, so that the marks can be read at 1:1.
+void draw_inset(std::vector<uint8_t>* rgb, int32_t w, int32_t h, const rvk_ball_candidate& c) {
+  const int x0 = std::max(0, static_cast<int>(std::floor(c.cx - c.radius)) - 3);
+  const int x1 = std::min(w - 1, static_cast<int>(std::ceil(c.cx + c.radius)) + 3);
+  const int y0 = std::max(0, static_cast<int>(std::floor(c.cy - c.radius)) - 3);
+  const int y1 = std::min(h - 1, static_cast<int>(std::ceil(c.cy + c.radius)) + 3);
+  const int cw = x1 - x0 + 1, ch = y1 - y0 + 1;
+  if (cw <= 0 || ch <= 0) return;
+  int k = 4;
+  while (k >= 2 && (k * cw + 2 > w / 2 || k * ch + 2 > h)) --k;
+  if (k < 2) return;
+  const std::vector<uint8_t> src = *rgb;
+  const int ox = w - k * cw - 1, oy = 1;
+  for (int y = oy - 1; y <= oy + k * ch; ++y)
+    for (int x = ox - 1; x <= ox + k * cw; ++x) {
+      uint8_t* d = &(*rgb)[3 * (static_cast<size_t>(y) * w + x)];
+      if (y == oy - 1 || y == oy + k * ch || x == ox - 1 || x == ox + k * cw) {
+        d[0] = 255, d[1] = 255, d[2] = 0;
+        continue;
+      }
+      const uint8_t* p = &src[3 * (static_cast<size_t>(y0 + (y - oy) / k) * w + x0 + (x - ox) / k)];
+      d[0] = p[0], d[1] = p[1], d[2] = p[2];
+    }
+}
+
 void print_result(const char* label, const rvk_ball_candidate& c, const rvk_ball_check_result& r) {
   std::printf("  %s (%.2f, %.2f, r %.2f): %s", label, c.cx, c.cy, c.radius, verdict_name(r.verdict));
   if (r.threshold >= 0)
@@ -198,7 +227,13 @@ int run_ball(const DemoInput& in, const DemoOptions& opt) {
     draw_circle(&rgb, w, h, shown[k], ok ? Rgb8{0, 255, 0} : Rgb8{255, 0, 0});
     draw_samples(&rgb, w, h, shown_r[k]);
   }
-  if ((st = save_rgb(opt, in, "ball", rgb, w, h)) != RVK_OK) return st;
+  draw_inset(&rgb, w, h, shown[0]);
+  const std::vector<LegendEntry> legend = {
+      {true, {0, 255, 0}, "accepted"},      {true, {255, 0, 0}, "rejected"},
+      {true, {255, 255, 255}, "sample bit 1 (b > t)"}, {true, {0, 0, 0}, "bit 0"},
+      {true, {128, 128, 128}, "no threshold"}, {true, {0, 128, 255}, "ring: sample inside"},
+      {true, {255, 0, 0}, "outside the image"},     {true, {255, 255, 0}, "inset: enlarged"}};
+  if ((st = save_rgb(opt, in, "ball", rgb, w, h, legend)) != RVK_OK) return st;
 
   // Timed: the local search around the first ball, 343 candidates in one batch call.
   std::vector<rvk_ball_candidate> s;

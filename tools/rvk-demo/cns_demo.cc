@@ -110,8 +110,16 @@ int run_cns(const DemoInput& in, const DemoOptions& opt) {
 
   std::printf("  min_contrast 10; pixels with |(gx, gy)| >= 32: %.1f%%; %zu rectangles of %dx%d\n",
               100.0 * edges / n, rects.size(), rects[0].width, rects[0].height);
-  if ((st = save_rgb(opt, in, "cns", full, w, h)) != RVK_OK ||
-      (st = save_rgb(opt, in, "cns_rois", rois, w, h)) != RVK_OK)
+  // The direction wheel: the colour of a full-scale gradient pointing each way.
+  std::vector<LegendEntry> legend = {{true, cns_colour(255, 128), "brighter to the right"},
+                                     {true, cns_colour(128, 255), "down"},
+                                     {true, cns_colour(1, 128), "left"},
+                                     {true, cns_colour(128, 1), "up"},
+                                     {false, {0, 0, 0}, "brightness = edge strength, black = flat"}};
+  std::vector<LegendEntry> rois_legend = legend;
+  rois_legend.push_back({true, {255, 255, 255}, "rectangle (outline)"});
+  if ((st = save_rgb(opt, in, "cns", full, w, h, legend)) != RVK_OK ||
+      (st = save_rgb(opt, in, "cns_rois", rois, w, h, rois_legend)) != RVK_OK)
     return st;
 
   print_timing_header();

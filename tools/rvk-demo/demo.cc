@@ -181,8 +181,7 @@ Rgb8 class_colour(uint8_t cls) {
     case RVK_CLASS_FIELD: return {0, 160, 0};
     case RVK_CLASS_WHITE: return {255, 255, 255};
     case RVK_CLASS_BLACK: return {0, 0, 0};
-    case RVK_CLASS_NONE: return {255, 0, 255};
-    default: return {128, 128, 128};
+    default: return {128, 128, 128};  // RVK_CLASS_NONE: the HCL picture's "no class" grey
   }
 }
 
@@ -216,6 +215,103 @@ std::vector<uint8_t> colourise(const std::vector<uint8_t>& plane, int32_t width,
     rgb[3 * i + 2] = c.b;
   }
   return rgb;
+}
+
+// ---- legends ------------------------------------------------------------------------------
+
+namespace {
+
+// The 3x5 font: glyph bits row by row from the top, 3 per row, the leftmost in bit 14.
+constexpr char kGlyphChars[] = " %'()+,-./0123456789:<=>?ABCDEFGHIJKLMNOPQRSTUVWXYZ;";
+constexpr uint16_t kGlyphs[] = {
+    0x0000, 0x52a5, 0x2400, 0x1491, 0x4494, 0x05d0, 0x0014, 0x01c0, 0x0002, 0x12a4, 0x7b6f, 0x2c97, 0x62a7,
+    0x628e, 0x5bc9, 0x798e, 0x39ef, 0x7292, 0x7bef, 0x7bce, 0x0410, 0x1511, 0x0e38, 0x4454, 0x6282, 0x2bed,
+    0x6bae, 0x3923, 0x6b6e, 0x79a7, 0x79a4, 0x396b, 0x5bed, 0x7497, 0x126a, 0x5bad, 0x4927, 0x5fed, 0x6b6d,
+    0x2b6a, 0x6ba4, 0x2b73, 0x6bad, 0x388e, 0x7492, 0x5b6f, 0x5b6a, 0x5bfd, 0x5aad, 0x5a92, 0x72a7, 0x0414};
+
+uint16_t glyph(char ch) {
+  if (ch >= 'a' && ch <= 'z') ch = static_cast<char>(ch - 'a' + 'A');
+  for (size_t i = 0; i + 1 < sizeof kGlyphChars; ++i)
+    if (kGlyphChars[i] == ch) return kGlyphs[i];
+  return glyph('?');
+}
+
+constexpr int kLine = 14, kAdvance = 8, kSwatchW = 12, kSwatchH = 10, kGap = 10;
+
+int entry_width(const LegendEntry& e) {
+  return (e.swatch ? kSwatchW + 4 : 0) + kAdvance * static_cast<int>(e.text.size()) + kGap;
+}
+
+}  // namespace
+
+std::vector<uint8_t> with_legend(const std::vector<uint8_t>& rgb, int32_t width, int32_t height,
+                                 const std::vector<LegendEntry>& entries, int32_t* out_height) {
+  int lines = 1, x = 2;
+  for (const LegendEntry& e : entries) {
+    if (x > 2 && x + entry_width(e) > width) {
+      ++lines;
+      x = 2;
+    }
+    x += entry_width(e);
+  }
+  const int32_t strip = 4 + kLine * lines;
+  std::vector<uint8_t> out(rgb);
+  out.resize(3 * static_cast<size_t>(width) * (height + strip), 64);
+  auto put = [&](int px, int py, Rgb8 c) {
+    if (px < 0 || px >= width || py < 0 || py >= strip) return;
+    uint8_t* p = &out[3 * (static_cast<size_t>(height + py) * width + px)];
+    p[0] = c.r;
+    p[1] = c.g;
+    p[2] = c.b;
+  };
+  x = 2;
+  int y = 2;
+  for (const LegendEntry& e : entries) {
+    if (x > 2 && x + entry_width(e) > width) {
+      x = 2;
+      y += kLine;
+    }
+    int tx = x;
+    if (e.swatch) {
+      for (int dy = 0; dy < kSwatchH; ++dy)
+        for (int dx = 0; dx < kSwatchW; ++dx) put(x + dx, y + 2 + dy, e.colour);
+      tx += kSwatchW + 4;
+    }
+    for (char ch : e.text) {
+      const uint16_t g = glyph(ch);
+      for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 3; ++c)
+          if (g >> (14 - (3 * r + c)) & 1)
+            for (int k = 0; k < 4; ++k) put(tx + 2 * c + (k & 1), y + 2 + 2 * r + (k >> 1), {255, 255, 255});
+      tx += kAdvance;
+    }
+    x += entry_width(e);
+  }
+  *out_height = height + strip;
+  return out;
+}
+
+int32_t save_rgb(const DemoOptions& opt, const DemoInput& in, const std::string& suffix,
+                 const std::vector<uint8_t>& rgb, int32_t width, int32_t height,
+                 const std::vector<LegendEntry>& legend) {
+  int32_t full = 0;
+  const std::vector<uint8_t> pic = with_legend(rgb, width, height, legend, &full);
+  return save_rgb(opt, in, suffix, pic, width, full);
+}
+
+std::vector<LegendEntry> class_legend() {
+  return {{true, class_colour(RVK_CLASS_FIELD), "field"},
+          {true, class_colour(RVK_CLASS_WHITE), "white"},
+          {true, class_colour(RVK_CLASS_BLACK), "black"},
+          {true, class_colour(RVK_CLASS_NONE), "none"}};
+}
+
+std::vector<LegendEntry> hue_legend(const std::string& what) {
+  std::vector<LegendEntry> l;
+  const char* const names[8] = {"0 deg", "45", "90", "135", "180", "225", "270", "315"};
+  for (int k = 0; k < 8; ++k) l.push_back({true, hsv_to_rgb(32 * k, 255, 255), names[k]});
+  l.push_back({false, {0, 0, 0}, what});
+  return l;
 }
 
 // ---- timing ------------------------------------------------------------------------------

@@ -88,7 +88,7 @@ struct Rgb8 {
 };
 // Integer HSV -> RGB: hue 0...255 (256 = 360 degrees, red at 0), saturation and value 0...255.
 Rgb8 hsv_to_rgb(int hue, int saturation, int value);
-// RVK_CLASS_FIELD green, WHITE white, BLACK black, NONE magenta, anything else mid grey.
+// RVK_CLASS_FIELD green, WHITE white, BLACK black, NONE and anything else mid grey (HCL's 0).
 Rgb8 class_colour(uint8_t cls);
 // Hue as a rainbow (full saturation and value).
 Rgb8 hue_colour(uint8_t hue);
@@ -97,6 +97,32 @@ std::vector<uint8_t> yuyv_to_rgb(const uint8_t* yuyv, int32_t width, int32_t hei
 // Packed RGB of a plane mapped through `map` (value -> colour).
 std::vector<uint8_t> colourise(const std::vector<uint8_t>& plane, int32_t width, int32_t height,
                                const std::function<Rgb8(uint8_t)>& map);
+
+// ---- legends ------------------------------------------------------------------------------
+
+// One legend item: a 12x10 colour swatch (if `swatch`) and a text label.
+struct LegendEntry {
+  bool swatch;
+  Rgb8 colour;
+  std::string text;
+};
+// The picture (packed RGB, width x height) with a legend strip added below it: on mid-dark grey
+// (64, 64, 64), entries left to right from (2, 2), wrapped to a new 14-pixel line when the next
+// would pass the right edge; each entry: its swatch (12x10 at (x, y + 2), text then at x + 16),
+// its text in white in a 3x5 pixel font drawn at 2x (glyphs 6x10, 8 pixels apart; lower case
+// drawn as upper case, characters without a glyph as '?'), then 10 pixels of gap. The strip is
+// 4 + 14 * lines rows high; *out_height is height plus that.
+std::vector<uint8_t> with_legend(const std::vector<uint8_t>& rgb, int32_t width, int32_t height,
+                                 const std::vector<LegendEntry>& entries, int32_t* out_height);
+// save_rgb of the picture with its legend strip.
+int32_t save_rgb(const DemoOptions& opt, const DemoInput& in, const std::string& suffix,
+                 const std::vector<uint8_t>& rgb, int32_t width, int32_t height,
+                 const std::vector<LegendEntry>& legend);
+// The legend of the class pictures: FIELD, WHITE, BLACK, NONE in class_colour.
+std::vector<LegendEntry> class_legend();
+// The legend of a hue picture (the split's and HCL's): the hue wheel in 8 swatches, and what
+// the hue is.
+std::vector<LegendEntry> hue_legend(const std::string& what);
 
 // ---- timing ------------------------------------------------------------------------------
 

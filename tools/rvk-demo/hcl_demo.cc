@@ -9,6 +9,8 @@
 //                         demo's hue picture: uncoloured pixels, whose hue means little, stay dark.
 //   <name>_hcl_c.png      colourfulness C as 8-bit gray.
 //   <name>_hcl_l.png      lightness L as 8-bit gray.
+// The two colour pictures carry a legend strip (demo.h with_legend): the class colours, and the
+// hue wheel with "the HCL hue is the RGB hue: the field is green".
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -80,8 +82,13 @@ int run_hcl(const DemoInput& in, const DemoOptions& opt) {
     hue_rgb[3 * i + 1] = c.g;
     hue_rgb[3 * i + 2] = c.b;
   }
-  if ((st = save_rgb(opt, in, "hcl_class", colourise(cls, w, h, hcl_class_colour), w, h)) != RVK_OK ||
-      (st = save_rgb(opt, in, "hcl_h", hue_rgb, w, h)) != RVK_OK ||
+  const std::vector<LegendEntry> class_legend = {
+      {true, hcl_class_colour(RVK_HCL_CLASS_FIELD), "field"},   {true, hcl_class_colour(RVK_HCL_CLASS_WHITE), "white"},
+      {true, hcl_class_colour(RVK_HCL_CLASS_BLACK), "black"},   {true, hcl_class_colour(RVK_HCL_CLASS_ORANGE), "orange"},
+      {true, hcl_class_colour(RVK_HCL_CLASS_YELLOW), "yellow"}, {true, hcl_class_colour(0), "none"}};
+  if ((st = save_rgb(opt, in, "hcl_class", colourise(cls, w, h, hcl_class_colour), w, h, class_legend)) != RVK_OK ||
+      (st = save_rgb(opt, in, "hcl_h", hue_rgb, w, h, hue_legend("hcl hue h (of rgb): field is green; dark = low c"))) !=
+          RVK_OK ||
       (st = save_gray(opt, in, "hcl_c", chroma, w, h)) != RVK_OK ||
       (st = save_gray(opt, in, "hcl_l", light, w, h)) != RVK_OK)
     return st;

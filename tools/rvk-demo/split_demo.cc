@@ -1,5 +1,8 @@
 // The split demo (SPEC §1): the input as RGB, the four split planes as PNGs, the class
-// histogram, and timings of the three usual output sets per ISA.
+// histogram, and timings of the three usual output sets per ISA. The class picture (none in
+// mid grey, as the HCL picture's "no class") and the hue picture carry a legend strip (demo.h
+// with_legend): the class colours; the hue wheel and what this hue is (the U/V angle, where the
+// field is blue, not an RGB hue).
 #include <algorithm>
 #include <cstdio>
 
@@ -8,6 +11,10 @@
 namespace {
 
 using namespace rvk_demo;
+
+// The split's hue is the angle of (U, V), not an RGB (HSL) hue: the field lies at 197 ... 302
+// degrees there and is drawn blue.
+constexpr const char* kSplitHueText = "hue = angle of (u, v) from +u, not hsl: field is blue; dark = unsaturated";
 
 int run_split(const DemoInput& in, const DemoOptions& opt) {
   const int32_t w = in.width, h = in.height;
@@ -37,9 +44,9 @@ int run_split(const DemoInput& in, const DemoOptions& opt) {
   }
   if ((st = save_rgb(opt, in, "input", yuyv_to_rgb(src, w, h), w, h)) != RVK_OK ||
       (st = save_gray(opt, in, "gray", gray, w, h)) != RVK_OK ||
-      (st = save_rgb(opt, in, "class", colourise(cls, w, h, class_colour), w, h)) != RVK_OK ||
+      (st = save_rgb(opt, in, "class", colourise(cls, w, h, class_colour), w, h, class_legend())) != RVK_OK ||
       (st = save_gray(opt, in, "saturation", sat, w, h)) != RVK_OK ||
-      (st = save_rgb(opt, in, "hue", hue_rgb, w, h)) != RVK_OK)
+      (st = save_rgb(opt, in, "hue", hue_rgb, w, h, hue_legend(kSplitHueText))) != RVK_OK)
     return st;
 
   print_timing_header();

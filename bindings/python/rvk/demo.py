@@ -1,8 +1,8 @@
 """The demo: rvk's built-in synthetic frame, and the PNGs tools/rvk-demo writes for a frame.
 
 Files, as tools/rvk-demo names them: <out>/<name>_input.png (the frame as RGB), _gray.png,
-_class.png (FIELD green (0,160,0), WHITE white, BLACK black, NONE magenta (255,0,255), any
-other value mid grey), _saturation.png (the plane as 8-bit gray) and _hue.png (RGB: the hue as
+_class.png (FIELD green (0,160,0), WHITE white, BLACK black, NONE and any other value mid
+grey (128,128,128), as the HCL picture's "no class"), _saturation.png (the plane as 8-bit gray) and _hue.png (RGB: the hue as
 a rainbow whose brightness is min(255, 2 * saturation), so that uncoloured pixels stay dark;
 hsv_to_rgb below is the demo's integer HSV formula), and the CNS pictures of tools/rvk-demo's
 cns_demo.cc with the same pixels: _cns.png (rvk.cns of the gray plane, each pixel
@@ -14,7 +14,10 @@ the colour HCL_CLASS_COLOURS gives it: FIELD green, WHITE white, BLACK black, OR
 YELLOW yellow, 0 mid grey), _hcl_h.png (the hue as a rainbow whose brightness is
 min(255, 2 * C)), _hcl_c.png and _hcl_l.png (the C and L planes as 8-bit gray), and for frames
 with a known ball (the built-in frame, the five README frames with one) ball_demo.cc's
-_ball.png (ball_picture below: the checked candidate's circle and its 20 samples).
+_ball.png (ball_picture below: the checked candidate's circle and its 20 samples, and
+ball_inset's enlarged copy of the ball). Every colour picture carries its legend in a strip
+below it (with_legend: the class colours, the hue wheel and what the hue is, the CNS direction
+wheel, the ball's marks); the gray pictures have none.
 """
 
 import math
@@ -32,8 +35,96 @@ from .split import format_code, split
 
 DEMO_WIDTH, DEMO_HEIGHT = 640, 480
 CLASS_COLOURS = {_capi.RVK_CLASS_FIELD: (0, 160, 0), _capi.RVK_CLASS_WHITE: (255, 255, 255),
-                 _capi.RVK_CLASS_BLACK: (0, 0, 0), _capi.RVK_CLASS_NONE: (255, 0, 255)}
+                 _capi.RVK_CLASS_BLACK: (0, 0, 0), _capi.RVK_CLASS_NONE: (128, 128, 128)}
 OTHER_COLOUR = (128, 128, 128)
+
+
+# ---- legends (tools/rvk-demo/demo.cc with_legend, pixel for pixel) --------------------------
+
+# The 3x5 font: glyph bits row by row from the top, 3 per row, the leftmost in bit 14.
+_GLYPH_CHARS = " %'()+,-./0123456789:<=>?ABCDEFGHIJKLMNOPQRSTUVWXYZ;"
+_GLYPHS = (
+    0x0000, 0x52a5, 0x2400, 0x1491, 0x4494, 0x05d0, 0x0014, 0x01c0, 0x0002, 0x12a4, 0x7b6f, 0x2c97, 0x62a7,
+    0x628e, 0x5bc9, 0x798e, 0x39ef, 0x7292, 0x7bef, 0x7bce, 0x0410, 0x1511, 0x0e38, 0x4454, 0x6282, 0x2bed,
+    0x6bae, 0x3923, 0x6b6e, 0x79a7, 0x79a4, 0x396b, 0x5bed, 0x7497, 0x126a, 0x5bad, 0x4927, 0x5fed, 0x6b6d,
+    0x2b6a, 0x6ba4, 0x2b73, 0x6bad, 0x388e, 0x7492, 0x5b6f, 0x5b6a, 0x5bfd, 0x5aad, 0x5a92, 0x72a7, 0x0414)
+_LINE, _ADVANCE, _SWATCH_W, _SWATCH_H, _GAP = 14, 8, 12, 10, 10
+
+
+def _glyph(ch):
+    ch = ch.upper() if "a" <= ch <= "z" else ch
+    i = _GLYPH_CHARS.find(ch)
+    return _GLYPHS[i if i >= 0 else _GLYPH_CHARS.index("?")]
+
+
+def _entry_width(entry):
+    swatch, _, text = entry
+    return (_SWATCH_W + 4 if swatch else 0) + _ADVANCE * len(text) + _GAP
+
+
+def with_legend(rgb, width, height, entries):
+    """(bytes, height) of packed RGB `rgb` with a legend strip below it; entries are
+    (swatch?, (r, g, b), text): on (64, 64, 64), left to right from (2, 2), wrapped onto a new
+    14-pixel line when the next would pass the right edge; each entry its 12x10 swatch at
+    (x, y + 2) (text then at x + 16), its text in white in a 3x5 font drawn at 2x (glyphs 8
+    pixels apart; lower case as upper case, others as '?'), then a 10-pixel gap. The strip is
+    4 + 14 * lines rows high."""
+    lines, x = 1, 2
+    for e in entries:
+        if x > 2 and x + _entry_width(e) > width:
+            lines, x = lines + 1, 2
+        x += _entry_width(e)
+    strip = 4 + _LINE * lines
+    out = bytearray(rgb) + bytearray(b"\x40" * (3 * width * strip))
+    base = 3 * width * height
+
+    def put(px, py, col):
+        if 0 <= px < width and 0 <= py < strip:
+            i = base + 3 * (py * width + px)
+            out[i:i + 3] = bytes(col)
+
+    x, y = 2, 2
+    for e in entries:
+        swatch, colour, text = e
+        if x > 2 and x + _entry_width(e) > width:
+            x, y = 2, y + _LINE
+        tx = x
+        if swatch:
+            for dy in range(_SWATCH_H):
+                for dx in range(_SWATCH_W):
+                    put(x + dx, y + 2 + dy, colour)
+            tx += _SWATCH_W + 4
+        for ch in text:
+            g = _glyph(ch)
+            for r in range(5):
+                for c in range(3):
+                    if g >> (14 - (3 * r + c)) & 1:
+                        for k in range(4):
+                            put(tx + 2 * c + (k & 1), y + 2 + 2 * r + (k >> 1), (255, 255, 255))
+            tx += _ADVANCE
+        x += _entry_width(e)
+    return bytes(out), height + strip
+
+
+def class_legend():
+    """The split class picture's legend."""
+    return [(True, CLASS_COLOURS[_capi.RVK_CLASS_FIELD], "field"), (True, CLASS_COLOURS[_capi.RVK_CLASS_WHITE], "white"),
+            (True, CLASS_COLOURS[_capi.RVK_CLASS_BLACK], "black"), (True, CLASS_COLOURS[_capi.RVK_CLASS_NONE], "none")]
+
+
+def hue_legend(what):
+    """A hue picture's legend: the hue wheel in 8 swatches, then `what`."""
+    names = ("0 deg", "45", "90", "135", "180", "225", "270", "315")
+    return [(True, hsv_to_rgb(32 * k, 255, 255), names[k]) for k in range(8)] + [(False, (0, 0, 0), what)]
+
+
+SPLIT_HUE_TEXT = "hue = angle of (u, v) from +u, not hsl: field is blue; dark = unsaturated"
+HCL_HUE_TEXT = "hcl hue h (of rgb): field is green; dark = low c"
+
+
+def _write_rgb(path, data, width, height, legend):
+    pic, full = with_legend(data, width, height, legend)
+    write_png(path, pic, width, full, 3)
 
 
 def render_demo_frame(width=DEMO_WIDTH, height=DEMO_HEIGHT, out=None):
@@ -162,10 +253,14 @@ def write_demo_pngs(frame, name, out_dir, width, height, fmt="yuyv", params=None
              ("class", class_to_rgb(cls), 3),
              ("saturation", sat, 1),
              ("hue", hue_to_rgb(_plane_bytes(planes["hue"]), sat), 3)]
+    legends = {"class": class_legend(), "hue": hue_legend(SPLIT_HUE_TEXT)}
     paths = []
     for suffix, data, channels in files:
         path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
-        write_png(path, data, width, height, channels)
+        if suffix in legends:
+            _write_rgb(path, data, width, height, legends[suffix])
+        else:
+            write_png(path, data, width, height, channels)
         paths.append(path)
     paths += write_cns_pngs(_plane_bytes(planes["gray"]), name, out_dir, width, height)
     paths += write_hcl_pngs(frame, name, out_dir, width, height, fmt)
@@ -264,12 +359,21 @@ def cns_pictures(gray, width, height):
 
 def write_cns_pngs(gray, name, out_dir, width, height):
     """Writes <name>_cns.png and <name>_cns_rois.png of a contiguous gray plane; their paths."""
+    legend = cns_legend()
     paths = []
     for suffix, data in zip(("cns", "cns_rois"), cns_pictures(gray, width, height)):
         path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
-        write_png(path, data, width, height, 3)
+        extra = [(True, (255, 255, 255), "rectangle (outline)")] if suffix == "cns_rois" else []
+        _write_rgb(path, data, width, height, legend + extra)
         paths.append(path)
     return paths
+
+
+def cns_legend():
+    """The CNS pictures' legend: the direction wheel (the colour of a full-scale gradient each way)."""
+    return [(True, cns_colour(255, 128), "brighter to the right"), (True, cns_colour(128, 255), "down"),
+            (True, cns_colour(1, 128), "left"), (True, cns_colour(128, 1), "up"),
+            (False, (0, 0, 0), "brightness = edge strength, black = flat")]
 
 
 # ---- HCL pictures (tools/rvk-demo/hcl_demo.cc, pixel for pixel) ------------------------------
@@ -309,10 +413,18 @@ def hcl_pictures(frame, width, height, fmt="yuyv", table=None):
 
 def write_hcl_pngs(frame, name, out_dir, width, height, fmt="yuyv"):
     """Writes <name>_hcl_class.png, _hcl_h.png, _hcl_c.png and _hcl_l.png; their paths."""
+    c = HCL_CLASS_COLOURS
+    legends = {"hcl_class": [(True, c[_capi.RVK_HCL_CLASS_FIELD], "field"), (True, c[_capi.RVK_HCL_CLASS_WHITE], "white"),
+                             (True, c[_capi.RVK_HCL_CLASS_BLACK], "black"), (True, c[_capi.RVK_HCL_CLASS_ORANGE], "orange"),
+                             (True, c[_capi.RVK_HCL_CLASS_YELLOW], "yellow"), (True, c[0], "none")],
+               "hcl_h": hue_legend(HCL_HUE_TEXT)}
     paths = []
     for suffix, (data, channels) in hcl_pictures(frame, width, height, fmt).items():
         path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
-        write_png(path, data, width, height, channels)
+        if suffix in legends:
+            _write_rgb(path, data, width, height, legends[suffix])
+        else:
+            write_png(path, data, width, height, channels)
         paths.append(path)
     return paths
 
@@ -416,5 +528,41 @@ def write_ball_pngs(gray, name, out_dir, width, height):
     if not checks:
         return []
     path = os.path.join(out_dir, "%s_ball.png" % name)
-    write_png(path, ball_picture(gray, width, height, checks), width, height, 3)
+    pic = ball_inset(ball_picture(gray, width, height, checks), width, height, checks[0][0])
+    _write_rgb(path, pic, width, height, BALL_LEGEND)
     return [path]
+
+
+BALL_LEGEND = [(True, (0, 255, 0), "accepted"), (True, (255, 0, 0), "rejected"),
+               (True, (255, 255, 255), "sample bit 1 (b > t)"), (True, (0, 0, 0), "bit 0"),
+               (True, (128, 128, 128), "no threshold"), (True, (0, 128, 255), "ring: sample inside"),
+               (True, (255, 0, 0), "outside the image"), (True, (255, 255, 0), "inset: enlarged")]
+
+
+def ball_inset(rgb, width, height, candidate):
+    """Packed RGB bytes of the picture with the candidate's surroundings (its bounding box + 3
+    px, clipped) scaled up k times (4, or the largest k >= 2 with k * size + 2 <= W // 2 and
+    <= H; none below 2), nearest neighbour, in the top right corner at (W - k * cw - 1, 1) in a
+    1-pixel yellow frame."""
+    cx, cy, r = candidate
+    x0, x1 = max(0, math.floor(cx - r) - 3), min(width - 1, math.ceil(cx + r) + 3)
+    y0, y1 = max(0, math.floor(cy - r) - 3), min(height - 1, math.ceil(cy + r) + 3)
+    cw, ch = x1 - x0 + 1, y1 - y0 + 1
+    if cw <= 0 or ch <= 0:
+        return rgb
+    k = 4
+    while k >= 2 and (k * cw + 2 > width // 2 or k * ch + 2 > height):
+        k -= 1
+    if k < 2:
+        return rgb
+    src, out = bytes(rgb), bytearray(rgb)
+    ox, oy = width - k * cw - 1, 1
+    for y in range(oy - 1, oy + k * ch + 1):
+        for x in range(ox - 1, ox + k * cw + 1):
+            d = 3 * (y * width + x)
+            if y in (oy - 1, oy + k * ch) or x in (ox - 1, ox + k * cw):
+                out[d:d + 3] = b"\xff\xff\x00"
+            else:
+                p = 3 * ((y0 + (y - oy) // k) * width + x0 + (x - ox) // k)
+                out[d:d + 3] = src[p:p + 3]
+    return bytes(out)

@@ -13,13 +13,24 @@ from pngread import LIBPNG, read_png
 from rvk import _capi, _png, demo
 
 NEEDS_LIBPNG = pytest.mark.skipif(LIBPNG is None, reason="libpng not found to decode PNGs with")
-COLOURS = {3: (0, 160, 0), 1: (255, 255, 255), 2: (0, 0, 0), 0: (255, 0, 255)}  # FIELD WHITE BLACK NONE
+COLOURS = {3: (0, 160, 0), 1: (255, 255, 255), 2: (0, 0, 0), 0: (128, 128, 128)}  # FIELD WHITE BLACK NONE
 # The PNG suffixes `demo` writes for every frame, in no particular order.
 DEMO_SUFFIXES = ("input", "gray", "class", "saturation", "hue", "cns", "cns_rois",
                  "hcl_class", "hcl_h", "hcl_c", "hcl_l")
 # The HCL class picture: no class grey, WHITE, BLACK, FIELD green, ORANGE, YELLOW.
 HCL_COLOURS = {0: (128, 128, 128), 1: (255, 255, 255), 2: (0, 0, 0), 3: (0, 160, 0),
                4: (255, 128, 0), 5: (255, 255, 0)}
+
+
+def read_picture(path, h):
+    """read_png of a colour demo picture without its legend strip: (w, h, kind, first h rows);
+    the strip below must be 4 + 14 * lines rows of legend (mostly its (64, 64, 64) background)."""
+    w, full, kind, data = read_png(path)
+    strip = full - h
+    assert strip >= 18 and (strip - 4) % 14 == 0, (path, full, h)
+    legend = data[3 * w * h:]
+    assert legend.count(b"\x40\x40\x40") >= len(legend) // 6, path  # mostly background
+    return w, h, kind, data[:3 * w * h]
 
 
 def run_rvk(*args, block_numpy=False, cwd=None):
@@ -116,23 +127,23 @@ def test_demo_on_a_frame_file(tmp_path, block_numpy):
         assert read_png(out / ("%s_%s.png" % (stem, s))) == (w, h, "gray", plane_bytes(planes[s])), s
     hue_rgb = b"".join(bytes(ref_hsv(hv, 255, min(255, 2 * sv)))
                        for hv, sv in zip(plane_bytes(planes["hue"]), plane_bytes(planes["saturation"])))
-    assert read_png(out / (stem + "_hue.png")) == (w, h, "rgb", hue_rgb)
+    assert read_picture(out / (stem + "_hue.png"), h) == (w, h, "rgb", hue_rgb)
     cls = plane_bytes(planes["class"])
-    assert read_png(out / (stem + "_class.png")) == (w, h, "rgb", b"".join(bytes(COLOURS[c]) for c in cls))
+    assert read_picture(out / (stem + "_class.png"), h) == (w, h, "rgb", b"".join(bytes(COLOURS[c]) for c in cls))
     assert read_png(out / (stem + "_input.png")) == (w, h, "rgb", ref_rgb(frame, w, h))
     assert "wrote %s" % (out / (stem + "_gray.png")) in r.stdout
     full, rois = ref_cns_pictures(plane_bytes(planes["gray"]), w, h)
-    assert read_png(out / (stem + "_cns.png")) == (w, h, "rgb", full)
-    assert read_png(out / (stem + "_cns_rois.png")) == (w, h, "rgb", rois)
+    assert read_picture(out / (stem + "_cns.png"), h) == (w, h, "rgb", full)
+    assert read_picture(out / (stem + "_cns_rois.png"), h) == (w, h, "rgb", rois)
     # HCL: the kernels themselves are tested in test_hcl.py; here the pictures made of them.
     ids = plane_bytes(rvk.HclTable.build().apply(bytes(frame), width=w, height=h))
     want = b"".join(bytes(HCL_COLOURS[c]) for c in ids)
-    assert read_png(out / (stem + "_hcl_class.png")) == (w, h, "rgb", want)
+    assert read_picture(out / (stem + "_hcl_class.png"), h) == (w, h, "rgb", want)
     hcl = {k: plane_bytes(v) for k, v in rvk.hcl_planes(bytes(frame), width=w, height=h).items()}
     assert read_png(out / (stem + "_hcl_c.png")) == (w, h, "gray", hcl["c"])
     assert read_png(out / (stem + "_hcl_l.png")) == (w, h, "gray", hcl["l"])
     hue_rgb = b"".join(bytes(ref_hsv(hv, 255, min(255, 2 * cv))) for hv, cv in zip(hcl["h"], hcl["c"]))
-    assert read_png(out / (stem + "_hcl_h.png")) == (w, h, "rgb", hue_rgb)
+    assert read_picture(out / (stem + "_hcl_h.png"), h) == (w, h, "rgb", hue_rgb)
 
 
 @NEEDS_LIBPNG
@@ -226,8 +237,8 @@ def test_demo_builtin_frame(tmp_path):
     assert read_png(tmp_path / "demo_640x480_gray.png") == (640, 480, "gray", plane_bytes(gray))
     assert len(os.listdir(tmp_path)) == len(DEMO_SUFFIXES) + 1  # + demo_640x480_ball.png (its ball)
     full, rois = ref_cns_pictures(plane_bytes(gray), 640, 480)
-    assert read_png(tmp_path / "demo_640x480_cns.png") == (640, 480, "rgb", full)
-    assert read_png(tmp_path / "demo_640x480_cns_rois.png") == (640, 480, "rgb", rois)
+    assert read_picture(tmp_path / "demo_640x480_cns.png", 480) == (640, 480, "rgb", full)
+    assert read_picture(tmp_path / "demo_640x480_cns_rois.png", 480) == (640, 480, "rgb", rois)
 
 
 def c_demo_binary():
@@ -328,3 +339,16 @@ def test_ball_picture_same_as_the_c_demo_on_real_frames(tmp_path, name):
     assert r_py.returncode == 0, r_py.stderr
     png = name.replace(".yuyv", "_ball.png")
     assert read_png(tmp_path / "py" / png) == read_png(tmp_path / "c" / png)
+
+
+def test_pictures_speak_the_same_colours():
+    """Issue 15 item 5: "none" is the same colour in the split's and HCL's class pictures, and
+    every legend names its marks."""
+    assert demo.CLASS_COLOURS[rvk.CLASS_NONE] == demo.HCL_CLASS_COLOURS[0]
+    assert [e[2] for e in demo.class_legend()] == ["field", "white", "black", "none"]
+    assert "not hsl" in demo.SPLIT_HUE_TEXT and "blue" in demo.SPLIT_HUE_TEXT
+    assert {"accepted", "rejected", "inset: enlarged"} <= {e[2] for e in demo.BALL_LEGEND}
+    rgb = bytes(3 * 40 * 2)
+    pic, h = demo.with_legend(rgb, 40, 2, [(True, (255, 0, 0), "ab"), (False, (0, 0, 0), "c")])
+    assert h == 2 + 4 + 14 * 2  # "ab" (12 + 4 + 16 + 10 = 42 pixels) fills line 1, "c" wraps to line 2
+    assert pic[:len(rgb)] == rgb and b"\xff\x00\x00" in pic and b"\xff\xff\xff" in pic
