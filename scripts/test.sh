@@ -22,12 +22,12 @@ if has release; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRVK_BUILD_TESTS=ON -DRVK_BUILD_BENCHMARKS=ON \
     -DRVK_BUILD_TOOLS=ON -DRVK_WITH_ORACLES=ON >/dev/null
   cmake --build build -j"$jobs"
-  (cd build && ctest -j"$jobs" -LE slow --output-on-failure --timeout 1800)
+  (cd build && ctest -j"$jobs" -LE slow --output-on-failure --no-tests=error --timeout 1800)
 fi
 
 if has asan; then
   banner "asan: GoogleTest suite under AddressSanitizer + UndefinedBehaviorSanitizer"
-  cmake --preset asan -DRVK_BUILD_TOOLS=OFF >/dev/null
+  cmake --preset asan -DRVK_BUILD_TESTS=ON -DRVK_BUILD_TOOLS=OFF >/dev/null
   cmake --build build-asan -j"$jobs" --target rvk_tests
   # The exhaustive 2^24 sweeps run natively above; here everything else, every ISA.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -36,7 +36,7 @@ fi
 
 if has tsan; then
   banner "tsan: thread-safety stress under ThreadSanitizer"
-  cmake --preset tsan -DRVK_BUILD_TOOLS=OFF -DRVK_WITH_ORACLES=OFF >/dev/null
+  cmake --preset tsan -DRVK_BUILD_TESTS=ON -DRVK_BUILD_TOOLS=OFF -DRVK_WITH_ORACLES=OFF >/dev/null
   cmake --build build-tsan -j"$jobs" --target rvk_stress
   # 8 threads x 120 jobs (every family, and the scratch histogram) while the ISA restriction
   # flips: about 10 s under TSan.
@@ -57,9 +57,9 @@ fi
 if has aarch64; then
   banner "aarch64: NEON cross build, C suite under qemu-aarch64"
   scripts/deps.sh aarch64
-  cmake --preset aarch64 >/dev/null
+  cmake --preset aarch64 -DRVK_BUILD_TESTS=ON -DRVK_BUILD_BENCHMARKS=ON >/dev/null
   cmake --build build-aarch64 -j"$jobs"
-  (cd build-aarch64 && ctest -j"$jobs" -LE slow --output-on-failure --timeout 2400)
+  (cd build-aarch64 && ctest -j"$jobs" -LE slow --output-on-failure --no-tests=error --timeout 2400)
   banner "aarch64: the portable path alone (a build without NEON, and the suite restricted to portable)"
   cmake --preset aarch64 -B build-aarch64-portable -DRVK_ENABLE_NEON=OFF -DRVK_BUILD_TESTS=OFF \
     -DRVK_BUILD_BENCHMARKS=OFF >/dev/null
