@@ -86,6 +86,13 @@ TEST(ErrorDetail, FileErrorsNameThePathAndErrno) {
   rvk_ball_table_destroy(t);
 }
 
+TEST(ErrorDetail, SetIsa) {
+  EXPECT_EQ(rvk_set_isa(3), RVK_ERR_BAD_PARAM);  // not an ISA bit
+  EXPECT_EQ(detail().rfind("rvk_set_isa: isa = 3 (", 0), 0u) << detail();
+  EXPECT_EQ(rvk_set_isa(RVK_ISA_AUTO), RVK_OK);
+  EXPECT_EQ(detail(), "");
+}
+
 TEST(ErrorDetail, PerThread) {
   std::vector<uint8_t> gray(16 * 4), grad(16 * 4 * 2);
   EXPECT_EQ(rvk_cns(gray.data(), 16, 16, 0, nullptr, grad.data(), 32), RVK_ERR_BAD_SIZE);

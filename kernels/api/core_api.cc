@@ -1,4 +1,5 @@
 // Status names, version and ISA introspection of the C ABI.
+#include "kernels/api/error_detail.h"
 #include "kernels/dispatch/dispatch.h"
 #include "rvk/rvk.h"
 
@@ -47,7 +48,12 @@ RVK_API uint32_t rvk_isas_compiled(void) { return rvk::compiled_isas(); }
 
 RVK_API uint32_t rvk_isas_supported(void) { return rvk::supported_isas(); }
 
-RVK_API int32_t rvk_set_isa(int32_t isa) { return rvk::set_isa_limit(isa); }
+RVK_API int32_t rvk_set_isa(int32_t isa) {
+  rvk::detail_begin("rvk_set_isa");
+  const int32_t st = rvk::set_isa_limit(isa);
+  return rvk::fail_if(st, "isa = %d (%s), allowed RVK_ISA_AUTO (0) or one RVK_ISA_* bit of rvk_isas_supported() = 0x%x", isa,
+                      rvk_isa_name(isa), static_cast<unsigned>(rvk_isas_supported()));
+}
 
 RVK_API int32_t rvk_get_isa(void) { return rvk::isa_limit(); }
 
