@@ -86,6 +86,20 @@ TEST(ErrorDetail, FileErrorsNameThePathAndErrno) {
   rvk_ball_table_destroy(t);
 }
 
+TEST(ErrorDetail, DefaultsFillers) {
+  rvk_split_params p;
+  p.struct_size = 6;  // ends inside a field
+  EXPECT_EQ(rvk_split_params_default(&p), RVK_ERR_BAD_STRUCT_SIZE);
+  EXPECT_EQ(detail(), "rvk_split_params_default: params->struct_size = 6, allowed 4 or a multiple of 4 up to 20 "
+                      "(sizeof in this library)");
+  EXPECT_EQ(rvk_cns_params_default(nullptr), RVK_ERR_NULL_POINTER);
+  EXPECT_EQ(detail(), "rvk_cns_params_default: params is NULL");
+  rvk_ball_check_params b;
+  b.struct_size = 12;  // not a multiple of 8 (the struct holds doubles)
+  EXPECT_EQ(rvk_ball_check_params_default(&b), RVK_ERR_BAD_STRUCT_SIZE);
+  EXPECT_NE(detail().find("params->struct_size = 12, allowed 4 or a multiple of 8"), std::string::npos) << detail();
+}
+
 TEST(ErrorDetail, SetIsa) {
   EXPECT_EQ(rvk_set_isa(3), RVK_ERR_BAD_PARAM);  // not an ISA bit
   EXPECT_EQ(detail().rfind("rvk_set_isa: isa = 3 (", 0), 0u) << detail();

@@ -172,8 +172,7 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
 extern "C" {
 
 RVK_API int32_t rvk_ball_check_params_default(rvk_ball_check_params* params) {
-  if (!params) return RVK_ERR_NULL_POINTER;
-  return rvk::write_struct(rvk::ball_check_defaults(), params);
+  return rvk::write_defaults_named("rvk_ball_check_params_default", rvk::ball_check_defaults(), params, "params");
 }
 
 RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width,

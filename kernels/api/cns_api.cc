@@ -70,8 +70,7 @@ void cns_span(const uint8_t* src, int64_t src_stride, int32_t width, int32_t hei
 extern "C" {
 
 RVK_API int32_t rvk_cns_params_default(rvk_cns_params* params) {
-  if (!params) return RVK_ERR_NULL_POINTER;
-  return rvk::write_struct(rvk::cns_defaults(), params);
+  return rvk::write_defaults_named("rvk_cns_params_default", rvk::cns_defaults(), params, "params");
 }
 
 RVK_API int32_t rvk_cns(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,

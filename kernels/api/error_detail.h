@@ -45,6 +45,18 @@ int32_t read_params_named(const T* user, T* out, const char* arg) {
   return st;
 }
 
+// An rvk_*_default entry point: write_struct(full, user) with a detail for a NULL `user` or a
+// struct_size outside the rule (the function's name starts the detail).
+template <class T>
+int32_t write_defaults_named(const char* function, const T& full, T* user, const char* arg) {
+  detail_begin(function);
+  if (!user) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", arg);
+  const int32_t st = write_struct(full, user);
+  if (st != RVK_OK) return fail_struct_size(st, arg, *static_cast<const uint32_t*>(static_cast<const void*>(user)),
+                                            sizeof(T), alignof(T));
+  return st;
+}
+
 // Width and height > 0 (RVK_ERR_BAD_SIZE with a detail otherwise).
 int32_t check_size_named(int32_t width, int32_t height);
 

@@ -29,8 +29,7 @@ rvk_split_params split_defaults() {
 extern "C" {
 
 RVK_API int32_t rvk_split_params_default(rvk_split_params* params) {
-  if (!params) return RVK_ERR_NULL_POINTER;
-  return rvk::write_struct(rvk::split_defaults(), params);
+  return rvk::write_defaults_named("rvk_split_params_default", rvk::split_defaults(), params, "params");
 }
 
 RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t width,
