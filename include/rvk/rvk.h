@@ -7,6 +7,12 @@
  *
  *  - Planes are (const) uint8_t* data, int64_t stride in bytes, int32_t width, int32_t height.
  *    stride >= width * bytes-per-pixel; strides are never negative. Any alignment.
+ *    A plane must be able to exist: its last byte, data + (height-1)*stride + width*bpp - 1,
+ *    must lie below the highest user-space address of the platform, else
+ *    RVK_ERR_SIZE_OVERFLOW (checked with the strides, before any overlap check). The bound:
+ *    x86-64 2^56 (5-level paging), or 2^47 on a processor without 5-level paging (no CPUID
+ *    LA57; detected once); AArch64 2^52; other targets the end of the pointer range. Pointer
+ *    tag bits the hardware ignores (AArch64 top byte, x86 LAM bits 62:57) are not counted.
  *  - Argument order: src, src_stride, width, height, [format], [params], then (dst, dst_stride)
  *    pairs. A kernel reads only bytes [row, row + width * bpp) of each of its height rows and
  *    writes only those bytes of its outputs: never a byte more, in either direction.
@@ -68,7 +74,7 @@ extern "C" {
 #define RVK_ERR_BAD_SIZE (-2)           /* width or height <= 0, or a count out of range */
 #define RVK_ERR_STRIDE_TOO_SMALL (-3)   /* stride < width * bytes per pixel (or negative) */
 #define RVK_ERR_ODD_WIDTH (-4)          /* width must be even (4:2:2 input) */
-#define RVK_ERR_SIZE_OVERFLOW (-5)      /* (height-1)*stride + width*bpp does not fit the address space */
+#define RVK_ERR_SIZE_OVERFLOW (-5)      /* (height-1)*stride + width*bpp does not fit the user address space */
 #define RVK_ERR_BAD_PARAM (-6)          /* a parameter is out of its documented range */
 #define RVK_ERR_BAD_STRUCT_SIZE (-7)    /* struct_size is not one this library accepts */
 #define RVK_ERR_CORRUPT_DATA (-8)       /* serialized data fails its checksum or is malformed */

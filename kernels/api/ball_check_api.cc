@@ -104,11 +104,7 @@ bool overlaps_range(const void* a, int64_t an, const void* b, int64_t bn) {
 // Results array span, or -1 if it does not fit the address space.
 int64_t results_span(const void* results, uint32_t size, int32_t count) {
   const int64_t n = static_cast<int64_t>(size) * count;  // < 2^39
-  const uintptr_t start = reinterpret_cast<uintptr_t>(results);
-  if (static_cast<uint64_t>(n) > static_cast<uint64_t>(PTRDIFF_MAX) ||
-      start > UINTPTR_MAX - static_cast<uintptr_t>(n))
-    return -1;
-  return n;
+  return range_fits(results, static_cast<uint64_t>(n)) ? n : -1;
 }
 
 // Copies bytes [4, size) of the full result into the caller's element.

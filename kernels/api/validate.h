@@ -7,9 +7,19 @@
 #include <cstdint>
 #include <cstring>
 
+#include "kernels/dispatch/dispatch.h"
 #include "rvk/rvk.h"
 
 namespace rvk {
+
+// True if `bytes` bytes starting at p can exist: they end at or below user_address_end()
+// (dispatch.h: the highest user-space address of the platform), so no plane reaching beyond
+// any address a process can have is accepted (its rows would fault).
+inline bool range_fits(const void* p, uint64_t bytes) {
+  const uintptr_t end = user_address_end();
+  const uintptr_t start = untagged_address(p);
+  return bytes <= static_cast<uint64_t>(PTRDIFF_MAX) && bytes <= end && start <= end - bytes;
+}
 
 // A plane as an entry point received it: data, stride, size in pixels, bytes per pixel.
 struct PlaneRef {
@@ -21,16 +31,14 @@ struct PlaneRef {
 };
 
 // Bytes a plane spans, (height - 1) * stride + width * bpp, or -1 if that overflows int64 or
-// the address space starting at data.
+// the plane would reach beyond the highest user-space address (range_fits).
 inline int64_t plane_span(const PlaneRef& p) {
   const int64_t row = static_cast<int64_t>(p.width) * p.bpp;  // < 2^34, no overflow
   if (p.height <= 0 || p.width <= 0) return -1;
   const int64_t rows = static_cast<int64_t>(p.height) - 1;
   if (rows > 0 && p.stride > (INT64_MAX - row) / rows) return -1;
   const int64_t span = rows * p.stride + row;
-  if (static_cast<uint64_t>(span) > static_cast<uint64_t>(PTRDIFF_MAX)) return -1;
-  const uintptr_t start = reinterpret_cast<uintptr_t>(p.data);
-  if (start > UINTPTR_MAX - static_cast<uintptr_t>(span)) return -1;
+  if (!range_fits(p.data, static_cast<uint64_t>(span))) return -1;
   return span;
 }
 

@@ -49,6 +49,22 @@ uint32_t detect_cpu() { return RVK_ISA_PORTABLE | RVK_ISA_NEON; }
 uint32_t detect_cpu() { return RVK_ISA_PORTABLE; }
 #endif
 
+// The end of the user address space (see dispatch.h). x86-64: 2^56 (5-level paging), lowered to
+// 2^47 when the processor has no 5-level paging (CPUID.(EAX=7,ECX=0):ECX[16], LA57), since no
+// canonical user address can lie above 2^47 then.
+uintptr_t detect_address_end() {
+#if defined(__x86_64__)
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  if (__get_cpuid(0, &eax, &ebx, &ecx, &edx) && eax >= 7) {
+    __cpuid_count(7, 0, eax, ebx, ecx, edx);
+    if (!((ecx >> 16) & 1)) return uintptr_t{1} << 47;
+  }
+  return kUserAddressEnd;
+#else
+  return kUserAddressEnd;
+#endif
+}
+
 int32_t parse_isa_name(const char* s) {
   if (!s) return RVK_ISA_AUTO;
   if (!std::strcmp(s, "portable")) return RVK_ISA_PORTABLE;
@@ -61,7 +77,11 @@ int32_t parse_isa_name(const char* s) {
 struct State {
   uint32_t supported;
   std::atomic<int32_t> limit;
-  State() : supported(detect_cpu() & compiled_isas()), limit(RVK_ISA_AUTO) {
+  uintptr_t address_end;
+  State()
+      : supported(detect_cpu() & compiled_isas()),
+        limit(RVK_ISA_AUTO),
+        address_end(detect_address_end()) {
     const int32_t env = parse_isa_name(std::getenv("RVK_ISA"));
     if (env != RVK_ISA_AUTO && (supported & static_cast<uint32_t>(env))) limit.store(env);
   }
@@ -89,6 +109,8 @@ uint32_t compiled_isas() {
 }
 
 uint32_t supported_isas() { return state().supported; }
+
+uintptr_t user_address_end() { return state().address_end; }
 
 int32_t isa_limit() { return state().limit.load(std::memory_order_relaxed); }
 

@@ -17,6 +17,35 @@ uint32_t supported_isas();
 int32_t isa_limit();
 // Sets the restriction; returns an RVK status.
 int32_t set_isa_limit(int32_t isa);
+// The highest user-space address a process can have on this platform, plus one: planes whose
+// last byte lies at or beyond it cannot exist and are refused (RVK_ERR_SIZE_OVERFLOW).
+//   x86-64:  2^56 (5-level paging; the whole canonical lower half). On a processor without
+//            5-level paging (no CPUID LA57) user_address_end() is 2^47, the 4-level bound.
+//   AArch64: 2^52 (52-bit virtual addresses, FEAT_LVA).
+//   others:  no bound beyond the pointer width.
+// Addresses are compared without their tag bits (untagged_address).
+#if defined(__x86_64__)
+constexpr uintptr_t kUserAddressEnd = uintptr_t{1} << 56;
+#elif defined(__aarch64__)
+constexpr uintptr_t kUserAddressEnd = uintptr_t{1} << 52;
+#else
+constexpr uintptr_t kUserAddressEnd = UINTPTR_MAX;
+#endif
+uintptr_t user_address_end();  // kUserAddressEnd, or lower on this CPU (detected once)
+
+// The address of p without the bits the hardware ignores in user pointers: the top byte on
+// AArch64 (TBI, used by MTE and HWASan tags), bits 62:57 on x86-64 (Intel LAM_U57).
+inline uintptr_t untagged_address(const void* p) {
+  const uintptr_t a = reinterpret_cast<uintptr_t>(p);
+#if defined(__x86_64__)
+  return a & ~(uintptr_t{0x3F} << 57);
+#elif defined(__aarch64__)
+  return a & ((uintptr_t{1} << 56) - 1);
+#else
+  return a;
+#endif
+}
+
 // Rank used for "no wider than": portable 0, ssse3 1, avx2 2, neon 1.
 int isa_rank(int32_t isa);
 
