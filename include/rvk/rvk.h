@@ -39,9 +39,12 @@
  *    caller's struct.
  *  - Re-entrant and thread-safe. Kernels do not allocate, start threads or keep state; the only
  *    global state is the one-time CPU detection and the ISA restriction (rvk_set_isa).
- *  - Floating-point environment: on x86 the SIMD paths set MXCSR to its default (round to
- *    nearest, no FTZ/DAZ) for the duration of a call and restore the caller's value, so results
- *    do not depend on the caller's rounding mode.
+ *  - Floating-point environment: every function that uses floating point (split, CNS, HCL
+ *    build and planes, the Otsu functions, the ball check, ball-table generation and load)
+ *    runs, checks included, in the default environment (round to nearest, exceptions masked,
+ *    no flush-to-zero / denormals-are-zero: MXCSR and the x87 control word on x86, FPCR on
+ *    AArch64) and restores the caller's on return, so results do not depend on the caller's
+ *    rounding mode or FTZ/DAZ setting. Threads the library starts do the same.
  *  - Only fixed-width integer types, double and plain structs cross this ABI; constants are
  *    #defined int32_t values.
  */

@@ -117,6 +117,7 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
             const rvk_ball_table* table, const rvk_camera* camera, const Cand* cands,
             int32_t count, const rvk_ball_check_params* params, rvk_ball_check_result* results) {
   using namespace ball;
+  ScopedDefaultFloatEnv fenv;  // the checks (camera rotation test) and the check itself
   CheckSetup setup;
   int32_t st = check_common(gray, stride, width, height, table, cands, results, count, params,
                             camera, &setup);

@@ -196,6 +196,7 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
                                         rvk_progress_fn progress, void* user) {
   using namespace rvk;
   if (!table) return RVK_ERR_NULL_POINTER;
+  ScopedDefaultFloatEnv fenv;  // the grid checks and axis values too (the workers hold their own)
   rvk_ball_texture tex;
   std::memset(&tex, 0, sizeof tex);
   tex.struct_size = sizeof tex;

@@ -263,6 +263,7 @@ RVK_API int32_t rvk_hcl_planes(const uint8_t* src, int64_t src_stride, int32_t w
   if (format != RVK_FORMAT_YUYV && format != RVK_FORMAT_UYVY) return RVK_ERR_BAD_FORMAT;
   if ((st = check_no_overlap(planes, 4)) != RVK_OK) return st;
   const HclPlanesRowFn row = hcl_planes_table().select();
+  ScopedDefaultFloatEnv fenv;  // C = round(sqrt(...)) in double
   for (int32_t y = 0; y < height; ++y)
     row(src + y * src_stride, width, format, h ? h + y * h_stride : nullptr,
         c ? c + y * c_stride : nullptr, l ? l + y * l_stride : nullptr);

@@ -142,6 +142,7 @@ RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t wi
 
 RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* result) {
   using namespace rvk;
+  ScopedDefaultFloatEnv fenv;  // the means: correctly rounded in the default mode
   if (!hist || !result) return RVK_ERR_NULL_POINTER;
   uint64_t total = 0;
   for (int v = 0; v < 256; ++v) total += hist[v];
@@ -157,6 +158,7 @@ RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* re
 RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t width,
                                int32_t height, const rvk_rect* rect, rvk_otsu_result* result) {
   using namespace rvk;
+  ScopedDefaultFloatEnv fenv;
   if (!src || !result) return RVK_ERR_NULL_POINTER;
   Region r;
   int32_t st = check_region(src, src_stride, width, height, rect, &r);
@@ -195,6 +197,7 @@ RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stri
                                             rvk_otsu_result* result, void* scratch,
                                             int64_t scratch_bytes) {
   using namespace rvk;
+  ScopedDefaultFloatEnv fenv;
   if (!src || !result || !scratch) return RVK_ERR_NULL_POINTER;
   Region r;
   int32_t st = check_region(src, src_stride, width, height, rect, &r);
@@ -212,6 +215,7 @@ RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stri
 
 RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu_result* result) {
   using namespace rvk;
+  ScopedDefaultFloatEnv fenv;
   if (!result || (!samples && count != 0)) return RVK_ERR_NULL_POINTER;
   if (count < 0) return RVK_ERR_BAD_SIZE;
   uint32_t size;

@@ -149,26 +149,41 @@ int32_t pick_isa(uint32_t kernel_paths) {
 }
 
 #if defined(RVK_DISPATCH_X86)
+// MXCSR (SSE: every float and double operation of an x86-64 build) and the x87 control word
+// (long double, and any libm code that uses the x87 unit): both to their power-on defaults,
+// 0x1F80 (round to nearest, exceptions masked, no FTZ/DAZ) and 0x037F (round to nearest,
+// 64-bit precision, exceptions masked). Each register is written only when it differs.
 ScopedDefaultFloatEnv::ScopedDefaultFloatEnv() {
   uint32_t csr = 0;
+  uint16_t cw = 0;
   __asm__ volatile("stmxcsr %0" : "=m"(csr));
-  saved_ = csr;
+  __asm__ volatile("fnstcw %0" : "=m"(cw));
+  saved_ = csr | static_cast<uint64_t>(cw) << 32;
   if (csr != 0x1F80u) {
     uint32_t def = 0x1F80u;
     __asm__ volatile("ldmxcsr %0" : : "m"(def));
   }
+  if (cw != 0x037Fu) {
+    uint16_t def = 0x037Fu;
+    __asm__ volatile("fldcw %0" : : "m"(def));
+  }
 }
 ScopedDefaultFloatEnv::~ScopedDefaultFloatEnv() {
   uint32_t csr = static_cast<uint32_t>(saved_);
+  uint16_t cw = static_cast<uint16_t>(saved_ >> 32);
   if (csr != 0x1F80u) __asm__ volatile("ldmxcsr %0" : : "m"(csr));
+  if (cw != 0x037Fu) __asm__ volatile("fldcw %0" : : "m"(cw));
 }
 #elif defined(__aarch64__)
 ScopedDefaultFloatEnv::ScopedDefaultFloatEnv() {
   uint64_t fpcr = 0;
   __asm__ volatile("mrs %0, fpcr" : "=r"(fpcr));
   saved_ = fpcr;
-  // Default: round to nearest (RMode 0), no flush-to-zero (FZ, bit 24), no default NaN.
-  const uint64_t def = fpcr & ~((3ull << 22) | (1ull << 24) | (1ull << 25));
+  // Default: round to nearest (RMode, bits 23:22), no flush-to-zero (FZ, bit 24; FZ16, bit 19),
+  // no default NaN (DN, bit 25), no FEAT_AFP alternate handling (FIZ, AH, NEP: bits 0 ... 2;
+  // RES0, so already clear, on processors without it).
+  const uint64_t def =
+      fpcr & ~((3ull << 22) | (1ull << 24) | (1ull << 25) | (1ull << 19) | 7ull);
   if (def != fpcr) __asm__ volatile("msr fpcr, %0" : : "r"(def));
 }
 ScopedDefaultFloatEnv::~ScopedDefaultFloatEnv() {

@@ -81,8 +81,13 @@ struct IsaTable {
   }
 };
 
-// Sets MXCSR to its default (round to nearest, exceptions masked, no FTZ/DAZ) for a scope
-// on x86, so float-based SIMD paths give the documented bytes whatever the caller's mode.
+// The library's default floating-point environment for a scope, the caller's restored at its
+// end: on x86 MXCSR and the x87 control word (round to nearest, exceptions masked, no FTZ/DAZ,
+// 64-bit x87 precision), on AArch64 FPCR (round to nearest, no FZ/FZ16, no default NaN, no
+// alternate handling). Every entry point that uses floating point (the ball check, Otsu's means,
+// ball-table generation and load, the split, CNS, HCL build and planes) holds one from before
+// its first floating-point operation (its parameter checks included) to its return, so results
+// never depend on the caller's mode. Per thread: threads the library starts hold their own.
 class ScopedDefaultFloatEnv {
  public:
   ScopedDefaultFloatEnv();
