@@ -750,8 +750,19 @@ RVK_API int32_t rvk_ball_table_save(const rvk_ball_table* table, uint8_t* buf, i
  * table object), RVK_ERR_CORRUPT_DATA, RVK_ERR_INCOMPATIBLE_DATA (see the format). Extra bytes
  * after the table are refused (CORRUPT). */
 RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, int64_t bytes);
-/* The same through a file (written whole, via a temporary "<path>.tmp" renamed over path).
- * Errors: as above, RVK_ERR_IO (cannot open/read/write/rename). */
+/* The same through a file.
+ * save_file writes the whole table into a new temporary file in path's directory (a unique
+ * name ".rvk-tmp-<pid>-<n>-<random>", created exclusively and never through a symlink), fsyncs
+ * it and renames it over path: readers see the old file or the new one, never a part;
+ * concurrent saves to one path each succeed (the last rename wins); a symlink at path is
+ * replaced itself (its target is not written). On a failure only that temporary is removed:
+ * the library never removes or truncates a file it did not create. The new file gets mode
+ * 0666 & ~umask.
+ * load_file opens path without blocking and reads it only if it is a regular file (a FIFO,
+ * device, directory or socket is RVK_ERR_IO, at once); at most RVK_BALL_TABLE_BYTES + 1
+ * bytes are read.
+ * Errors: as above, RVK_ERR_IO (cannot create/open/read/write/fsync/rename, not a regular
+ * file; also an empty path), RVK_ERR_OUT_OF_MEMORY. */
 RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char* path);
 RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path);
 

@@ -2,14 +2,13 @@
 // Generation lives in kernels/ball/generate.*, the byte format in kernels/ball/format.*.
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <string>
 #include <new>
 
 #include <memory>
 #include <thread>
 
+#include "kernels/api/file_io.h"
 #include "kernels/api/validate.h"
 #include "kernels/ball/format.h"
 #include "kernels/ball/generate.h"
@@ -293,21 +292,7 @@ RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[rvk::ball::kTableBytes]);
   if (!buf) return RVK_ERR_OUT_OF_MEMORY;
   rvk::ball::serialize(*table, buf.get());
-  std::string tmp;
-  try {
-    tmp = std::string(path) + ".tmp";
-  } catch (const std::bad_alloc&) {
-    return RVK_ERR_OUT_OF_MEMORY;
-  }
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return RVK_ERR_IO;
-  const size_t n = static_cast<size_t>(rvk::ball::kTableBytes);
-  const bool ok = std::fwrite(buf.get(), 1, n, f) == n;
-  if ((std::fclose(f) != 0) | !ok || std::rename(tmp.c_str(), path) != 0) {
-    std::remove(tmp.c_str());
-    return RVK_ERR_IO;
-  }
-  return RVK_OK;
+  return rvk::write_file_atomic(path, buf.get(), static_cast<size_t>(rvk::ball::kTableBytes));
 }
 
 RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path) {
@@ -315,12 +300,9 @@ RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path
   const size_t cap = static_cast<size_t>(rvk::ball::kTableBytes) + 1;  // +1: detect longer files
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[cap]);
   if (!buf) return RVK_ERR_OUT_OF_MEMORY;
-  std::FILE* f = std::fopen(path, "rb");
-  if (!f) return RVK_ERR_IO;
-  const size_t n = std::fread(buf.get(), 1, cap, f);
-  const bool err = std::ferror(f) != 0;
-  std::fclose(f);
-  if (err) return RVK_ERR_IO;
+  size_t n = 0;
+  const int32_t st = rvk::read_regular_file(path, buf.get(), cap, &n);
+  if (st != RVK_OK) return st;
   return rvk::ball::deserialize(buf.get(), static_cast<int64_t>(n), table);
 }
 
