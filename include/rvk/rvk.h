@@ -371,6 +371,11 @@ RVK_API int32_t rvk_hcl_table_save(const rvk_hcl_classes* classes, int32_t bits_
  * before anything is written; every output is NULL-able: all NULL just verifies; table NULL
  * gives the bit widths (and class set) so the caller can size the table, then call again.
  * bytes must be exactly the saved size (trailing bytes are an error).
+ * "Every field" means: only what rvk_hcl_table_save can write is accepted (bit widths 1 ... 8
+ * with sum <= 24, cell count 2^sum, class count <= 15, each class as rvk_hcl_table_build
+ * accepts it, unused entries and reserved bytes zero, every cell <= 15).
+ * The CRC-32 is an integrity check, not authenticity: a forged table with a valid checksum and
+ * fields in range is accepted by design.
  * Errors: RVK_ERR_NULL_POINTER (buf), RVK_ERR_INCOMPATIBLE_DATA (not starting with "RVKHCL",
  * or another format version), RVK_ERR_CORRUPT_DATA (bytes <= 0, truncated, wrong length,
  * checksum mismatch, a field out of range), RVK_ERR_BAD_STRUCT_SIZE (classes->struct_size),
@@ -732,10 +737,21 @@ RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_ta
  * (RVK_ERR_INCOMPATIBLE_DATA: not an rvk ball table, or another format version); exactly
  * RVK_BALL_TABLE_BYTES bytes, the checksum, the header size (RVK_ERR_CORRUPT_DATA); sample
  * count, bit order and sample hash (RVK_ERR_INCOMPATIBLE_DATA: a table made for other sample
- * points); pattern count == population of the set, surface kind, blur count, reserved == 0,
- * finite grid values, texture fields consistent with the surface kind (RVK_ERR_CORRUPT_DATA).
+ * points); pattern count == population of the set, reserved == 0 and every parameter field
+ * one that this library's writer can produce (RVK_ERR_CORRUPT_DATA), by surface kind:
+ *   NONE: no pattern, texture fields and the whole grid (bytes 56 ... 647) zero;
+ *   PROCEDURAL: >= 1 pattern, texture fields zero, a grid rvk_ball_table_generate accepts
+ *     (its limits above: blur_count 0 ... 32, finite, |angle| <= 3600, 0 < step, min <= max,
+ *     n <= 100000 per axis, <= 2^40 rotations) with the offsets beyond blur_count zero;
+ *   TEXTURE: as PROCEDURAL, with texture width and height in 1 ... 2^24;
+ *   EDITED: >= 1 pattern and either no texture fields and no grid (patterns inserted into an
+ *     empty table) or the fields of a PROCEDURAL or TEXTURE table (inserted after generation).
  * A buffer shorter than 8 bytes, or shorter than 24 with the right magic, is CORRUPT. On any
- * error the destination table is unchanged. */
+ * error the destination table is unchanged.
+ * The checksum is an integrity check (it catches truncation, bit rot and editing accidents),
+ * not authenticity: anyone can write a table with a valid checksum, and a forged table whose
+ * fields are all in range is accepted by design. Load tables only from sources you trust as
+ * much as the code that uses them. */
 #define RVK_BALL_TABLE_BYTES 131728
 
 /* Writes the table (RVK_BALL_TABLE_BYTES bytes) into buf and sets *written to that size.

@@ -33,24 +33,8 @@ bool overlaps(const void* a, size_t na, const void* b, size_t nb) {
 // Validates a grid (already read with defaults) and fills the job's axes and blur lists.
 int32_t grid_to_job(const rvk_ball_grid& g, rvk::ball::GenerateJob* job) {
   const double* axes[3] = {&g.a_min_deg, &g.b_min_deg, &g.c_min_deg};
-  if (g.blur_count < 0 || g.blur_count > RVK_BALL_MAX_BLUR) return RVK_ERR_BAD_PARAM;
-  double total = 1.0 + g.blur_count;
+  if (!rvk::ball::grid_valid(g)) return RVK_ERR_BAD_PARAM;
   std::vector<double>* out[3] = {&job->a, &job->b, &job->c};
-  for (int k = 0; k < 3; ++k) {
-    const double mn = axes[k][0], mx = axes[k][1], step = axes[k][2];
-    if (!std::isfinite(mn) || !std::isfinite(mx) || !std::isfinite(step)) return RVK_ERR_BAD_PARAM;
-    if (std::fabs(mn) > 3600 || std::fabs(mx) > 3600 || !(step > 0) || step > 7200 || mn > mx)
-      return RVK_ERR_BAD_PARAM;
-    const double n = std::floor((mx - mn) / step + 1e-9) + 1;
-    if (n > 100000) return RVK_ERR_BAD_PARAM;
-    total *= n;
-  }
-  if (total > 1099511627776.0) return RVK_ERR_BAD_PARAM;  // 2^40 rotations
-  for (int k = 0; k < g.blur_count; ++k) {
-    if (!std::isfinite(g.blur_da_deg[k]) || !std::isfinite(g.blur_db_deg[k]) ||
-        std::fabs(g.blur_da_deg[k]) > 3600 || std::fabs(g.blur_db_deg[k]) > 3600)
-      return RVK_ERR_BAD_PARAM;
-  }
   try {
     for (int k = 0; k < 3; ++k) *out[k] = rvk::ball::grid_axis(axes[k][0], axes[k][1], axes[k][2]);
     job->blur_da.assign(g.blur_da_deg, g.blur_da_deg + g.blur_count);

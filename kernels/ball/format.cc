@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "kernels/ball/generate.h"
+
 namespace rvk {
 namespace ball {
 
@@ -70,7 +72,14 @@ void serialize(const rvk_ball_table& t, uint8_t* buf) {
   put64(buf + kSumOffset, fnv1a(buf, kSumOffset));
 }
 
+static bool all_zero(const uint8_t* p, size_t n) {
+  uint8_t any = 0;
+  for (size_t i = 0; i < n; ++i) any |= p[i];
+  return any == 0;
+}
+
 int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
+  ScopedDefaultFloatEnv fenv;  // grid_valid's arithmetic
   // Identity first (a foreign file is "incompatible", not "corrupt"), then integrity.
   if (bytes < 24) return bytes >= 8 && std::memcmp(buf, kMagic, 8) != 0 ? RVK_ERR_INCOMPATIBLE_DATA
                                                                         : RVK_ERR_CORRUPT_DATA;
@@ -104,20 +113,34 @@ int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
     g.blur_da_deg[k] = getf64(buf + 136 + 8 * k);
     g.blur_db_deg[k] = getf64(buf + 392 + 8 * k);
   }
-  // Consistency of the recorded parameters (a valid checksum over nonsense is still refused).
+  // The checksum is an integrity check only: also refuse every header this library's writer
+  // cannot produce. What each surface kind carries (rvk.h, "Load checks"):
+  //   NONE        no pattern, no texture fields, no grid (all zero bytes)
+  //   PROCEDURAL  >= 1 pattern, no texture fields, a grid generation accepts
+  //   TEXTURE     >= 1 pattern, texture 1 ... 2^24 per side, a grid generation accepts
+  //   EDITED      >= 1 pattern, and either nothing else (inserted into an empty table) or what
+  //               a generated table carries (inserted after generation or load)
+  // Grid: blur entries beyond blur_count are zero bytes (the writer zeroes them).
   if (in.surface < RVK_BALL_SURFACE_NONE || in.surface > RVK_BALL_SURFACE_EDITED ||
-      g.blur_count < 0 || g.blur_count > RVK_BALL_MAX_BLUR || get32(buf + 60) != 0)
+      get32(buf + 60) != 0)
     return RVK_ERR_CORRUPT_DATA;
-  if (in.surface == RVK_BALL_SURFACE_TEXTURE && (in.texture_width < 1 || in.texture_height < 1))
-    return RVK_ERR_CORRUPT_DATA;
-  if ((in.surface == RVK_BALL_SURFACE_NONE || in.surface == RVK_BALL_SURFACE_PROCEDURAL) &&
-      (in.texture_width != 0 || in.texture_height != 0 || in.texture_hash != 0))
-    return RVK_ERR_CORRUPT_DATA;
-  for (int k = 0; k < 9; ++k)
-    if (!std::isfinite(*axes[k])) return RVK_ERR_CORRUPT_DATA;
-  for (int k = 0; k < RVK_BALL_MAX_BLUR; ++k)
-    if (!std::isfinite(g.blur_da_deg[k]) || !std::isfinite(g.blur_db_deg[k]))
-      return RVK_ERR_CORRUPT_DATA;
+  const bool no_texture = all_zero(buf + 40, 16);  // width, height, hash
+  const bool no_grid = all_zero(buf + 56, kHeaderBytes - 56);
+  const bool texture_ok = in.texture_width >= 1 && in.texture_width <= (1 << 24) &&
+                          in.texture_height >= 1 && in.texture_height <= (1 << 24);
+  bool grid_ok = !no_grid && grid_valid(g);
+  if (grid_ok)
+    grid_ok = all_zero(buf + 136 + 8 * g.blur_count, 8 * (RVK_BALL_MAX_BLUR - g.blur_count)) &&
+              all_zero(buf + 392 + 8 * g.blur_count, 8 * (RVK_BALL_MAX_BLUR - g.blur_count));
+  bool consistent = false;
+  switch (in.surface) {
+    case RVK_BALL_SURFACE_NONE: consistent = count == 0 && no_texture && no_grid; break;
+    case RVK_BALL_SURFACE_PROCEDURAL: consistent = count > 0 && no_texture && grid_ok; break;
+    case RVK_BALL_SURFACE_TEXTURE: consistent = count > 0 && texture_ok && grid_ok; break;
+    default:  // EDITED
+      consistent = count > 0 && ((no_texture && no_grid) || ((no_texture || texture_ok) && grid_ok));
+  }
+  if (!consistent) return RVK_ERR_CORRUPT_DATA;
   for (size_t i = 0; i < kSetWords; ++i) out->set.words[i] = get64(buf + kBitsOffset + 8 * i);
   out->info = in;
   return RVK_OK;

@@ -29,6 +29,28 @@ std::vector<double> grid_axis(double min_deg, double max_deg, double step_deg) {
   return v;
 }
 
+bool grid_valid(const rvk_ball_grid& g) {
+  if (g.blur_count < 0 || g.blur_count > RVK_BALL_MAX_BLUR) return false;
+  const double* axes[3] = {&g.a_min_deg, &g.b_min_deg, &g.c_min_deg};
+  double total = 1.0 + g.blur_count;
+  for (int k = 0; k < 3; ++k) {
+    const double mn = axes[k][0], mx = axes[k][1], step = axes[k][2];
+    if (!std::isfinite(mn) || !std::isfinite(mx) || !std::isfinite(step)) return false;
+    if (std::fabs(mn) > 3600 || std::fabs(mx) > 3600 || !(step > 0) || step > 7200 || mn > mx)
+      return false;
+    const double n = std::floor((mx - mn) / step + 1e-9) + 1;
+    if (n > 100000) return false;
+    total *= n;
+  }
+  if (total > 1099511627776.0) return false;  // 2^40 rotations
+  for (int k = 0; k < g.blur_count; ++k) {
+    if (!std::isfinite(g.blur_da_deg[k]) || !std::isfinite(g.blur_db_deg[k]) ||
+        std::fabs(g.blur_da_deg[k]) > 3600 || std::fabs(g.blur_db_deg[k]) > 3600)
+      return false;
+  }
+  return true;
+}
+
 void rx_ry(double a_deg, double b_deg, double out[9]) {
   const double a = radians(a_deg), b = radians(b_deg);
   const double Rx[9] = {1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a)};

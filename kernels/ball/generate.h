@@ -52,6 +52,12 @@ constexpr double kAtanApproxError = 1e-10;
 
 // Per-axis grid values: n = floor((max - min) / step + 1e-9) + 1, v_i = min + i·step.
 std::vector<double> grid_axis(double min_deg, double max_deg, double step_deg);
+// True if g is inside the limits of rvk.h (rvk_ball_grid): blur_count 0 ... RVK_BALL_MAX_BLUR,
+// every axis value finite, |angle| <= 3600, 0 < step <= 7200, min <= max, n <= 100000 per axis,
+// (1 + blur_count) · na · nb · nc <= 2^40, the first blur_count offsets finite with |.| <= 3600
+// (the entries beyond blur_count are not looked at). Shared by generation and the table loader;
+// call it in the default floating-point environment.
+bool grid_valid(const rvk_ball_grid& g);
 // Radians as the reference computes them: (deg · π) / 180.
 inline double radians(double deg) { return deg * M_PI / 180.0; }
 // (Rx(a)·Ry(b)) row-major with full 3x3 sums in index order.
