@@ -676,7 +676,11 @@ typedef int32_t (*rvk_progress_fn)(void* user, double fraction);
  * Verified (tests/ball_table_generate_test.cc, bench/ball_table_bench.cc) on B-Human's texture:
  * the 1° preset gives exactly 4604 patterns, the 2016 preset 9608, both the reference's sets.
  * Speed: the row kernel runs 2 (portable, SSE2) or 4 (avx2) c values per vector; blur rows of
- * each distinct (a + da, b + db) pair are computed once and reused when they fit 256 MiB; on a
+ * each distinct (a + da, b + db) pair are computed once and reused when the whole cache (rows,
+ * their index and angle lists: at most (1 + blur_count) * na * nb * (100 + 4 * nc') bytes,
+ * nc' = nc rounded up to a multiple of 4) fits 256 MiB, else recomputed per use. Memory
+ * besides the cache: 128 KiB per thread, 8 * nc' bytes per thread, 16 * nc' bytes, a copy of
+ * the texture at one byte per texel, and the grid's axis values; on a
  * texture grid without blur that is a full circle on every axis (like the 1° preset) only
  * |b| <= 90° is generated, since Rx(a+180°)·Ry(180°-b)·Rz(c+180°) is the same rotation: a
  * rotation's twin is evaluated (exactly) only when one of its samples was near a cell edge or a

@@ -115,7 +115,17 @@ uint64_t bits_of(double d) {
   return u;
 }
 
-constexpr double kRowCacheBytes = 256.0 * 1024 * 1024;
+}  // namespace
+
+double blur_cache_bytes(size_t na, size_t nb, size_t nblur, size_t ncp) {
+  // Per (grid item, offset) slot, at most one distinct row each: its index in ref (4 bytes),
+  // its (a', b') in uniq (16 bytes, 32 while the vector grows), its node in the std::map index
+  // (a 56-byte red-black node, 64 with malloc's header), and the row itself (ncp patterns).
+  const double slots = static_cast<double>(na) * static_cast<double>(nb) * (1.0 + nblur);
+  return slots * (4.0 + 32.0 + 64.0 + 4.0 * static_cast<double>(ncp));
+}
+
+namespace {
 
 // Exact pattern of one rotation RxRy·Rz(c) on a texture, with the row kernels' arithmetic
 // (the reference's): M by full 3x3 sums with Rz = [[cc, -sc, 0], [sc, cc, 0], [0, 0, 1]].
@@ -199,7 +209,9 @@ int32_t generate(const GenerateJob& job, PatternSet* out) {
   const int32_t threads = job.threads < 1 ? 1 : job.threads;
   // Blur: the rows of distinct (a', b') angle pairs are computed once and kept when they fit
   // (B-Human's 2016 grid: 8 thousand rows instead of 97 thousand).
-  const bool cache = job.reuse_rows && nblur > 0 && static_cast<double>(na * nb) * (1.0 + nblur) * ncp * 4 <= kRowCacheBytes;
+  // Every structure of the cache counts against the budget (blur_cache_bytes), not only the rows.
+  const bool cache = job.reuse_rows && nblur > 0 &&
+                     blur_cache_bytes(na, nb, nblur, ncp) <= job.row_cache_budget;
   std::vector<std::pair<double, double>> uniq;   // distinct (a', b') of the cache
   std::vector<uint32_t> ref;                      // per grid item: 1 + nblur row indices
   std::vector<uint32_t> rows;                     // uniq.size() x ncp patterns

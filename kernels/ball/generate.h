@@ -63,6 +63,12 @@ inline double radians(double deg) { return deg * M_PI / 180.0; }
 // (Rx(a)·Ry(b)) row-major with full 3x3 sums in index order.
 void rx_ry(double a_deg, double b_deg, double out[9]);
 
+// The blur row cache: at most this many bytes of memory (kRowCacheBytes by default).
+constexpr double kRowCacheBytes = 256.0 * 1024 * 1024;
+// An upper bound of the bytes the blur row cache of a na x nb grid with nblur offsets and ncp
+// (padded) c values allocates at its peak: every structure, not only the rows.
+double blur_cache_bytes(size_t na, size_t nb, size_t nblur, size_t ncp);
+
 struct GenerateJob {
   const TextureSurface* texture = nullptr;  // null: procedural
   std::vector<double> a, b, c;
@@ -71,7 +77,8 @@ struct GenerateJob {
   rvk_progress_fn progress = nullptr;
   void* user = nullptr;
   bool exact_only = false;
-  bool reuse_rows = true;   // blur: compute each distinct (a', b') row once if it fits 256 MiB
+  bool reuse_rows = true;   // blur: compute each distinct (a', b') row once if the cache fits
+  double row_cache_budget = kRowCacheBytes;  // bytes the cache may use (blur_cache_bytes)
   bool use_twins = true;    // full-circle texture grids: skip b outside [-90, 90] (see .cc)
   BallRowFn row = nullptr;  // null: the dispatched path
 };
