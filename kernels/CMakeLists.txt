@@ -41,6 +41,33 @@ target_include_directories(rvk_objects
 target_compile_definitions(rvk_objects PRIVATE RVK_BUILDING=1 ${RVK_ISA_DEFINES})
 # Exact float arithmetic everywhere: no contraction, no fast-math.
 target_compile_options(rvk_objects PRIVATE -Wall -Wextra -ffp-contract=off -fno-math-errno)
+
+# A hardened binary (RVK_HARDEN, default ON): stack canaries in functions with arrays or
+# address-taken locals, stack-clash probes, CET (IBT + shadow stack) landing pads on x86,
+# _FORTIFY_SOURCE=2 in optimised builds (not with sanitizers, whose interceptors it bypasses),
+# and a read-only GOT bound at load time (-z relro -z now). Measured: no kernel slower (README).
+# tests/hardening.cmake reads the result back from librvk.so.
+option(RVK_HARDEN "Build librvk with stack protector, fortify, stack-clash, CET and full RELRO" ON)
+if(RVK_HARDEN)
+  include(CheckCXXCompilerFlag)
+  set(RVK_HARDEN_FLAGS -fstack-protector-strong)
+  check_cxx_compiler_flag(-fstack-clash-protection RVK_HAVE_STACK_CLASH)
+  if(RVK_HAVE_STACK_CLASH)
+    list(APPEND RVK_HARDEN_FLAGS -fstack-clash-protection)
+  endif()
+  if(RVK_X86)
+    check_cxx_compiler_flag(-fcf-protection=full RVK_HAVE_CF_PROTECTION)
+    if(RVK_HAVE_CF_PROTECTION)
+      list(APPEND RVK_HARDEN_FLAGS -fcf-protection=full)
+    endif()
+  endif()
+  target_compile_options(rvk_objects PRIVATE ${RVK_HARDEN_FLAGS})
+  if(NOT RVK_BUILD_FUZZERS AND NOT "${CMAKE_CXX_FLAGS}" MATCHES "-fsanitize")
+    # Only where the optimiser runs (glibc warns and ignores it at -O0); replaces any default.
+    target_compile_options(rvk_objects PRIVATE
+      $<$<NOT:$<CONFIG:Debug>>:-U_FORTIFY_SOURCE -D_FORTIFY_SOURCE=2>)
+  endif()
+endif()
 set_target_properties(rvk_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden
@@ -65,6 +92,9 @@ target_link_options(rvk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_
 if(NOT RVK_BUILD_FUZZERS)
   # (clang's sanitizer runtimes are resolved by the executable, so not in fuzz builds)
   target_link_options(rvk PRIVATE "LINKER:--no-undefined")
+endif()
+if(RVK_HARDEN)
+  target_link_options(rvk PRIVATE "LINKER:-z,relro" "LINKER:-z,now" "LINKER:-z,noexecstack")
 endif()
 
 add_library(rvk_static STATIC $<TARGET_OBJECTS:rvk_objects>)
