@@ -57,9 +57,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     c3[k] = {value(in, 2, 0), value(in, 2, 0), value(in, 5, 3), value(in, 0.2, 0.05)};
   }
   const int32_t count = (mode & 32) ? in.take<int8_t>() : in.take<uint8_t>() % (kMax + 1);
-  const size_t bytes = rvk_fuzz::plane_bytes(w, h, ss, 1);
-  rvk_fuzz::Buffer gray(bytes);
+  rvk_fuzz::Plane gray(w, h, ss, 1);
+  const size_t bytes = gray.bytes;
   in.fill(gray.ptr(), bytes);
+  in.pick_isa();
   const rvk_ball_check_params* pp = (mode & 64) ? nullptr : &p;
   const int32_t n = count > kMax ? kMax : count;
   // Exactly-sized result arrays of n elements of rsize bytes (>= 4 so struct_size fits).

@@ -12,16 +12,8 @@
 #include "fuzz/fuzz_input.h"
 
 namespace {
-rvk_ball_table* table() {
-  static rvk_ball_table* t = [] {
-    rvk_ball_table* p = nullptr;
-    if (rvk_ball_table_create(&p) != RVK_OK) __builtin_trap();
-    return p;
-  }();
-  return t;
-}
 void one(const uint8_t* data, size_t size, bool fix_sum) {
-  rvk_ball_table* t = table();
+  rvk_ball_table* t = rvk_fuzz::shared_table();
   rvk_ball_table_clear(t);
   rvk_ball_table_insert(t, 12345);  // a marker: an error must leave it in place
   rvk_fuzz::Buffer buf(size);

@@ -28,6 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Invalid bit widths get a 1-byte table so that the bit-width check itself is reached.
   rvk_fuzz::Buffer table(static_cast<size_t>(table_bytes > 0 ? table_bytes : 1));
   in.fill(table.ptr(), table.v.size());
+  in.pick_isa();
   int32_t st = rvk_hcl_table_build((mode & 64) ? nullptr : &cs, b[0], b[1], b[2], threads, table.ptr(),
                                    table_bytes);
   if (st == RVK_OK && (!bits_ok || table_bytes < cells)) __builtin_trap();
@@ -41,18 +42,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   int64_t os[4];
   for (int64_t& s : os) s = in.stride(w);
   const uint8_t outs = in.take<uint8_t>();
-  const size_t src_bytes = rvk_fuzz::plane_bytes(w, h, ss, 2);
-  rvk_fuzz::Buffer src(src_bytes);
-  in.fill(src.ptr(), src_bytes);
-  rvk_fuzz::Buffer dst[4] = {rvk_fuzz::Buffer(rvk_fuzz::plane_bytes(w, h, os[0], 1)),
-                             rvk_fuzz::Buffer(outs & 1 ? rvk_fuzz::plane_bytes(w, h, os[1], 1) : 0),
-                             rvk_fuzz::Buffer(outs & 2 ? rvk_fuzz::plane_bytes(w, h, os[2], 1) : 0),
-                             rvk_fuzz::Buffer(outs & 4 ? rvk_fuzz::plane_bytes(w, h, os[3], 1) : 0)};
-  rvk_set_isa((outs & 8) ? RVK_ISA_PORTABLE : RVK_ISA_AUTO);
+  rvk_fuzz::Plane src(w, h, ss, 2);
+  in.fill(src.ptr(), src.bytes);
+  rvk_fuzz::Plane dst[4] = {rvk_fuzz::Plane(w, h, os[0], 1), rvk_fuzz::Plane(w, h, os[1], 1, outs & 1),
+                            rvk_fuzz::Plane(w, h, os[2], 1, outs & 2), rvk_fuzz::Plane(w, h, os[3], 1, outs & 4)};
+  if (outs & 8) in.pick_isa(); else rvk_set_isa(RVK_ISA_AUTO);
   const int32_t fmt = format == 0 ? 7 : format;
   st = rvk_hcl_apply(src.ptr(), ss, w, h, fmt, table.ptr(), table_bytes, b[0], b[1], b[2], dst[0].ptr(), os[0]);
-  if (st == RVK_OK && (!src_bytes || !bits_ok)) __builtin_trap();
+  if (st == RVK_OK && (!src.real() || !dst[0].real() || !bits_ok)) __builtin_trap();
   st = rvk_hcl_planes(src.ptr(), ss, w, h, fmt, dst[1].ptr(), os[1], dst[2].ptr(), os[2], dst[3].ptr(), os[3]);
-  if (st == RVK_OK && !src_bytes) __builtin_trap();
+  if (st == RVK_OK && (!src.real() || dst[1].decoy || dst[2].decoy || dst[3].decoy)) __builtin_trap();
   return 0;
 }

@@ -49,11 +49,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   a.struct_size = b.struct_size = (mode & 2) ? in.take<uint8_t>() : sizeof(rvk_otsu_result);
   c.struct_size = a.struct_size;
   const int32_t count = (mode & 4) ? in.take<int16_t>() : in.take<uint8_t>() % 64;
-  const size_t src_bytes = rvk_fuzz::plane_bytes(w, h, ss, 1);
-  rvk_fuzz::Buffer src(src_bytes), samples(count > 0 ? size_t(count) : 0);
+  rvk_fuzz::Plane src(w, h, ss, 1);
+  const size_t src_bytes = src.bytes;
+  rvk_fuzz::Buffer samples(count > 0 ? size_t(count) : 0);
   in.fill(src.ptr(), src_bytes);
   in.fill(samples.ptr(), samples.v.size());
-  rvk_set_isa((mode & 8) ? RVK_ISA_PORTABLE : RVK_ISA_AUTO);
+  if (mode & 8) in.pick_isa(); else rvk_set_isa(RVK_ISA_AUTO);
   uint32_t hist[256];
   const int32_t st = rvk_histogram(src.ptr(), ss, w, h, rp, hist);
   if (st == RVK_OK) {
@@ -61,13 +62,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const int64_t x0 = rp ? r.x : 0, y0 = rp ? r.y : 0, rw = rp ? r.width : w, rh = rp ? r.height : h;
     uint32_t ref[256] = {0};
     for (int64_t y = y0; y < y0 + rh; ++y)
-      for (int64_t x = x0; x < x0 + rw; ++x) ++ref[src.v[static_cast<size_t>(y * ss + x)]];
+      for (int64_t x = x0; x < x0 + rw; ++x) ++ref[src.buf.v[static_cast<size_t>(y * ss + x)]];
     if (std::memcmp(ref, hist, sizeof ref) != 0) __builtin_trap();
     const int32_t s1 = rvk_otsu_plane(src.ptr(), ss, w, h, rp, &a);
     const int32_t s2 = rvk_otsu_histogram(hist, &b);
     if (s1 != s2 || (s1 == RVK_OK && std::memcmp(&a, &b, a.struct_size) != 0)) __builtin_trap();
-  } else {
-    (void)rvk_otsu_plane(src.ptr(), ss, w, h, rp, &a);
+  } else if (rvk_otsu_plane(src.ptr(), ss, w, h, rp, &a) == RVK_OK && src.decoy) {
+    __builtin_trap();  // accepted a plane that cannot exist
   }
   // Half the inputs only: a large region's pair table (zeroed and summed per call, 256 KiB)
   // under coverage instrumentation costs milliseconds.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses with clang (library instrumented with ASan + UBSan), replays the
 # committed regression inputs and seed corpora (ctest), then runs every fuzzer for a bounded time.
-#   scripts/fuzz.sh [seconds-per-fuzzer]   (default 40; 7 fuzzers: about 5 minutes + the build)
+#   scripts/fuzz.sh [seconds-per-fuzzer]   (default 40; 10 fuzzers: about 7 minutes + the build)
 #   RVK_FUZZERS="fuzz_cns fuzz_hcl" scripts/fuzz.sh 600   (some fuzzers only, longer)
 # Crashes are written to build-fuzz/artifacts/<fuzzer>/ (the log to build-fuzz/logs/); minimise
 # one with  build-fuzz/fuzz/<fuzzer> -minimize_crash=1 -runs=100000 <crash>  and commit it under
