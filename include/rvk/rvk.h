@@ -689,8 +689,8 @@ typedef int32_t (*rvk_progress_fn)(void* user, double fraction);
  * [-61°, 61°]^3, i.e. within half a step of the grid): at most 1 in 20 000 such rotations has a
  * pattern outside the table, and that pattern is one sample from a table pattern. This is a
  * measured property, not a guarantee: c is not blurred.
- * Rounding: the function runs in the default floating-point mode whatever the caller's (it
- * saves and restores MXCSR on x86 in every thread it uses).
+ * Rounding: the function runs in the default floating-point environment whatever the
+ * caller's (see the top of this header; in every thread it uses).
  * This function allocates and starts threads (it is a table builder, not a per-frame kernel).
  * Errors: RVK_ERR_NULL_POINTER (table), RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_BAD_SIZE (texture
  * width/height < 1), RVK_ERR_NULL_POINTER (texture data), RVK_ERR_STRIDE_TOO_SMALL,
