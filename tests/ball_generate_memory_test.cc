@@ -12,6 +12,7 @@
 #include <string>
 
 #include "rvk/rvk.h"
+#include "tests/support/isa.h"
 
 namespace {
 
@@ -57,6 +58,8 @@ int64_t generation_peak_kib(const rvk_ball_grid& grid, int32_t threads) {
 
 TEST(BallGenerateMemory, BlurCacheStaysInsideItsBudget) {
   if (status_kib("VmHWM:") < 0) GTEST_SKIP() << "no /proc/self/status";
+  // Under qemu-user the resident memory is the emulator's, and 3.9 million rows take minutes.
+  if (rvk_test::kEmulated) GTEST_SKIP() << "emulated: measured natively";
   // 1400 x 1400 (a, b) values, one c, one blur pair off the grid: 3.9 million distinct rows.
   // Its rows alone (63 MB) fit 256 MiB, the whole cache (index, angle lists, rows: ~450 MB)
   // does not, so the rows must be recomputed instead of cached.

@@ -80,7 +80,8 @@ Inputs make_inputs() {
   std::mt19937_64 rng(16);
   std::uniform_real_distribution<double> ux(-20.0, kW + 20.0), uy(-20.0, kH + 20.0),
       ur(1.0, 60.0), tx(-2.0, 2.0), ty(-1.0, 1.5), tz(0.3, 6.0), tr(0.04, 0.2);
-  for (int i = 0; i < 20000; ++i) {
+  // 20 000 candidates of each model natively (the probe's count); fewer under emulation.
+  for (int i = 0; i < (rvk_test::kEmulated ? 2000 : 20000); ++i) {
     rvk_ball_candidate c;
     c.cx = ux(rng);
     c.cy = uy(rng);
