@@ -7,6 +7,12 @@
  *
  *  - Planes are (const) uint8_t* data, int64_t stride in bytes, int32_t width, int32_t height.
  *    stride >= width * bytes-per-pixel; strides are never negative. Any alignment.
+ *    A plane must be able to exist: its last byte, data + (height-1)*stride + width*bpp - 1,
+ *    must lie below the highest user-space address of the platform, else
+ *    RVK_ERR_SIZE_OVERFLOW (checked with the strides, before any overlap check). The bound:
+ *    x86-64 2^56 (5-level paging), or 2^47 on a processor without 5-level paging (no CPUID
+ *    LA57; detected once); AArch64 2^52; other targets the end of the pointer range. Pointer
+ *    tag bits the hardware ignores (AArch64 top byte, x86 LAM bits 62:57) are not counted.
  *  - Argument order: src, src_stride, width, height, [format], [params], then (dst, dst_stride)
  *    pairs. A kernel reads only bytes [row, row + width * bpp) of each of its height rows and
  *    writes only those bytes of its outputs: never a byte more, in either direction.
@@ -35,9 +41,12 @@
  *    caller's struct.
  *  - Re-entrant and thread-safe. Kernels do not allocate, start threads or keep state; the only
  *    global state is the one-time CPU detection and the ISA restriction (rvk_set_isa).
- *  - Floating-point environment: on x86 the SIMD paths set MXCSR to its default (round to
- *    nearest, no FTZ/DAZ) for the duration of a call and restore the caller's value, so results
- *    do not depend on the caller's rounding mode.
+ *  - Floating-point environment: every function that uses floating point (split, CNS, HCL
+ *    build and planes, the Otsu functions, the ball check, ball-table generation and load)
+ *    runs, checks included, in the default environment (round to nearest, exceptions masked,
+ *    no flush-to-zero / denormals-are-zero: MXCSR and the x87 control word on x86, FPCR on
+ *    AArch64) and restores the caller's on return, so results do not depend on the caller's
+ *    rounding mode or FTZ/DAZ setting. Threads the library starts do the same.
  *  - Only fixed-width integer types, double and plain structs cross this ABI; constants are
  *    #defined int32_t values.
  */
@@ -70,7 +79,7 @@ extern "C" {
 #define RVK_ERR_BAD_SIZE (-2)           /* width or height <= 0, or a count out of range */
 #define RVK_ERR_STRIDE_TOO_SMALL (-3)   /* stride < width * bytes per pixel (or negative) */
 #define RVK_ERR_ODD_WIDTH (-4)          /* width must be even (4:2:2 input) */
-#define RVK_ERR_SIZE_OVERFLOW (-5)      /* (height-1)*stride + width*bpp does not fit the address space */
+#define RVK_ERR_SIZE_OVERFLOW (-5)      /* (height-1)*stride + width*bpp does not fit the user address space */
 #define RVK_ERR_BAD_PARAM (-6)          /* a parameter is out of its documented range */
 #define RVK_ERR_BAD_STRUCT_SIZE (-7)    /* struct_size is not one this library accepts */
 #define RVK_ERR_CORRUPT_DATA (-8)       /* serialized data fails its checksum or is malformed */
@@ -452,6 +461,11 @@ RVK_API int32_t rvk_hcl_table_save(const rvk_hcl_classes* classes, int32_t bits_
  * before anything is written; every output is NULL-able: all NULL just verifies; table NULL
  * gives the bit widths (and class set) so the caller can size the table, then call again.
  * bytes must be exactly the saved size (trailing bytes are an error).
+ * "Every field" means: only what rvk_hcl_table_save can write is accepted (bit widths 1 ... 8
+ * with sum <= 24, cell count 2^sum, class count <= 15, each class as rvk_hcl_table_build
+ * accepts it, unused entries and reserved bytes zero, every cell <= 15).
+ * The CRC-32 is an integrity check, not authenticity: a forged table with a valid checksum and
+ * fields in range is accepted by design.
  * Errors: RVK_ERR_NULL_POINTER (buf), RVK_ERR_INCOMPATIBLE_DATA (not starting with "RVKHCL",
  * or another format version), RVK_ERR_CORRUPT_DATA (bytes <= 0, truncated, wrong length,
  * checksum mismatch, a field out of range), RVK_ERR_BAD_STRUCT_SIZE (classes->struct_size),
@@ -752,7 +766,11 @@ typedef int32_t (*rvk_progress_fn)(void* user, double fraction);
  * Verified (tests/ball_table_generate_test.cc, bench/ball_table_bench.cc) on B-Human's texture:
  * the 1° preset gives exactly 4604 patterns, the 2016 preset 9608, both the reference's sets.
  * Speed: the row kernel runs 2 (portable, SSE2) or 4 (avx2) c values per vector; blur rows of
- * each distinct (a + da, b + db) pair are computed once and reused when they fit 256 MiB; on a
+ * each distinct (a + da, b + db) pair are computed once and reused when the whole cache (rows,
+ * their index and angle lists: at most (1 + blur_count) * na * nb * (100 + 4 * nc') bytes,
+ * nc' = nc rounded up to a multiple of 4) fits 256 MiB, else recomputed per use. Memory
+ * besides the cache: 128 KiB per thread, 8 * nc' bytes per thread, 16 * nc' bytes, a copy of
+ * the texture at one byte per texel, and the grid's axis values; on a
  * texture grid without blur that is a full circle on every axis (like the 1° preset) only
  * |b| <= 90° is generated, since Rx(a+180°)·Ry(180°-b)·Rz(c+180°) is the same rotation: a
  * rotation's twin is evaluated (exactly) only when one of its samples was near a cell edge or a
@@ -761,8 +779,8 @@ typedef int32_t (*rvk_progress_fn)(void* user, double fraction);
  * [-61°, 61°]^3, i.e. within half a step of the grid): at most 1 in 20 000 such rotations has a
  * pattern outside the table, and that pattern is one sample from a table pattern. This is a
  * measured property, not a guarantee: c is not blurred.
- * Rounding: the function runs in the default floating-point mode whatever the caller's (it
- * saves and restores MXCSR on x86 in every thread it uses).
+ * Rounding: the function runs in the default floating-point environment whatever the
+ * caller's (see the top of this header; in every thread it uses).
  * This function allocates and starts threads (it is a table builder, not a per-frame kernel).
  * Errors: RVK_ERR_NULL_POINTER (table), RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_BAD_SIZE (texture
  * width/height < 1), RVK_ERR_NULL_POINTER (texture data), RVK_ERR_STRIDE_TOO_SMALL,
@@ -813,10 +831,21 @@ RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_ta
  * (RVK_ERR_INCOMPATIBLE_DATA: not an rvk ball table, or another format version); exactly
  * RVK_BALL_TABLE_BYTES bytes, the checksum, the header size (RVK_ERR_CORRUPT_DATA); sample
  * count, bit order and sample hash (RVK_ERR_INCOMPATIBLE_DATA: a table made for other sample
- * points); pattern count == population of the set, surface kind, blur count, reserved == 0,
- * finite grid values, texture fields consistent with the surface kind (RVK_ERR_CORRUPT_DATA).
+ * points); pattern count == population of the set, reserved == 0 and every parameter field
+ * one that this library's writer can produce (RVK_ERR_CORRUPT_DATA), by surface kind:
+ *   NONE: no pattern, texture fields and the whole grid (bytes 56 ... 647) zero;
+ *   PROCEDURAL: >= 1 pattern, texture fields zero, a grid rvk_ball_table_generate accepts
+ *     (its limits above: blur_count 0 ... 32, finite, |angle| <= 3600, 0 < step, min <= max,
+ *     n <= 100000 per axis, <= 2^40 rotations) with the offsets beyond blur_count zero;
+ *   TEXTURE: as PROCEDURAL, with texture width and height in 1 ... 2^24;
+ *   EDITED: >= 1 pattern and either no texture fields and no grid (patterns inserted into an
+ *     empty table) or the fields of a PROCEDURAL or TEXTURE table (inserted after generation).
  * A buffer shorter than 8 bytes, or shorter than 24 with the right magic, is CORRUPT. On any
- * error the destination table is unchanged. */
+ * error the destination table is unchanged.
+ * The checksum is an integrity check (it catches truncation, bit rot and editing accidents),
+ * not authenticity: anyone can write a table with a valid checksum, and a forged table whose
+ * fields are all in range is accepted by design. Load tables only from sources you trust as
+ * much as the code that uses them. */
 #define RVK_BALL_TABLE_BYTES 131728
 
 /* Writes the table (RVK_BALL_TABLE_BYTES bytes) into buf and sets *written to that size.
@@ -831,8 +860,19 @@ RVK_API int32_t rvk_ball_table_save(const rvk_ball_table* table, uint8_t* buf, i
  * table object), RVK_ERR_CORRUPT_DATA, RVK_ERR_INCOMPATIBLE_DATA (see the format). Extra bytes
  * after the table are refused (CORRUPT). */
 RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, int64_t bytes);
-/* The same through a file (written whole, via a temporary "<path>.tmp" renamed over path).
- * Errors: as above, RVK_ERR_IO (cannot open/read/write/rename). */
+/* The same through a file.
+ * save_file writes the whole table into a new temporary file in path's directory (a unique
+ * name ".rvk-tmp-<pid>-<n>-<random>", created exclusively and never through a symlink), fsyncs
+ * it and renames it over path: readers see the old file or the new one, never a part;
+ * concurrent saves to one path each succeed (the last rename wins); a symlink at path is
+ * replaced itself (its target is not written). On a failure only that temporary is removed:
+ * the library never removes or truncates a file it did not create. The new file gets mode
+ * 0666 & ~umask.
+ * load_file opens path without blocking and reads it only if it is a regular file (a FIFO,
+ * device, directory or socket is RVK_ERR_IO, at once); at most RVK_BALL_TABLE_BYTES + 1
+ * bytes are read.
+ * Errors: as above, RVK_ERR_IO (cannot create/open/read/write/fsync/rename, not a regular
+ * file; also an empty path), RVK_ERR_OUT_OF_MEMORY. */
 RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char* path);
 RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path);
 

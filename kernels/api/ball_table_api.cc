@@ -3,15 +3,14 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <string>
 #include <new>
 
 #include <memory>
 #include <thread>
 
 #include "kernels/api/error_detail.h"
+#include "kernels/api/file_io.h"
 #include "kernels/api/validate.h"
 #include "kernels/ball/format.h"
 #include "kernels/ball/generate.h"
@@ -36,24 +35,8 @@ bool overlaps(const void* a, size_t na, const void* b, size_t nb) {
 // Validates a grid (already read with defaults) and fills the job's axes and blur lists.
 int32_t grid_to_job(const rvk_ball_grid& g, rvk::ball::GenerateJob* job) {
   const double* axes[3] = {&g.a_min_deg, &g.b_min_deg, &g.c_min_deg};
-  if (g.blur_count < 0 || g.blur_count > RVK_BALL_MAX_BLUR) return RVK_ERR_BAD_PARAM;
-  double total = 1.0 + g.blur_count;
+  if (!rvk::ball::grid_valid(g)) return RVK_ERR_BAD_PARAM;
   std::vector<double>* out[3] = {&job->a, &job->b, &job->c};
-  for (int k = 0; k < 3; ++k) {
-    const double mn = axes[k][0], mx = axes[k][1], step = axes[k][2];
-    if (!std::isfinite(mn) || !std::isfinite(mx) || !std::isfinite(step)) return RVK_ERR_BAD_PARAM;
-    if (std::fabs(mn) > 3600 || std::fabs(mx) > 3600 || !(step > 0) || step > 7200 || mn > mx)
-      return RVK_ERR_BAD_PARAM;
-    const double n = std::floor((mx - mn) / step + 1e-9) + 1;
-    if (n > 100000) return RVK_ERR_BAD_PARAM;
-    total *= n;
-  }
-  if (total > 1099511627776.0) return RVK_ERR_BAD_PARAM;  // 2^40 rotations
-  for (int k = 0; k < g.blur_count; ++k) {
-    if (!std::isfinite(g.blur_da_deg[k]) || !std::isfinite(g.blur_db_deg[k]) ||
-        std::fabs(g.blur_da_deg[k]) > 3600 || std::fabs(g.blur_db_deg[k]) > 3600)
-      return RVK_ERR_BAD_PARAM;
-  }
   try {
     for (int k = 0; k < 3; ++k) *out[k] = rvk::ball::grid_axis(axes[k][0], axes[k][1], axes[k][2]);
     job->blur_da.assign(g.blur_da_deg, g.blur_da_deg + g.blur_count);
@@ -199,6 +182,7 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
   using namespace rvk;
   detail_begin("rvk_ball_table_generate");
   if (!table) return fail(RVK_ERR_NULL_POINTER, "table is NULL");
+  ScopedDefaultFloatEnv fenv;  // the grid checks and axis values too (the workers hold their own)
   rvk_ball_texture tex;
   std::memset(&tex, 0, sizeof tex);
   tex.struct_size = sizeof tex;
@@ -301,29 +285,7 @@ RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[rvk::ball::kTableBytes]);
   if (!buf) return RVK_ERR_OUT_OF_MEMORY;
   rvk::ball::serialize(*table, buf.get());
-  std::string tmp;
-  try {
-    tmp = std::string(path) + ".tmp";
-  } catch (const std::bad_alloc&) {
-    return RVK_ERR_OUT_OF_MEMORY;
-  }
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return rvk::fail_io("create", tmp.c_str(), errno);
-  const size_t n = static_cast<size_t>(rvk::ball::kTableBytes);
-  const bool ok = std::fwrite(buf.get(), 1, n, f) == n;
-  int err = ok ? 0 : errno;
-  const bool closed = std::fclose(f) == 0;
-  if (!err && !closed) err = errno;
-  if (err) {
-    std::remove(tmp.c_str());
-    return rvk::fail_io("write", tmp.c_str(), err);
-  }
-  if (std::rename(tmp.c_str(), path) != 0) {
-    err = errno;
-    std::remove(tmp.c_str());
-    return rvk::fail_io("rename the written file over", path, err);
-  }
-  return RVK_OK;
+  return rvk::write_file_atomic(path, buf.get(), static_cast<size_t>(rvk::ball::kTableBytes));
 }
 
 RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path) {
@@ -332,13 +294,9 @@ RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path
   const size_t cap = static_cast<size_t>(rvk::ball::kTableBytes) + 1;  // +1: detect longer files
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[cap]);
   if (!buf) return RVK_ERR_OUT_OF_MEMORY;
-  std::FILE* f = std::fopen(path, "rb");
-  if (!f) return rvk::fail_io("open", path, errno);
-  const size_t n = std::fread(buf.get(), 1, cap, f);
-  const bool err = std::ferror(f) != 0;
-  const int read_errno = errno;
-  std::fclose(f);
-  if (err) return rvk::fail_io("read", path, read_errno);
+  size_t n = 0;
+  const int32_t st = rvk::read_regular_file(path, buf.get(), cap, &n);
+  if (st != RVK_OK) return st;
   return rvk::ball::deserialize(buf.get(), static_cast<int64_t>(n), table);
 }
 

@@ -153,6 +153,7 @@ RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t wi
 RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* result) {
   using namespace rvk;
   detail_begin("rvk_otsu_histogram");
+  ScopedDefaultFloatEnv fenv;  // the means: correctly rounded in the default mode
   if (!hist || !result) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", hist ? "result" : "hist");
   uint64_t total = 0;
   for (int v = 0; v < 256; ++v) total += hist[v];
@@ -171,6 +172,7 @@ RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t w
                                int32_t height, const rvk_rect* rect, rvk_otsu_result* result) {
   using namespace rvk;
   detail_begin("rvk_otsu_plane");
+  ScopedDefaultFloatEnv fenv;
   if (!src || !result) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", src ? "result" : "src");
   Region r;
   int32_t st = check_region(src, src_stride, width, height, rect, &r);
@@ -212,6 +214,7 @@ RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stri
                                             int64_t scratch_bytes) {
   using namespace rvk;
   detail_begin("rvk_otsu_plane_with_scratch");
+  ScopedDefaultFloatEnv fenv;
   if (!src || !result || !scratch)
     return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !result ? "result" : "scratch");
   Region r;
@@ -231,6 +234,7 @@ RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stri
 RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu_result* result) {
   using namespace rvk;
   detail_begin("rvk_otsu_samples");
+  ScopedDefaultFloatEnv fenv;
   if (!result || (!samples && count != 0))
     return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !result ? "result" : "samples (with count > 0)");
   if (count < 0) return fail(RVK_ERR_BAD_SIZE, "count = %d, allowed >= 0", count);

@@ -49,6 +49,22 @@ uint32_t detect_cpu() { return RVK_ISA_PORTABLE | RVK_ISA_NEON; }
 uint32_t detect_cpu() { return RVK_ISA_PORTABLE; }
 #endif
 
+// The end of the user address space (see dispatch.h). x86-64: 2^56 (5-level paging), lowered to
+// 2^47 when the processor has no 5-level paging (CPUID.(EAX=7,ECX=0):ECX[16], LA57), since no
+// canonical user address can lie above 2^47 then.
+uintptr_t detect_address_end() {
+#if defined(__x86_64__)
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  if (__get_cpuid(0, &eax, &ebx, &ecx, &edx) && eax >= 7) {
+    __cpuid_count(7, 0, eax, ebx, ecx, edx);
+    if (!((ecx >> 16) & 1)) return uintptr_t{1} << 47;
+  }
+  return kUserAddressEnd;
+#else
+  return kUserAddressEnd;
+#endif
+}
+
 int32_t parse_isa_name(const char* s) {
   if (!s) return RVK_ISA_AUTO;
   if (!std::strcmp(s, "portable")) return RVK_ISA_PORTABLE;
@@ -61,7 +77,11 @@ int32_t parse_isa_name(const char* s) {
 struct State {
   uint32_t supported;
   std::atomic<int32_t> limit;
-  State() : supported(detect_cpu() & compiled_isas()), limit(RVK_ISA_AUTO) {
+  uintptr_t address_end;
+  State()
+      : supported(detect_cpu() & compiled_isas()),
+        limit(RVK_ISA_AUTO),
+        address_end(detect_address_end()) {
     const int32_t env = parse_isa_name(std::getenv("RVK_ISA"));
     if (env != RVK_ISA_AUTO && (supported & static_cast<uint32_t>(env))) limit.store(env);
   }
@@ -89,6 +109,8 @@ uint32_t compiled_isas() {
 }
 
 uint32_t supported_isas() { return state().supported; }
+
+uintptr_t user_address_end() { return state().address_end; }
 
 int32_t isa_limit() { return state().limit.load(std::memory_order_relaxed); }
 
@@ -127,26 +149,41 @@ int32_t pick_isa(uint32_t kernel_paths) {
 }
 
 #if defined(RVK_DISPATCH_X86)
+// MXCSR (SSE: every float and double operation of an x86-64 build) and the x87 control word
+// (long double, and any libm code that uses the x87 unit): both to their power-on defaults,
+// 0x1F80 (round to nearest, exceptions masked, no FTZ/DAZ) and 0x037F (round to nearest,
+// 64-bit precision, exceptions masked). Each register is written only when it differs.
 ScopedDefaultFloatEnv::ScopedDefaultFloatEnv() {
   uint32_t csr = 0;
+  uint16_t cw = 0;
   __asm__ volatile("stmxcsr %0" : "=m"(csr));
-  saved_ = csr;
+  __asm__ volatile("fnstcw %0" : "=m"(cw));
+  saved_ = csr | static_cast<uint64_t>(cw) << 32;
   if (csr != 0x1F80u) {
     uint32_t def = 0x1F80u;
     __asm__ volatile("ldmxcsr %0" : : "m"(def));
   }
+  if (cw != 0x037Fu) {
+    uint16_t def = 0x037Fu;
+    __asm__ volatile("fldcw %0" : : "m"(def));
+  }
 }
 ScopedDefaultFloatEnv::~ScopedDefaultFloatEnv() {
   uint32_t csr = static_cast<uint32_t>(saved_);
+  uint16_t cw = static_cast<uint16_t>(saved_ >> 32);
   if (csr != 0x1F80u) __asm__ volatile("ldmxcsr %0" : : "m"(csr));
+  if (cw != 0x037Fu) __asm__ volatile("fldcw %0" : : "m"(cw));
 }
 #elif defined(__aarch64__)
 ScopedDefaultFloatEnv::ScopedDefaultFloatEnv() {
   uint64_t fpcr = 0;
   __asm__ volatile("mrs %0, fpcr" : "=r"(fpcr));
   saved_ = fpcr;
-  // Default: round to nearest (RMode 0), no flush-to-zero (FZ, bit 24), no default NaN.
-  const uint64_t def = fpcr & ~((3ull << 22) | (1ull << 24) | (1ull << 25));
+  // Default: round to nearest (RMode, bits 23:22), no flush-to-zero (FZ, bit 24; FZ16, bit 19),
+  // no default NaN (DN, bit 25), no FEAT_AFP alternate handling (FIZ, AH, NEP: bits 0 ... 2;
+  // RES0, so already clear, on processors without it).
+  const uint64_t def =
+      fpcr & ~((3ull << 22) | (1ull << 24) | (1ull << 25) | (1ull << 19) | 7ull);
   if (def != fpcr) __asm__ volatile("msr fpcr, %0" : : "r"(def));
 }
 ScopedDefaultFloatEnv::~ScopedDefaultFloatEnv() {

@@ -333,7 +333,8 @@ class BallTable:
         return buf.raw[:written.value]
 
     def save_file(self, path):
-        """save() into a file (written whole via "<path>.tmp", renamed over path)."""
+        """save() into a file (rvk_ball_table_save_file: written whole through a unique
+        temporary in path's directory, fsync'ed and renamed over path)."""
         check(lib.rvk_ball_table_save_file(self, os.fsencode(path)), "rvk_ball_table_save_file")
 
     def insert(self, pattern):

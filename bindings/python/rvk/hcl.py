@@ -14,6 +14,7 @@ allocates) and applied per frame (rvk_hcl_apply: one byte look-up per pixel).
 
 import ctypes
 import os
+import tempfile
 import operator
 from collections.abc import Mapping
 
@@ -137,6 +138,20 @@ def _new_cells(n):
     return b, ctypes.addressof((ctypes.c_char * n).from_buffer(b))
 
 
+
+def _umask():
+    """The process's umask without changing it (os.umask would, for every thread): Linux's
+    /proc/self/status; 0o022 where that is not readable."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    return 0o022
+
+
 class HclTable:
     """An HCL class table: 2^(bits_y + bits_u + bits_v) cells of one class id each, the bit
     widths, and the class set it was built from (or loaded with). Immutable: build() and load()
@@ -221,13 +236,27 @@ class HclTable:
         return cls.load(data)
 
     def save_file(self, path):
-        """save() into a file, written whole via "<path>.tmp" and renamed over path (as
-        BallTable.save_file), so a reader never sees half a table."""
+        """save() into a file, as BallTable.save_file writes: through a new, uniquely named
+        temporary in path's directory (created exclusively, so never through a planted file or
+        symlink), fsync'ed and renamed over path, so a reader never sees half a table; on a
+        failure only that temporary is removed."""
         path = os.fspath(path)
-        tmp = path + ".tmp"
-        with open(tmp, "wb") as f:
-            f.write(self.save())
-        os.replace(tmp, path)
+        data = self.save()
+        folder = os.path.dirname(path) or "."
+        fd, tmp = tempfile.mkstemp(prefix=".rvk-tmp-", dir=folder)
+        try:
+            with os.fdopen(fd, "wb") as f:
+                f.write(data)
+                f.flush()
+                os.fsync(f.fileno())
+            os.chmod(tmp, 0o666 & ~_umask())
+            os.replace(tmp, path)
+        except BaseException:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+            raise
 
     def save(self):
         """The table, its bit widths and class set in rvk's versioned, CRC-checked format

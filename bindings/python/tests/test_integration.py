@@ -105,3 +105,21 @@ def test_hcl_file_round_trip_and_default_classes(tmp_path):
 def test_ball_table_missing_file_is_file_not_found(tmp_path):
     with pytest.raises(FileNotFoundError):
         rvk.BallTable.load_file(tmp_path / "missing.rvkball")
+
+
+def test_hcl_save_file_never_writes_through_a_planted_tmp(tmp_path):
+    # issue 16 item 3, the Python side: a symlink planted at <path>.tmp is neither followed
+    # nor removed, nothing but path is left behind, and the mode is the umask's.
+    t = rvk.HclTable.build(bits=(3, 3, 3))
+    victim = tmp_path / "victim"
+    victim.write_bytes(b"keep me")
+    p = tmp_path / "t.rvkhcl"
+    os.symlink(victim, str(p) + ".tmp")
+    t.save_file(p)
+    assert victim.read_bytes() == b"keep me"
+    assert os.path.islink(str(p) + ".tmp")
+    assert sorted(os.listdir(tmp_path)) == ["t.rvkhcl", "t.rvkhcl.tmp", "victim"]
+    assert rvk.HclTable.load_file(p) == t
+    mask = os.umask(0)
+    os.umask(mask)
+    assert os.stat(p).st_mode & 0o777 == 0o666 & ~mask
