@@ -925,6 +925,287 @@ RVK_API int32_t rvk_ball_check_camera_batch(const uint8_t* gray, int64_t stride,
 RVK_API int32_t rvk_render_demo_frame(int32_t width, int32_t height, uint8_t* dst,
                                       int64_t dst_stride);
 
+
+/* ============================================================================================
+ * §7 Ball contour fit and one-call ball detection
+ * ============================================================================================
+ *
+ * A ball candidate from a detector's scan (a rough centre and size) is rarely centred on the
+ * ball. The fit finds the circle whose outline best matches the CNS edges (§3) around it; the
+ * detection runs CNS on just the pixels the fit needs, the fit, and the ball check (§5) at the
+ * fitted circle. Integer arithmetic only: every ISA path gives identical results. (The method
+ * follows B-Human's contour matcher; their saturation and rounding quirks are not reproduced.)
+ *
+ * Coded contour: K points (ox, oy, nx, ny), integer offsets from the centre and normals with
+ * |nx| + |ny| <= 128.
+ * Response of a contour at an integer centre p on a CNS image (gx = byte 2x - 128, gy = byte
+ * 2x+1 - 128 of a CNS row; pixels outside the image read as gx = gy = 0):
+ *   v_k  = gx(p + o_k) * nx_k + gy(p + o_k) * ny_k                (|v_k| <= 16 256)
+ *   R(p) = sum_k floor(v_k^2 / 65536)                              (each term <= 4 032)
+ *   D    = sum_k floor((nx_k^2 + ny_k^2) / 4)
+ *   Q(p) = min(65535, floor(65535 * R(p) / D))                     (the response, 0 ... 65535)
+ * Q/65535 is about the mean of (g . n^)^2 / 128^2 along the outline, so B-Human's thresholds
+ * 0.25 / 0.55 carry over as Q = 16384 / 36044. A perfect step edge of height h >> sigma under
+ * the whole outline gives about (104.5/128)^2 = 0.67, i.e. Q ~ 43 700.
+ *
+ * Circle contour C(r), integer radius 2 <= r <= 512 (image model):
+ *   K(r) = 16 for r < 6, 32 for r < 12, 64 otherwise; point k uses j = k*64/K;
+ *   T[j] = round(16384 cos(2 pi j / 64)) as the SPEC's literal integers (16384, 16305, 16069,
+ *   15679, 15137, 14449, 13623, 12665, 11585, 10394, 9102, 7723, 6270, 4756, 3196, 1606, 0 for
+ *   j = 0 ... 16, signs following cosine), S[j] = T[(j + 48) mod 64] (sine);
+ *   rnd(a) = sign(a) * ((|a| + 8192) >> 14) (halves away from zero);
+ *   ox = rnd(r*T[j]), oy = rnd(r*S[j]) (y grows downwards), nx = rnd(90*T[j]), ny = rnd(90*S[j]).
+ *   So max |nx| + |ny| = 128, D = 32 380 / 64 764 / 129 572 for K = 16 / 32 / 64.
+ *
+ * Search: Q for every radius r = radius_min ... radius_max and every centre (x0 + dx, y0 + dy),
+ * dx, dy in [-S, S] (S = half_window); the best is the maximum Q, ties to the smallest r, then
+ * the smallest dy, then the smallest dx.
+ * Refinement (sub-pixel, integer): at the best (x*, y*, r*) with response q0, per axis x, y, r,
+ * q- and q+ are the responses one step below and above, measured (outside the window if need
+ * be; an r step outside [2, 512] gives delta_r = 0; the x and y steps use C(r*)).
+ * den = q- - 2*q0 + q+; if den < 0, delta = round(8 * (q- - q+) / den) (exact rational, halves
+ * away from zero) clamped to [-8, 8], else delta = 0. Result in 1/16 px: x16 = 16*x* + delta_x,
+ * y16 = 16*y* + delta_y, radius16 = 16*r* + delta_r; and q0 (the response measured at the
+ * integer best, no interpolated score).
+ *
+ * Q grid (optional output): Q of every evaluated (r, dy, dx) as uint16, r-major, then dy, then
+ * dx: grid[((r - radius_min) * (2S+1) + (dy + S)) * (2S+1) + (dx + S)];
+ * (radius_max - radius_min + 1) * (2S+1)^2 entries (rvk_ball_fit_grid_count).
+ *
+ * ISA: the response row runs on RVK_KERNEL_BALL_FIT's path (portable, SSSE3 pmaddubsw on the
+ * CNS bytes with a normal pair, then - 128 (nx + ny), pmulhw(v, v) = floor(v^2 / 65536) exactly;
+ * AVX2 the same on 16 centres; NEON widening multiplies); every path gives the same R.
+ * Every function below: no allocation, no state, thread-safe; reads only the CNS pixels inside
+ * the image (whole pixels); nothing written on an error.
+ */
+
+#define RVK_KERNEL_BALL_FIT 9 /* rvk_ball_fit*, rvk_contour_fit, the fit of rvk_ball_detect */
+
+/* Limits of the fit. */
+#define RVK_BALL_FIT_MIN_RADIUS 2
+#define RVK_BALL_FIT_MAX_RADIUS 512
+#define RVK_BALL_FIT_MAX_HALF_WINDOW 255
+#define RVK_CONTOUR_MAX_POINTS 4096
+#define RVK_BALL_FIT_MAX_COORD 16777216 /* |x0|, |y0| of a candidate centre (2^24) */
+
+/* An image-model fit candidate (plain data, used in arrays like rvk_rect: no struct_size).
+ * 2 <= radius_min <= radius_max <= 512, 0 <= half_window <= 255, |x|, |y| <= 2^24; the centre
+ * may lie outside the image (pixels outside read as 0). */
+typedef struct rvk_ball_fit_candidate {
+  int32_t x, y;                   /* candidate centre (x0, y0), integer pixels */
+  int32_t radius_min, radius_max; /* searched radii, pixels, step 1 */
+  int32_t half_window;            /* S: centres x0 - S ... x0 + S, y0 - S ... y0 + S */
+} rvk_ball_fit_candidate;
+
+/* The outcome of one fit. The caller sets struct_size (a multiple of 4 in
+ * [4, sizeof(rvk_ball_fit_result)]); the library writes bytes [4, struct_size) only.
+ * Camera model (rvk_ball_fit_camera): radius / radius16 are the distance step s (see there). */
+typedef struct rvk_ball_fit_result {
+  uint32_t struct_size; /* set by the caller: sizeof(rvk_ball_fit_result) */
+  int32_t x, y;         /* integer best centre x*, y* */
+  int32_t radius;       /* integer best radius r* (camera model: the best step s*) */
+  int32_t x16, y16;     /* refined centre, 1/16 px: 16 x* + delta_x, 16 y* + delta_y */
+  int32_t radius16;     /* refined radius, 1/16 px: 16 r* + delta_r (camera: 16 s* + delta_s) */
+  int32_t response;     /* Q at the integer best, 0 ... 65535 */
+} rvk_ball_fit_result;
+
+/* *count = (radius_max - radius_min + 1) * (2 * half_window + 1)^2, the Q grid entries of
+ * rvk_ball_fit for this candidate (at most 511 * 511 * 511).
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_PARAM (candidate outside its limits). */
+RVK_API int32_t rvk_ball_fit_grid_count(const rvk_ball_fit_candidate* candidate, int64_t* count);
+
+/* Fits C(r) around one candidate on a CNS image the caller computed (rvk_cns or rvk_cns_rois
+ * over at least the pixels the search reads: x0 - S - 1 - radius_max ... x0 + S + 1 + radius_max,
+ * likewise in y; pixels outside the image read as 0, CNS bytes of other pixels are read as they
+ * are). cns: 2 bytes per pixel, cns_stride >= 2 * width. grid NULL-able (then grid_count is
+ * ignored), else it receives the Q grid above and grid_count must be >= rvk_ball_fit_grid_count.
+ * Errors, in this order: RVK_ERR_NULL_POINTER (cns, candidate, result), RVK_ERR_BAD_SIZE
+ * (width or height <= 0), RVK_ERR_STRIDE_TOO_SMALL, RVK_ERR_SIZE_OVERFLOW,
+ * RVK_ERR_BAD_STRUCT_SIZE (result), RVK_ERR_BAD_PARAM (candidate), RVK_ERR_BUFFER_TOO_SMALL
+ * (grid_count), RVK_ERR_OVERLAP (result or grid overlaps the CNS plane, the candidate or each
+ * other). */
+RVK_API int32_t rvk_ball_fit(const uint8_t* cns, int64_t cns_stride, int32_t width, int32_t height,
+                             const rvk_ball_fit_candidate* candidate, rvk_ball_fit_result* result,
+                             uint16_t* grid, int64_t grid_count);
+
+/* The same for count candidates (no grid): results[k] is exactly rvk_ball_fit of candidates[k].
+ * The results array holds count elements of results[0].struct_size bytes each; count == 0 is
+ * OK and touches nothing (candidates and results may then be NULL). Every candidate is
+ * validated before anything is written. Errors: as rvk_ball_fit, plus RVK_ERR_BAD_SIZE
+ * (count < 0), RVK_ERR_SIZE_OVERFLOW (the results array does not fit the address space). */
+RVK_API int32_t rvk_ball_fit_batch(const uint8_t* cns, int64_t cns_stride, int32_t width,
+                                   int32_t height, const rvk_ball_fit_candidate* candidates,
+                                   int32_t count, rvk_ball_fit_result* results);
+
+/* A caller's coded contour (its own model): count points, offsets[2k] = ox_k, offsets[2k+1] =
+ * oy_k, normals[2k] = nx_k, normals[2k+1] = ny_k. Searched like C(r) above at the centres
+ * (x0 + dx, y0 + dy), dx, dy in [-half_window, half_window], without a radius axis: result->x,
+ * y, x16, y16 and response as above, radius = radius16 = 0 (no r refinement). half_window 0
+ * gives the response at (x0, y0) alone (and its x / y refinement). grid NULL-able: (2S+1)^2
+ * entries, dy-major. Bounds (RVK_ERR_BAD_PARAM otherwise): 1 <= count <= RVK_CONTOUR_MAX_POINTS,
+ * |nx| + |ny| <= 128 for every point, D >= 1 (some normal with nx^2 + ny^2 >= 4), offsets any
+ * int16, 0 <= half_window <= 255, |x0|, |y0| <= 2^24.
+ * Errors, in this order: RVK_ERR_NULL_POINTER (cns, offsets, normals, result), RVK_ERR_BAD_SIZE
+ * (width or height <= 0, count < 1 or > RVK_CONTOUR_MAX_POINTS), RVK_ERR_STRIDE_TOO_SMALL,
+ * RVK_ERR_SIZE_OVERFLOW, RVK_ERR_BAD_STRUCT_SIZE (result), RVK_ERR_BAD_PARAM (the bounds),
+ * RVK_ERR_BUFFER_TOO_SMALL (grid_count < (2S+1)^2), RVK_ERR_OVERLAP (result or grid overlaps an
+ * input or each other). */
+RVK_API int32_t rvk_contour_fit(const uint8_t* cns, int64_t cns_stride, int32_t width,
+                                int32_t height, const int16_t* offsets, const int8_t* normals,
+                                int32_t count, int32_t x0, int32_t y0, int32_t half_window,
+                                rvk_ball_fit_result* result, uint16_t* grid, int64_t grid_count);
+
+/* ---- Camera-model fit (SPEC §7, second step) -----------------------------------------------
+ *
+ * The ball (radius rho) centred at P = (x, y, z) in camera coordinates (rvk_ball_candidate_3d,
+ * rvk_camera's pinhole model of §5; all arithmetic IEEE double, only + - * / sqrt, evaluated as
+ * written, no contraction: identical everywhere). Requires P.z > rho (the whole ball in front).
+ *   rho_img = fx * rho / sqrt(|P|^2 - rho^2)        (the projected radius of a ball on the axis)
+ *   (X0, Y0) = (floor(fx * (P.x/P.z) + cx + 0.5), floor(fy * (P.y/P.z) + cy + 0.5)), the rounded
+ *     projection of P: the search centre of every step.
+ * Distance step s (integer, step_min ... step_max): P_s = P * (1 + s / rho_img) (per component;
+ * s > 0 moves the ball away, about 1 px less image radius per step). Its contour:
+ *   L2 = |P_s|^2, f = 1 - rho^2 / L2, rim centre C = P_s * f, rim radius a = rho * sqrt(f);
+ *   p = P_s / sqrt(L2); u = e_x - p.x * p (camera x made orthogonal to P_s), u /= |u|;
+ *   v = p x u (for P on the optical axis: u = x, v = y, as the image model);
+ *   K = K(floor(fx * rho / sqrt(L2 - rho^2) + 0.5)) by the rule of C(r) (that rounded image
+ *   radius must lie in [2, 512]); rim point k = C + a * (T[j] * u + S[j] * v) / 16384, j = k*64/K;
+ *   projected: q_k = (fx * (Q.x/Q.z) + cx, fy * (Q.y/Q.z) + cy);
+ *   normal: n = perpendicular (d.y, -d.x) of d = q_{k+1} - q_{k-1} (indices mod K), negated if
+ *   n . (q_k - q_P) < 0 (q_P the unrounded projection of P: pointing away from the centre),
+ *   nx, ny = round(90 * n / |n|) (halves away from zero);
+ *   offsets ox = floor((q_k.x - X0) + 0.5), oy = floor((q_k.y - Y0) + 0.5) (|.| <= 8192).
+ * Search and refinement as above over (s, dy, dx) with the one contour per step shifted in the
+ * image (ties to the smallest s, then dy, then dx); delta_s = 0 when s* - 1 or s* + 1 lies
+ * outside [step_min, step_max] (those contours are not built). Result: x, y = (X0 + dx*, Y0 + dy*),
+ * radius = s*, radius16 = 16 s* + delta_s. The refined ball: image shift (x16/16 - X0, y16/16 -
+ * Y0) of the projection, distance P * (1 + (radius16/16) / rho_img).
+ * (B-Human searches 6 px steps, then 3 px in the refinement; here the steps are 1 px.)
+ */
+typedef struct rvk_ball_fit_camera_params {
+  uint32_t struct_size; /* sizeof(rvk_ball_fit_camera_params) */
+  int32_t half_window;  /* S, 0 ... 255, default 4 */
+  int32_t step_min;     /* default -3 */
+  int32_t step_max;     /* default 3; step_min <= step_max, step_max - step_min <= 63 */
+} rvk_ball_fit_camera_params;
+
+/* Sets the fields inside params->struct_size (set by the caller) to the defaults above.
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_STRUCT_SIZE. */
+RVK_API int32_t rvk_ball_fit_camera_params_default(rvk_ball_fit_camera_params* params);
+
+/* Camera-model fit of one candidate on a caller's CNS image. params NULL = defaults. grid
+ * NULL-able: (step_max - step_min + 1) * (2S+1)^2 entries, step-major, then dy, then dx.
+ * Errors, in this order: RVK_ERR_NULL_POINTER (cns, camera, candidate, result),
+ * RVK_ERR_BAD_SIZE, RVK_ERR_STRIDE_TOO_SMALL, RVK_ERR_SIZE_OVERFLOW, RVK_ERR_BAD_STRUCT_SIZE
+ * (camera != sizeof(rvk_camera), params, result), RVK_ERR_BAD_PARAM (camera fields as for
+ * rvk_ball_check_camera; candidate not finite, radius <= 0, z <= radius; params outside their
+ * ranges; a step whose contour is invalid: rounded image radius outside [2, 512], P_s.z <= rho or
+ * an offset beyond 8192 px), RVK_ERR_BUFFER_TOO_SMALL (grid_count), RVK_ERR_OVERLAP. */
+RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int32_t width,
+                                    int32_t height, const rvk_camera* camera,
+                                    const rvk_ball_candidate_3d* candidate,
+                                    const rvk_ball_fit_camera_params* params,
+                                    rvk_ball_fit_result* result, uint16_t* grid,
+                                    int64_t grid_count);
+
+/* ---- One-call ball detection ----------------------------------------------------------------
+ *
+ * Candidate in, verdict out: for each rough image-model candidate (rvk_ball_candidate: cx, cy,
+ * radius, finite, radius > 0, |cx|, |cy| <= 2^24):
+ *  1. Fit candidate: x0 = floor(cx + 0.5), y0 = floor(cy + 0.5);
+ *     S = min(max_half_window, ceil(radius * window_percent / 100));
+ *     radius_min = max(2, floor(radius * (100 - radius_percent) / 100)),
+ *     radius_max = min(512, max(radius_min, ceil(radius * (100 + radius_percent) / 100)))
+ *     (double arithmetic as written; a radius below 2 or above 512 is clamped into the range).
+ *  2. CNS (§3, sigma = cns_min_contrast) of exactly the rectangle the search reads, x0 - S - 1 -
+ *     radius_max ... x0 + S + 1 + radius_max (+ 15 columns on the right for the vector lanes)
+ *     and likewise in y, clipped to the image, into the caller's scratch (rvk_cns_rois).
+ *  3. The fit (rvk_ball_fit on that CNS), with its refinement.
+ *  4. If the response is below min_response: verdict RVK_BALL_REJECT_WEAK_FIT, no check.
+ *  5. The ball check (§5, rvk_ball_check with brightness_bonus and check_min_contrast) at the
+ *     fitted circle (x16/16, y16/16, radius16/16).
+ *  6. If that rejects and recheck_steps > 0: the check at radius16/16 * (1 - 0.05 k), k = 1 ...
+ *     recheck_steps, each at the fitted centre and then shifted by (-1, 0), (+1, 0), (0, -1),
+ *     (0, +1) px; the first accepted circle wins (k, then that centre order). A ball's black
+ *     pattern is best sampled a little inside its edge, where the fitted outline of a small or
+ *     blurred ball can be a pixel too big (measured on real frames: it recovers small and noisy
+ *     balls; false accepts stay below 0.5 % of random and hand-picked non-ball spots).
+ *  The result has the fit, the check's verdict (RVK_BALL_ACCEPTED or the rejecting step), its
+ *  pattern, threshold and means, and the circle they belong to: the accepted one, else the
+ *  fitted circle (check_index: 0 the fitted circle, 1 + 5 (k - 1) + c for recheck k at centre c,
+ *  -1 when no check ran).
+ *
+ * Scratch: the CNS plane of the frame, rvk_ball_detect_scratch_bytes(width, height) = 2 * width
+ * * height bytes (always ask), any alignment and content; only the rectangles above are written,
+ * and their content afterwards is unspecified. One buffer per concurrent call. The gray plane is
+ * read only at the rectangles' pixels (and one pixel around them, inside the image) and the 20
+ * sample pixels of each check.
+ */
+
+#define RVK_BALL_REJECT_WEAK_FIT 5 /* rvk_ball_detect: the fit's response is below min_response */
+
+typedef struct rvk_ball_detect_params {
+  uint32_t struct_size;       /* sizeof(rvk_ball_detect_params) */
+  int32_t cns_min_contrast;   /* sigma of §3, 0 ... 255, default 10 */
+  int32_t window_percent;     /* half-window, percent of the radius guess, 0 ... 200, default 70 */
+  int32_t max_half_window;    /* 0 ... 255, default 64 */
+  int32_t radius_percent;     /* radius range +-, percent of the guess, 0 ... 90, default 20 */
+  int32_t min_response;       /* Q below this: RVK_BALL_REJECT_WEAK_FIT; 0 ... 65536, default 0 */
+  int32_t recheck_steps;      /* 0 ... 8, default 3 (radii x0.95, 0.90, 0.85) */
+  int32_t reserved;           /* 0 */
+  double brightness_bonus;    /* §5, default 1.5; 0 ... 1000 */
+  double check_min_contrast;  /* §5 min_contrast, default 0.4; finite */
+} rvk_ball_detect_params;
+
+/* The outcome of one detection (struct_size rule of rvk_ball_fit_result). */
+typedef struct rvk_ball_detect_result {
+  uint32_t struct_size;  /* set by the caller: sizeof(rvk_ball_detect_result) */
+  int32_t verdict;       /* RVK_BALL_ACCEPTED, RVK_BALL_REJECT_* (1 ... 4) or _WEAK_FIT (5) */
+  int32_t x, y, radius;  /* the fit: integer best */
+  int32_t x16, y16, radius16; /* the fit: refined, 1/16 px */
+  int32_t response;      /* the fit: Q at the integer best */
+  int32_t check_index;   /* which circle the check fields belong to (see above), -1: none */
+  uint32_t pattern;      /* the check's 20-bit pattern, threshold and means (rvk_ball_check_result) */
+  int32_t threshold;
+  int32_t mean_dark;
+  int32_t mean_bright;
+  double cx, cy, checked_radius; /* the checked circle (0 when no check ran) */
+} rvk_ball_detect_result;
+
+/* Sets the fields inside params->struct_size (set by the caller) to the defaults above.
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_STRUCT_SIZE. */
+RVK_API int32_t rvk_ball_detect_params_default(rvk_ball_detect_params* params);
+
+/* *bytes = the scratch rvk_ball_detect needs for a width x height gray plane (2 * width * height).
+ * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_SIZE (width or height <= 0). */
+RVK_API int32_t rvk_ball_detect_scratch_bytes(int32_t width, int32_t height, int64_t* bytes);
+
+/* Detects one candidate (steps above). params NULL = defaults.
+ * Errors, in this order: RVK_ERR_NULL_POINTER (gray, table, candidate, scratch, result),
+ * RVK_ERR_BAD_SIZE (width or height <= 0), RVK_ERR_STRIDE_TOO_SMALL, RVK_ERR_SIZE_OVERFLOW,
+ * RVK_ERR_BAD_STRUCT_SIZE (params, result), RVK_ERR_BAD_PARAM (a parameter outside its range,
+ * reserved != 0, a candidate field not finite, radius <= 0, |cx| or |cy| > 2^24),
+ * RVK_ERR_BUFFER_TOO_SMALL (scratch_bytes < rvk_ball_detect_scratch_bytes), RVK_ERR_OVERLAP
+ * (scratch overlaps the gray plane, the table, the candidate, the params or the result; the
+ * result overlaps the plane, the table, the candidate or the params). */
+RVK_API int32_t rvk_ball_detect(const uint8_t* gray, int64_t stride, int32_t width,
+                                int32_t height, const struct rvk_ball_table* table,
+                                const rvk_ball_candidate* candidate,
+                                const rvk_ball_detect_params* params, void* scratch,
+                                int64_t scratch_bytes, rvk_ball_detect_result* result);
+
+/* The same for count candidates: results[k] is exactly rvk_ball_detect of candidates[k] (one
+ * candidate after the other through the same scratch). The results array holds count elements
+ * of results[0].struct_size bytes each; count == 0 is OK and touches nothing (candidates and
+ * results may then be NULL). Every candidate is validated before anything is written.
+ * Errors: as rvk_ball_detect, plus RVK_ERR_BAD_SIZE (count < 0), RVK_ERR_SIZE_OVERFLOW (the
+ * results array does not fit the address space). */
+RVK_API int32_t rvk_ball_detect_batch(const uint8_t* gray, int64_t stride, int32_t width,
+                                      int32_t height, const struct rvk_ball_table* table,
+                                      const rvk_ball_candidate* candidates, int32_t count,
+                                      const rvk_ball_detect_params* params, void* scratch,
+                                      int64_t scratch_bytes, rvk_ball_detect_result* results);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

@@ -162,6 +162,10 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
 }
 
 }  // namespace
+
+// The camera checks of rvk_ball_check_camera, for the camera-model fit (ball_fit_api.cc).
+int32_t ball_check_camera_fields(const rvk_camera* camera) { return check_camera(camera); }
+
 }  // namespace rvk
 
 extern "C" {

@@ -19,6 +19,7 @@ uint32_t cns_isa_paths();
 uint32_t ball_table_isa_paths();
 uint32_t histogram_isa_paths();
 uint32_t ball_check_isa_paths();
+uint32_t ball_fit_isa_paths();
 
 
 }  // namespace rvk
@@ -43,6 +44,7 @@ RVK_API int32_t rvk_selected_isa(int32_t kernel) {
     case RVK_KERNEL_BALL_TABLE: return rvk::pick_isa(rvk::ball_table_isa_paths());
     case RVK_KERNEL_HISTOGRAM: return rvk::pick_isa(rvk::histogram_isa_paths());
     case RVK_KERNEL_BALL_CHECK: return rvk::pick_isa(rvk::ball_check_isa_paths());
+    case RVK_KERNEL_BALL_FIT: return rvk::pick_isa(rvk::ball_fit_isa_paths());
 
 
     default: return RVK_ERR_BAD_PARAM;

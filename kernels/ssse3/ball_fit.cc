@@ -1,0 +1,48 @@
+// SSSE3 SPEC §7 response row, 8 centres per vector: pmaddubsw of the CNS bytes (unsigned) with
+// the normal pair (signed) cannot saturate (|(gx+128) nx + (gy+128) ny| <= 255 * 128 < 32768),
+// minus 128 (nx + ny) gives v exactly; pmulhw(v, v) = floor(v^2 / 65536) exactly (v^2 >= 0).
+#include <tmmintrin.h>
+
+#include "kernels/common/ball_fit.h"
+
+namespace rvk {
+namespace ssse3 {
+namespace {
+
+#include "kernels/common/ball_fit_row.inc"
+
+struct Isa {
+  static constexpr int32_t kLanes = 8;
+  using Sq = __m128i;
+  struct Acc {
+    __m128i lo, hi;
+  };
+  static Sq sq_zero() { return _mm_setzero_si128(); }
+  static Acc acc_zero() { return {_mm_setzero_si128(), _mm_setzero_si128()}; }
+  static Sq squares(const uint8_t* p, int nx, int ny) {
+    const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i nrm = _mm_set1_epi16(static_cast<int16_t>((nx & 0xFF) | (ny << 8)));
+    const __m128i v = _mm_sub_epi16(_mm_maddubs_epi16(px, nrm),
+                                    _mm_set1_epi16(static_cast<int16_t>(128 * (nx + ny))));
+    return _mm_mulhi_epi16(v, v);
+  }
+  static Sq sq_add(Sq a, Sq b) { return _mm_add_epi16(a, b); }
+  static Acc widen_add(Acc a, Sq s) {
+    const __m128i z = _mm_setzero_si128();
+    return {_mm_add_epi32(a.lo, _mm_unpacklo_epi16(s, z)), _mm_add_epi32(a.hi, _mm_unpackhi_epi16(s, z))};
+  }
+  static void store(uint32_t* out, Acc a) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), a.lo);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4), a.hi);
+  }
+};
+
+}  // namespace
+
+void fit_row(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
+             int32_t n, uint32_t* R) {
+  fit_row_impl<Isa>(cns, pts, K, cx, cy, n, R);
+}
+
+}  // namespace ssse3
+}  // namespace rvk

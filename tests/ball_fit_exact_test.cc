@@ -1,0 +1,353 @@
+// SPEC §7 contour fit: an independent restatement of the SPEC (written from SPEC.md, not from
+// the kernel: its own cosine table from std::cos, its own rounding, a brute-force search with the
+// tie rule spelled out, the refinement's rounding by exhaustive nearest-integer search) compared
+// with rvk_ball_fit / rvk_contour_fit on every ISA, on random and structured CNS content,
+// random windows, radius ranges, image sizes and centres at and beyond the image edges; and
+// every SIMD ISA against portable on planes whose rows end at (or start after) an inaccessible
+// page.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "rvk/rvk.h"
+#include "tests/support/isa.h"
+#include "tests/support/page_buffer.h"
+
+namespace {
+
+// ---- The restatement ----------------------------------------------------------------------
+
+struct P4 {
+  int ox, oy, nx, ny;
+};
+
+// sign(a) * floor(|a| / 16384 + 1/2), as an exact integer division.
+long long rnd_ref(long long a) {
+  const long long m = a < 0 ? -a : a;
+  const long long q = (2 * m + 16384) / 32768;
+  return a < 0 ? -q : q;
+}
+
+long long T_ref(int j) {
+  const double pi = 3.14159265358979323846;
+  return std::llround(16384.0 * std::cos(2.0 * pi * (j % 64) / 64.0));
+}
+
+std::vector<P4> circle_ref(int r) {
+  const int K = r < 6 ? 16 : (r < 12 ? 32 : 64);
+  std::vector<P4> c;
+  for (int k = 0; k < K; ++k) {
+    const int j = k * 64 / K;
+    const long long t = T_ref(j), s = T_ref(j + 48);
+    c.push_back({static_cast<int>(rnd_ref(r * t)), static_cast<int>(rnd_ref(r * s)),
+                 static_cast<int>(rnd_ref(90 * t)), static_cast<int>(rnd_ref(90 * s))});
+  }
+  return c;
+}
+
+struct Cns {
+  int w, h;
+  std::vector<uint8_t> px;  // 2 bytes per pixel, tight rows
+  int gx(int x, int y) const {
+    return x < 0 || y < 0 || x >= w || y >= h ? 0 : px[2 * (static_cast<size_t>(y) * w + x)] - 128;
+  }
+  int gy(int x, int y) const {
+    return x < 0 || y < 0 || x >= w || y >= h ? 0 : px[2 * (static_cast<size_t>(y) * w + x) + 1] - 128;
+  }
+};
+
+long long Q_ref(const Cns& c, const std::vector<P4>& pts, long long px, long long py) {
+  long long R = 0, D = 0;
+  for (const P4& p : pts) {
+    const long long v = static_cast<long long>(c.gx(static_cast<int>(px + p.ox), static_cast<int>(py + p.oy))) * p.nx +
+                        static_cast<long long>(c.gy(static_cast<int>(px + p.ox), static_cast<int>(py + p.oy))) * p.ny;
+    R += (v * v) / 65536;  // v^2 >= 0: truncation is floor
+    D += (static_cast<long long>(p.nx) * p.nx + static_cast<long long>(p.ny) * p.ny) / 4;
+  }
+  const long long q = 65535 * R / D;
+  return q < 65535 ? q : 65535;
+}
+
+// The integer d in [-8, 8] nearest to 8 (qm - qp) / den (den < 0), halves away from zero, found
+// by trying every integer; 0 unless den < 0.
+int delta_ref(long long qm, long long q0, long long qp) {
+  const long long den = qm - 2 * q0 + qp;
+  if (den >= 0) return 0;
+  const long long num = 8 * (qm - qp);  // value num / den
+  int best = 0;
+  long long best_err = -1;               // |num - d den| * 1 compared over d (den fixed)
+  for (int d = -20; d <= 20; ++d) {
+    const long long err = std::llabs(num - d * den);
+    if (best_err < 0 || err < best_err || (err == best_err && std::abs(d) > std::abs(best))) {
+      best = d;
+      best_err = err;
+    }
+  }
+  return best < -8 ? -8 : (best > 8 ? 8 : best);
+}
+
+struct Fit {
+  int x, y, r, x16, y16, r16, q;
+};
+
+Fit fit_ref(const Cns& c, int x0, int y0, int S, int rmin, int rmax, std::vector<uint16_t>* grid) {
+  Fit b{0, 0, 0, 0, 0, 0, -1};
+  for (int r = rmin; r <= rmax; ++r) {
+    const std::vector<P4> pts = circle_ref(r);
+    for (int dy = -S; dy <= S; ++dy)
+      for (int dx = -S; dx <= S; ++dx) {
+        const long long q = Q_ref(c, pts, x0 + dx, y0 + dy);
+        if (grid) grid->push_back(static_cast<uint16_t>(q));
+        // maximum Q; ties: smallest r, then dy, then dx (the loops run in that order)
+        const bool better = q > b.q;
+        if (better) b = Fit{x0 + dx, y0 + dy, r, 0, 0, 0, static_cast<int>(q)};
+      }
+  }
+  const std::vector<P4> pts = circle_ref(b.r);
+  const int dx = delta_ref(Q_ref(c, pts, b.x - 1, b.y), b.q, Q_ref(c, pts, b.x + 1, b.y));
+  const int dy = delta_ref(Q_ref(c, pts, b.x, b.y - 1), b.q, Q_ref(c, pts, b.x, b.y + 1));
+  int dr = 0;
+  if (b.r - 1 >= 2 && b.r + 1 <= 512)
+    dr = delta_ref(Q_ref(c, circle_ref(b.r - 1), b.x, b.y), b.q, Q_ref(c, circle_ref(b.r + 1), b.x, b.y));
+  b.x16 = 16 * b.x + dx;
+  b.y16 = 16 * b.y + dy;
+  b.r16 = 16 * b.r + dr;
+  return b;
+}
+
+// ---- Content ------------------------------------------------------------------------------
+
+// kind 0: random bytes; 1: mostly flat (128) with random pixels; 2: rvk_cns of a rendered
+// disc (plus noise) so that Q has a clear peak and the refinement matters.
+Cns make_cns(std::mt19937& rng, int w, int h, int kind, double* disc) {
+  Cns c{w, h, std::vector<uint8_t>(2 * static_cast<size_t>(w) * h, 128)};
+  if (kind == 0) {
+    for (auto& b : c.px) b = static_cast<uint8_t>(rng());
+  } else if (kind == 1) {
+    for (auto& b : c.px) {
+      const uint32_t u = rng();
+      if (u % 7 == 0) b = static_cast<uint8_t>(u >> 8);
+    }
+  } else {
+    std::uniform_real_distribution<double> ux(0, w), uy(0, h), ur(3, 30);
+    const double cx = ux(rng);
+    const double cy = uy(rng);
+    const double r = ur(rng);
+    std::vector<uint8_t> gray(static_cast<size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double d = std::hypot(x - cx, y - cy);
+        const double inside = std::min(1.0, std::max(0.0, r - d + 0.5));
+        const int noise = static_cast<int>(rng() % 9) - 4;
+        gray[static_cast<size_t>(y) * w + x] = static_cast<uint8_t>(60 + 150 * inside + noise);
+      }
+    EXPECT_EQ(rvk_cns(gray.data(), w, w, h, nullptr, c.px.data(), 2 * w), RVK_OK);
+    disc[0] = cx;
+    disc[1] = cy;
+    disc[2] = r;
+  }
+  return c;
+}
+
+class BallFitExact : public rvk_test::IsaTest {};
+
+TEST(BallFitExactTable, CosineTableIsTheSpecsLiterals) {
+  // SPEC §7 prints T[0..16]; the restatement's std::cos rounding must agree with them (so the
+  // comparisons below test the kernel against the SPEC's integers).
+  const long long lit[17] = {16384, 16305, 16069, 15679, 15137, 14449, 13623, 12665, 11585,
+                             10394, 9102,  7723,  6270,  4756,  3196,  1606,  0};
+  for (int j = 0; j <= 16; ++j) EXPECT_EQ(T_ref(j), lit[j]) << j;
+  for (int j = 16; j <= 32; ++j) EXPECT_EQ(T_ref(j), -T_ref(32 - j)) << j;
+  for (int j = 33; j < 64; ++j) EXPECT_EQ(T_ref(j), T_ref(64 - j)) << j;
+  // The SPEC's D values and max |nx| + |ny| = 128.
+  const long long Dk[3] = {32380, 64764, 129572};
+  const int rs[3] = {5, 11, 12};
+  for (int i = 0; i < 3; ++i) {
+    long long D = 0;
+    int mx = 0;
+    for (const P4& p : circle_ref(rs[i])) {
+      D += (p.nx * p.nx + p.ny * p.ny) / 4;
+      mx = std::max(mx, std::abs(p.nx) + std::abs(p.ny));
+    }
+    EXPECT_EQ(D, Dk[i]);
+    EXPECT_EQ(mx, 128);
+  }
+}
+
+TEST_P(BallFitExact, RandomContentWindowsAndRadii) {
+  rvk_test::ScopedIsa scoped(isa());
+  ASSERT_EQ(rvk_selected_isa(RVK_KERNEL_BALL_FIT), isa());
+  std::mt19937 rng(1234);
+  int cases = 0, refined = 0;
+  for (int it = 0; it < 120; ++it) {
+    const int w = 1 + static_cast<int>(rng() % 90), h = 1 + static_cast<int>(rng() % 70);
+    const int kind = it % 3;
+    double disc[3] = {0, 0, 0};
+    const Cns c = make_cns(rng, w, h, kind, disc);
+    rvk_ball_fit_candidate cand;
+    const int S = static_cast<int>(rng() % 12);
+    int rmin = 2 + static_cast<int>(rng() % 28);
+    int rmax = rmin + static_cast<int>(rng() % 5);
+    int x0 = static_cast<int>(rng() % (w + 40)) - 20;
+    int y0 = static_cast<int>(rng() % (h + 40)) - 20;
+    if (kind == 2) {  // a rough start on the disc
+      x0 = static_cast<int>(std::floor(disc[0] + 0.5)) + static_cast<int>(rng() % 7) - 3;
+      y0 = static_cast<int>(std::floor(disc[1] + 0.5)) + static_cast<int>(rng() % 7) - 3;
+      rmin = std::max(2, static_cast<int>(disc[2]) - 3);
+      rmax = rmin + 6;
+    }
+    if (it == 7) rmin = rmax = 2;      // the smallest radius: r - 1 outside [2, 512]
+    cand = {x0, y0, rmin, rmax, S};
+    std::vector<uint16_t> want_grid;
+    const Fit want = fit_ref(c, x0, y0, S, rmin, rmax, &want_grid);
+    int64_t n = 0;
+    ASSERT_EQ(rvk_ball_fit_grid_count(&cand, &n), RVK_OK);
+    ASSERT_EQ(n, static_cast<int64_t>(want_grid.size()));
+    std::vector<uint16_t> grid(static_cast<size_t>(n) + 1, 0xBEEF);
+    rvk_ball_fit_result r;
+    std::memset(&r, 0x55, sizeof r);
+    r.struct_size = sizeof r;
+    ASSERT_EQ(rvk_ball_fit(c.px.data(), 2 * w, w, h, &cand, &r, grid.data(), n), RVK_OK);
+    SCOPED_TRACE(::testing::Message() << "it " << it << " " << w << "x" << h << " kind " << kind
+                                      << " cand " << x0 << "," << y0 << " r " << rmin << "..."
+                                      << rmax << " S " << S);
+    EXPECT_EQ(r.x, want.x);
+    EXPECT_EQ(r.y, want.y);
+    EXPECT_EQ(r.radius, want.r);
+    EXPECT_EQ(r.x16, want.x16);
+    EXPECT_EQ(r.y16, want.y16);
+    EXPECT_EQ(r.radius16, want.r16);
+    EXPECT_EQ(r.response, want.q);
+    EXPECT_EQ(grid.back(), 0xBEEF);  // nothing past the documented size
+    grid.pop_back();
+    EXPECT_EQ(grid, want_grid);
+    ++cases;
+    refined += (want.x16 % 16 != 0) + (want.y16 % 16 != 0) + (want.r16 % 16 != 0);
+  }
+  EXPECT_EQ(cases, 120);
+  EXPECT_GT(refined, 20);  // the refinement is exercised, not only delta = 0
+}
+
+// rvk_contour_fit with random coded contours (offsets anywhere in int16 range near the plane,
+// normals on the |nx| + |ny| <= 128 bound and inside it).
+TEST_P(BallFitExact, CodedContours) {
+  rvk_test::ScopedIsa scoped(isa());
+  std::mt19937 rng(99);
+  for (int it = 0; it < 80; ++it) {
+    const int w = 1 + static_cast<int>(rng() % 60), h = 1 + static_cast<int>(rng() % 60);
+    double disc[3];
+    const Cns c = make_cns(rng, w, h, it % 2, disc);
+    const int K = 1 + static_cast<int>(rng() % 100);
+    std::vector<int16_t> off(2 * K);
+    std::vector<int8_t> nrm(2 * K);
+    std::vector<P4> pts;
+    for (int k = 0; k < K; ++k) {
+      off[2 * k] = static_cast<int16_t>(static_cast<int>(rng() % 81) - 40);
+      off[2 * k + 1] = static_cast<int16_t>(static_cast<int>(rng() % 81) - 40);
+      int nx = static_cast<int>(rng() % 257) - 128;
+      const int room = 128 - std::abs(nx);
+      int ny = static_cast<int>(rng() % (2 * room + 1)) - room;
+      if (nx == -128) ny = 0;
+      if (k == 0) nx = 100, ny = -28;  // D >= 1 always, on the bound
+      nrm[2 * k] = static_cast<int8_t>(nx);
+      nrm[2 * k + 1] = static_cast<int8_t>(ny);
+      pts.push_back({off[2 * k], off[2 * k + 1], nx, ny});
+    }
+    const int S = static_cast<int>(rng() % 6);
+    const int x0 = static_cast<int>(rng() % (w + 20)) - 10, y0 = static_cast<int>(rng() % (h + 20)) - 10;
+    Fit b{0, 0, 0, 0, 0, 0, -1};
+    std::vector<uint16_t> want_grid;
+    for (int dy = -S; dy <= S; ++dy)
+      for (int dx = -S; dx <= S; ++dx) {
+        const long long q = Q_ref(c, pts, x0 + dx, y0 + dy);
+        want_grid.push_back(static_cast<uint16_t>(q));
+        if (q > b.q) b = Fit{x0 + dx, y0 + dy, 0, 0, 0, 0, static_cast<int>(q)};
+      }
+    b.x16 = 16 * b.x + delta_ref(Q_ref(c, pts, b.x - 1, b.y), b.q, Q_ref(c, pts, b.x + 1, b.y));
+    b.y16 = 16 * b.y + delta_ref(Q_ref(c, pts, b.x, b.y - 1), b.q, Q_ref(c, pts, b.x, b.y + 1));
+    std::vector<uint16_t> grid(want_grid.size());
+    rvk_ball_fit_result r;
+    r.struct_size = sizeof r;
+    ASSERT_EQ(rvk_contour_fit(c.px.data(), 2 * w, w, h, off.data(), nrm.data(), K, x0, y0, S, &r,
+                              grid.data(), static_cast<int64_t>(grid.size())),
+              RVK_OK);
+    EXPECT_EQ(r.x, b.x);
+    EXPECT_EQ(r.y, b.y);
+    EXPECT_EQ(r.x16, b.x16);
+    EXPECT_EQ(r.y16, b.y16);
+    EXPECT_EQ(r.radius, 0);
+    EXPECT_EQ(r.radius16, 0);
+    EXPECT_EQ(r.response, b.q);
+    EXPECT_EQ(grid, want_grid);
+  }
+}
+
+RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitExact);
+
+// ---- Parity on page-guarded planes ----------------------------------------------------------
+
+class BallFitParity : public rvk_test::IsaTest {};
+
+rvk_ball_fit_result fit_on(int32_t isa, const uint8_t* cns, int64_t stride, int w, int h,
+                           const rvk_ball_fit_candidate& c, std::vector<uint16_t>* grid) {
+  rvk_test::ScopedIsa scoped(isa);
+  rvk_ball_fit_result r;
+  r.struct_size = sizeof r;
+  int64_t n = 0;
+  EXPECT_EQ(rvk_ball_fit_grid_count(&c, &n), RVK_OK);
+  grid->assign(static_cast<size_t>(n), 0);
+  EXPECT_EQ(rvk_ball_fit(cns, stride, w, h, &c, &r, grid->data(), n), RVK_OK);
+  return r;
+}
+
+TEST_P(BallFitParity, PageGuardedPlanesEveryWidth) {
+  using rvk_test::GuardedPlane;
+  std::mt19937 rng(5);
+  for (auto mode : {GuardedPlane::kEndAtPage, GuardedPlane::kStartAtPage})
+    for (int w = 1; w <= 3 * 16 + 1; ++w) {
+      const int h = 1 + static_cast<int>(rng() % 40);
+      GuardedPlane plane(2 * static_cast<size_t>(w), h, mode);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < 2 * w; ++x) plane.row(y)[x] = static_cast<uint8_t>(rng());
+      for (int t = 0; t < 6; ++t) {
+        const int S = static_cast<int>(rng() % 20);
+        const int rmin = 2 + static_cast<int>(rng() % 25);
+        const rvk_ball_fit_candidate c{static_cast<int>(rng() % (w + 30)) - 15,
+                                       static_cast<int>(rng() % (h + 30)) - 15, rmin,
+                                       rmin + static_cast<int>(rng() % 3), S};
+        std::vector<uint16_t> ga, gb;
+        const rvk_ball_fit_result a = fit_on(RVK_ISA_PORTABLE, plane.data(), plane.stride(), w, h, c, &ga);
+        const rvk_ball_fit_result b = fit_on(isa(), plane.data(), plane.stride(), w, h, c, &gb);
+        ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a)) << "w=" << w << " h=" << h << " S=" << S;
+        ASSERT_EQ(ga, gb) << "w=" << w << " h=" << h;
+      }
+    }
+}
+
+// Larger windows and radii than the exact test (the restatement would be slow there): parity
+// only, on a 200x150 random plane with centres everywhere, including beyond the edges.
+TEST_P(BallFitParity, LargeWindowsAndRadii) {
+  std::mt19937 rng(8);
+  const int w = 200, h = 150;
+  std::vector<uint8_t> cns(2 * w * h);
+  for (auto& b : cns) b = static_cast<uint8_t>(rng() % 5 == 0 ? rng() : 128 + rng() % 7 - 3);
+  for (int t = 0; t < 30; ++t) {
+    const int rmin = 2 + static_cast<int>(rng() % 80);
+    const rvk_ball_fit_candidate c{static_cast<int>(rng() % 300) - 50, static_cast<int>(rng() % 250) - 50,
+                                   rmin, rmin + static_cast<int>(rng() % 4),
+                                   static_cast<int>(rng() % 40)};
+    std::vector<uint16_t> ga, gb;
+    const rvk_ball_fit_result a = fit_on(RVK_ISA_PORTABLE, cns.data(), 2 * w, w, h, c, &ga);
+    const rvk_ball_fit_result b = fit_on(isa(), cns.data(), 2 * w, w, h, c, &gb);
+    ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a)) << t;
+    ASSERT_EQ(ga, gb) << t;
+  }
+}
+
+RVK_INSTANTIATE_FOR_SIMD_ISAS(BallFitParity);
+
+}  // namespace
