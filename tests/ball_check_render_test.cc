@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rvk/rvk.h"
+#include "tests/ball_procedural_table.h"
 #include "tests/support/ball_render.h"
 #include "tests/support/isa.h"
 
@@ -20,18 +21,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-const rvk_ball_table* procedural_2016_table() {
-  static rvk_ball_table* table = [] {
-    rvk_ball_table* t = nullptr;
-    EXPECT_EQ(rvk_ball_table_create(&t), RVK_OK);
-    rvk_ball_grid grid;
-    grid.struct_size = sizeof grid;
-    EXPECT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid), RVK_OK);
-    EXPECT_EQ(rvk_ball_table_generate(t, nullptr, &grid, rvk_test::test_threads(2), nullptr, nullptr), RVK_OK);
-    return t;
-  }();
-  return table;
-}
+using ball_tables::procedural_2016_table;
 
 struct Scene {
   int w = 200, h = 200;

@@ -1149,7 +1149,7 @@ typedef struct rvk_ball_detect_params {
   int32_t cns_min_contrast;   /* sigma of §3, 0 ... 255, default 10 */
   int32_t window_percent;     /* half-window, percent of the radius guess, 0 ... 200, default 70 */
   int32_t max_half_window;    /* 0 ... 255, default 64 */
-  int32_t radius_percent;     /* radius range +-, percent of the guess, 0 ... 90, default 20 */
+  int32_t radius_percent;     /* radius range +-, percent of the guess, 0 ... 90, default 25 */
   int32_t min_response;       /* Q below this: RVK_BALL_REJECT_WEAK_FIT; 0 ... 65536, default 0 */
   int32_t recheck_steps;      /* 0 ... 8, default 3 (radii x0.95, 0.90, 0.85) */
   int32_t reserved;           /* 0 */

@@ -147,7 +147,7 @@ rvk_ball_detect_params detect_defaults() {
   p.cns_min_contrast = 10;  // SPEC §3
   p.window_percent = 70;
   p.max_half_window = 64;
-  p.radius_percent = 20;
+  p.radius_percent = 25;
   p.min_response = 0;
   p.recheck_steps = 3;
   p.reserved = 0;
