@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "kernels/common/ball_fit.h"
 #include "rvk/rvk.h"
 #include "tests/support/isa.h"
 #include "tests/support/page_buffer.h"
@@ -176,6 +177,25 @@ TEST(BallFitExactTable, CosineTableIsTheSpecsLiterals) {
     EXPECT_EQ(D, Dk[i]);
     EXPECT_EQ(mx, 128);
   }
+}
+
+// The refinement step on its own (exact halves are rare in random content): every (q-, q0, q+)
+// of a dense grid with many exact halves and clamps, against the restatement.
+TEST(BallFitExactTable, RefinementRoundingAndClamp) {
+  int halves = 0;
+  for (int qm = 0; qm <= 64; ++qm)
+    for (int q0 = 0; q0 <= 64; ++q0)
+      for (int qp = 0; qp <= 64; ++qp) {
+        ASSERT_EQ(rvk::fit_math::refine_delta(qm, q0, qp), delta_ref(qm, q0, qp)) << qm << " " << q0 << " " << qp;
+        const long long den = qm - 2 * q0 + qp;
+        halves += den < 0 && (16 * (qm - qp)) % den == 0 && (8 * (qm - qp)) % den != 0;
+      }
+  for (int q : {0, 1, 30000, 65535})  // extremes
+    for (int d : {-65535, -1, 0, 1, 65535}) {
+      const int qm = std::clamp(q + d, 0, 65535), qp = std::clamp(q - d, 0, 65535);
+      EXPECT_EQ(rvk::fit_math::refine_delta(qm, q, qp), delta_ref(qm, q, qp));
+    }
+  EXPECT_GT(halves, 100);
 }
 
 TEST_P(BallFitExact, RandomContentWindowsAndRadii) {
