@@ -21,9 +21,13 @@ struct Isa {
   static Acc acc_zero() { return {_mm256_setzero_si256(), _mm256_setzero_si256()}; }
   static Sq squares(const uint8_t* p, int nx, int ny) {
     const __m256i px = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-    const __m256i nrm = _mm256_set1_epi16(static_cast<int16_t>((nx & 0xFF) | (ny << 8)));
+    // both 16-bit patterns built in a 32-bit register (a 16-bit store reloaded as 32 bits would
+    // stall store forwarding once per point)
+    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
+    const __m256i nrm = _mm256_set1_epi32(static_cast<int32_t>(pair | (pair << 16)));
     const __m256i v = _mm256_sub_epi16(_mm256_maddubs_epi16(px, nrm),
-                                       _mm256_set1_epi16(static_cast<int16_t>(128 * (nx + ny))));
+                                       _mm256_set1_epi32(static_cast<int32_t>(corr | (corr << 16))));
     return _mm256_mulhi_epi16(v, v);
   }
   static Sq sq_add(Sq a, Sq b) { return _mm256_add_epi16(a, b); }

@@ -21,9 +21,13 @@ struct Isa {
   static Acc acc_zero() { return {_mm_setzero_si128(), _mm_setzero_si128()}; }
   static Sq squares(const uint8_t* p, int nx, int ny) {
     const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-    const __m128i nrm = _mm_set1_epi16(static_cast<int16_t>((nx & 0xFF) | (ny << 8)));
+    // both 16-bit patterns built in a 32-bit register (a 16-bit store reloaded as 32 bits would
+    // stall store forwarding once per point)
+    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
+    const __m128i nrm = _mm_set1_epi32(static_cast<int32_t>(pair | (pair << 16)));
     const __m128i v = _mm_sub_epi16(_mm_maddubs_epi16(px, nrm),
-                                    _mm_set1_epi16(static_cast<int16_t>(128 * (nx + ny))));
+                                    _mm_set1_epi32(static_cast<int32_t>(corr | (corr << 16))));
     return _mm_mulhi_epi16(v, v);
   }
   static Sq sq_add(Sq a, Sq b) { return _mm_add_epi16(a, b); }
