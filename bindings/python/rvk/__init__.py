@@ -31,6 +31,9 @@ from .otsu import (HistogramScratch, OtsuResult, histogram, otsu, otsu_histogram
 from ._capi import BallCheckParams, BallGrid
 from .ball import (BallCheck, BallTable, BallTableInfo, Camera, ball_check, ball_check_batch,
                    ball_check_camera, ball_check_camera_batch, ball_sample_points)
+from ._capi import BallDetectParams, BallFitCameraParams
+from .fit import (BallDetection, BallFit, DetectScratch, ball_detect, ball_fit, ball_fit_camera,
+                  contour_fit)
 
 for _name, _value in _capi.constants().items():
     globals()[_name[len("RVK_"):]] = _value
@@ -49,4 +52,6 @@ __all__ = ["ABI_VERSION", "CnsParams", "Error", "LibraryError", "Rect", "SplitPa
            "otsu_samples",
            "BallCheck", "BallCheckParams", "BallGrid", "BallTable", "BallTableInfo", "Camera",
            "ball_check", "ball_check_batch", "ball_check_camera", "ball_check_camera_batch",
-           "ball_sample_points"]
+           "ball_sample_points",
+           "BallDetectParams", "BallDetection", "BallFit", "BallFitCameraParams", "DetectScratch",
+           "ball_detect", "ball_fit", "ball_fit_camera", "contour_fit"]

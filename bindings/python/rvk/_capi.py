@@ -648,3 +648,98 @@ def available(name):
 
 _cdll, LIBRARY_PATH = find_and_open()
 lib = bind(_cdll, LIBRARY_PATH)
+
+
+# ---- §7 ball contour fit and one-call detection (one block: constants, structs, functions,
+# bound onto `lib` like the declarations above) -----------------------------------------------
+
+RVK_KERNEL_BALL_FIT = 9
+RVK_BALL_FIT_MIN_RADIUS = 2
+RVK_BALL_FIT_MAX_RADIUS = 512
+RVK_BALL_FIT_MAX_HALF_WINDOW = 255
+RVK_CONTOUR_MAX_POINTS = 4096
+RVK_BALL_FIT_MAX_COORD = 16777216
+RVK_BALL_REJECT_WEAK_FIT = 5
+
+
+class BallFitCandidate(ctypes.Structure):
+    """rvk_ball_fit_candidate: integer centre, radius range and half-window of one fit."""
+
+    _c_name_ = "rvk_ball_fit_candidate"
+    _fields_ = [("x", c_int32), ("y", c_int32), ("radius_min", c_int32), ("radius_max", c_int32),
+                ("half_window", c_int32)]
+
+
+class BallFitResult(ctypes.Structure):
+    """rvk_ball_fit_result (BallFitResult() sets struct_size)."""
+
+    _c_name_ = "rvk_ball_fit_result"
+    _fields_ = [("struct_size", c_uint32), ("x", c_int32), ("y", c_int32), ("radius", c_int32),
+                ("x16", c_int32), ("y16", c_int32), ("radius16", c_int32), ("response", c_int32)]
+
+    def __init__(self):
+        super().__init__(struct_size=ctypes.sizeof(BallFitResult))
+
+
+class BallFitCameraParams(ParamStruct):
+    """rvk_ball_fit_camera_params: half_window (default 4), step_min / step_max (-3 / 3)."""
+
+    _c_name_ = "rvk_ball_fit_camera_params"
+    _defaults_ = "rvk_ball_fit_camera_params_default"
+    _fields_ = [("struct_size", c_uint32), ("half_window", c_int32), ("step_min", c_int32),
+                ("step_max", c_int32)]
+
+
+class BallDetectParams(ParamStruct):
+    """rvk_ball_detect_params (defaults: CNS sigma 10, window 70 % of the radius guess, at most
+    64, radii +-25 %, no response gate, 3 rechecks inside the fit, bonus 1.5, contrast 0.4)."""
+
+    _c_name_ = "rvk_ball_detect_params"
+    _defaults_ = "rvk_ball_detect_params_default"
+    _fields_ = [("struct_size", c_uint32), ("cns_min_contrast", c_int32),
+                ("window_percent", c_int32), ("max_half_window", c_int32),
+                ("radius_percent", c_int32), ("min_response", c_int32),
+                ("recheck_steps", c_int32), ("reserved", c_int32),
+                ("brightness_bonus", c_double), ("check_min_contrast", c_double)]
+
+
+class BallDetectResult(ctypes.Structure):
+    """rvk_ball_detect_result (BallDetectResult() sets struct_size)."""
+
+    _c_name_ = "rvk_ball_detect_result"
+    _fields_ = [("struct_size", c_uint32), ("verdict", c_int32), ("x", c_int32), ("y", c_int32),
+                ("radius", c_int32), ("x16", c_int32), ("y16", c_int32), ("radius16", c_int32),
+                ("response", c_int32), ("check_index", c_int32), ("pattern", c_uint32),
+                ("threshold", c_int32), ("mean_dark", c_int32), ("mean_bright", c_int32),
+                ("cx", c_double), ("cy", c_double), ("checked_radius", c_double)]
+
+    def __init__(self):
+        super().__init__(struct_size=ctypes.sizeof(BallDetectResult))
+
+
+STRUCTS = STRUCTS + (BallFitCandidate, BallFitResult, BallFitCameraParams, BallDetectParams,
+                     BallDetectResult)
+
+_BFC_P, _BFR_P = POINTER(BallFitCandidate), POINTER(BallFitResult)
+_BDP_P, _BDR_P = POINTER(BallDetectParams), POINTER(BallDetectResult)
+_FIT_FUNCTIONS = (
+    ("rvk_ball_fit_grid_count", i32, (_BFC_P, POINTER(c_int64))),
+    ("rvk_ball_fit", i32, (u8p, i64, i32, i32, _BFC_P, _BFR_P, c_void_p, i64)),
+    ("rvk_ball_fit_batch", i32, (u8p, i64, i32, i32, _BFC_P, i32, _BFR_P)),
+    ("rvk_contour_fit", i32, (u8p, i64, i32, i32, c_void_p, c_void_p, i32, i32, i32, i32, _BFR_P,
+                              c_void_p, i64)),
+    ("rvk_ball_fit_camera_params_default", i32, (POINTER(BallFitCameraParams),)),
+    ("rvk_ball_fit_camera", i32, (u8p, i64, i32, i32, POINTER(Camera), POINTER(BallCandidate3d),
+                                  POINTER(BallFitCameraParams), _BFR_P, c_void_p, i64)),
+    ("rvk_ball_detect_params_default", i32, (_BDP_P,)),
+    ("rvk_ball_detect_scratch_bytes", i32, (i32, i32, POINTER(c_int64))),
+    ("rvk_ball_detect", i32, (u8p, i64, i32, i32, c_void_p, POINTER(BallCandidate), _BDP_P,
+                              c_void_p, i64, _BDR_P)),
+    ("rvk_ball_detect_batch", i32, (u8p, i64, i32, i32, c_void_p, POINTER(BallCandidate), i32,
+                                    _BDP_P, c_void_p, i64, _BDR_P)),
+)
+FUNCTIONS = FUNCTIONS + _FIT_FUNCTIONS
+for _n, _fn in vars(bind(_cdll, LIBRARY_PATH)).items():
+    if any(_n == f[0] for f in _FIT_FUNCTIONS):
+        setattr(lib, _n, _fn)
+del _n, _fn
