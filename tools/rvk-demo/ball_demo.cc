@@ -215,4 +215,127 @@ int run_ball(const DemoInput& in, const DemoOptions& opt) {
 
 DemoRegistrar ball_demo("ball", 40, run_ball);
 
+// ---- rvk-demo ball FRAME --candidate x,y,r: one-call detection of any candidate -------------
+
+// The response as a bar 3 px high above the fit, Q / 65535 of the fitted diameter long.
+void draw_bar(std::vector<uint8_t>* rgb, int32_t w, int32_t h, double cx, double top, double len, Rgb8 col) {
+  for (int32_t dy = 0; dy < 3; ++dy)
+    for (int32_t dx = 0; dx < static_cast<int32_t>(len); ++dx)
+      put(rgb, w, h, static_cast<int32_t>(cx - len / 2) + dx, static_cast<int32_t>(top) - 6 + dy, col);
+}
+
+bool parse_candidate(const char* s, rvk_ball_candidate* c) {
+  char* end = nullptr;
+  double v[3];
+  const char* p = s;
+  for (int i = 0; i < 3; ++i) {
+    v[i] = std::strtod(p, &end);
+    if (end == p || (i < 2 && *end != ',') || (i == 2 && *end != '\0')) return false;
+    p = end + 1;
+  }
+  *c = {v[0], v[1], v[2]};
+  return true;
+}
+
+int ball_command(int argc, char** argv) {
+  std::string frame, out_dir = "rvk-demo-out";
+  std::vector<rvk_ball_candidate> cands;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    rvk_ball_candidate c;
+    if (a == "--help" || a == "-h") {
+      std::printf("usage: rvk-demo ball FRAME_WxH.yuyv|demo --candidate X,Y,R [--candidate ...] [--out DIR]\n"
+                  "Runs rvk_ball_detect (defaults; procedural 2016 table, or $RVK_DEMO_BALL_TABLE) on each\n"
+                  "rough candidate of any frame and writes <DIR>/<frame>_ball_fit.png: the candidate\n"
+                  "(yellow), the fitted outline (green accepted / red rejected) with its response as a bar\n"
+                  "above it (full width = Q 65535), and the 20 samples of the checked circle.\n");
+      return 0;
+    } else if (a == "--candidate" && i + 1 < argc && parse_candidate(argv[i + 1], &c)) {
+      cands.push_back(c);
+      ++i;
+    } else if (a == "--out" && i + 1 < argc) {
+      out_dir = argv[++i];
+    } else if (frame.empty() && !a.empty() && a[0] != '-') {
+      frame = a;
+    } else {
+      std::fprintf(stderr, "rvk-demo ball: bad argument '%s' (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  if (frame.empty() || cands.empty()) {
+    std::fprintf(stderr, "rvk-demo ball: give FRAME and at least one --candidate X,Y,R (see --help)\n");
+    return 2;
+  }
+  DemoInput in;
+  if (frame == "demo") {
+    in.width = 640;
+    in.height = 480;
+    in.name = "demo_640x480";
+    in.yuyv.resize(2 * 640 * 480);
+    rvk_render_demo_frame(640, 480, in.yuyv.data(), 2 * 640);
+  } else {
+    if (!read_file(frame, &in.yuyv) || !size_from_name(frame, &in.width, &in.height) ||
+        in.yuyv.size() != 2 * static_cast<size_t>(in.width) * in.height) {
+      std::fprintf(stderr, "rvk-demo ball: cannot read %s as name_WxH.yuyv\n", frame.c_str());
+      return 1;
+    }
+    const size_t slash = frame.rfind('/'), dot = frame.rfind('.');
+    in.name = frame.substr(slash == std::string::npos ? 0 : slash + 1);
+    if (dot != std::string::npos && dot > (slash == std::string::npos ? 0 : slash + 1))
+      in.name = frame.substr(slash == std::string::npos ? 0 : slash + 1, dot - (slash == std::string::npos ? 0 : slash + 1));
+  }
+  const int32_t w = in.width, h = in.height;
+  std::vector<uint8_t> gray(static_cast<size_t>(w) * h);
+  int32_t st = rvk_yuv422_split(in.yuyv.data(), 2 * static_cast<int64_t>(w), w, h, RVK_FORMAT_YUYV,
+                                nullptr, gray.data(), w, nullptr, 0, nullptr, 0, nullptr, 0);
+  const rvk_ball_table* table = st == RVK_OK ? demo_table(&st) : nullptr;
+  int64_t bytes = 0;
+  if (st == RVK_OK) st = rvk_ball_detect_scratch_bytes(w, h, &bytes);
+  if (st != RVK_OK) {
+    std::fprintf(stderr, "rvk-demo ball: %s\n", rvk_status_string(st));
+    return 1;
+  }
+  std::vector<uint8_t> scratch(static_cast<size_t>(bytes));
+  std::vector<uint8_t> rgb(3 * gray.size());
+  for (size_t i = 0; i < gray.size(); ++i) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
+  for (const rvk_ball_candidate& c : cands) {
+    rvk_ball_detect_result r{};
+    r.struct_size = sizeof r;
+    if ((st = rvk_ball_detect(gray.data(), w, w, h, table, &c, nullptr, scratch.data(), bytes, &r)) != RVK_OK) {
+      std::fprintf(stderr, "rvk-demo ball: candidate (%g, %g, %g): %s\n", c.cx, c.cy, c.radius,
+                   rvk_status_string(st));
+      return 1;
+    }
+    const bool ok = r.verdict == RVK_BALL_ACCEPTED;
+    const rvk_ball_candidate fit{r.x16 / 16.0, r.y16 / 16.0, r.radius16 / 16.0};
+    std::printf("  candidate (%.2f, %.2f, r %.2f): fit (%.2f, %.2f, r %.2f), response %d (%.3f); %s",
+                c.cx, c.cy, c.radius, fit.cx, fit.cy, fit.radius, r.response, r.response / 65535.0,
+                r.verdict == RVK_BALL_REJECT_WEAK_FIT ? "weak fit" : verdict_name(r.verdict));
+    if (r.check_index > 0) std::printf(" at recheck %d (%.2f, %.2f, r %.2f)", r.check_index, r.cx, r.cy, r.checked_radius);
+    if (r.threshold >= 0)
+      std::printf(" (t %d, mean dark %d, bright %d, pattern 0x%05x)", r.threshold, r.mean_dark, r.mean_bright, r.pattern);
+    std::printf("\n");
+    draw_circle(&rgb, w, h, c, Rgb8{255, 220, 0});
+    draw_circle(&rgb, w, h, fit, ok ? Rgb8{0, 255, 0} : Rgb8{255, 0, 0});
+    draw_bar(&rgb, w, h, fit.cx, fit.cy - fit.radius, 2 * fit.radius * r.response / 65535.0,
+             ok ? Rgb8{0, 255, 0} : Rgb8{255, 0, 0});
+    if (r.check_index >= 0) {  // the 20 samples of the checked circle
+      const rvk_ball_candidate at{r.cx, r.cy, r.checked_radius};
+      rvk_ball_check_result cr{};
+      cr.struct_size = sizeof cr;
+      if (rvk_ball_check(gray.data(), w, w, h, table, &at, nullptr, &cr) == RVK_OK) draw_samples(&rgb, w, h, cr);
+    }
+  }
+  DemoOptions opt;
+  opt.out_dir = out_dir;
+  if ((st = make_dirs(out_dir)) != RVK_OK || (st = save_rgb(opt, in, "ball_fit", rgb, w, h)) != RVK_OK) {
+    std::fprintf(stderr, "rvk-demo ball: %s\n", rvk_status_string(st));
+    return 1;
+  }
+  return 0;
+}
+
+CommandRegistrar ball_cmd("ball", "rvk_ball_detect of --candidate X,Y,R on any frame, with a picture",
+                          ball_command);
+
 }  // namespace
