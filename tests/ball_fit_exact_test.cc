@@ -198,18 +198,37 @@ TEST(BallFitExactTable, RefinementRoundingAndClamp) {
   EXPECT_GT(halves, 100);
 }
 
+// The search's division-free Q against floor(65535 R / D) for the D of every circle contour
+// and of small coded contours, every R of the exact multiples of D and their neighbours, and a
+// dense sweep of R.
+TEST(BallFitExactTable, ResponseWithoutDivision) {
+  for (long long D : {1LL, 2LL, 3LL, 7LL, 32380LL, 64764LL, 129572LL, 4096LL * 8192LL}) {
+    const double inv = 1.0 / static_cast<double>(D);
+    auto want = [&](long long R) { return std::min(65535LL, 65535 * R / D); };
+    for (long long R = 0; R <= 300000; R += (R < 70000 ? 1 : 7))
+      ASSERT_EQ(rvk::fit_math::response_q_fast(static_cast<uint32_t>(R), D, inv), want(R)) << D << " " << R;
+    for (long long q = 0; q <= 65536; ++q)  // around every exact quotient 65535 R = q D
+      for (long long R : {q * D / 65535 - 1, q * D / 65535, q * D / 65535 + 1})
+        if (R >= 0 && R <= 4032LL * 4096) {
+          ASSERT_EQ(rvk::fit_math::response_q_fast(static_cast<uint32_t>(R), D, inv), want(R)) << D << " " << R;
+        }
+  }
+}
+
 TEST_P(BallFitExact, RandomContentWindowsAndRadii) {
   rvk_test::ScopedIsa scoped(isa());
   ASSERT_EQ(rvk_selected_isa(RVK_KERNEL_BALL_FIT), isa());
   std::mt19937 rng(1234);
   int cases = 0, refined = 0;
-  for (int it = 0; it < 120; ++it) {
+  for (int it = 0; it < 160; ++it) {
     const int w = 1 + static_cast<int>(rng() % 90), h = 1 + static_cast<int>(rng() % 70);
     const int kind = it % 3;
     double disc[3] = {0, 0, 0};
     const Cns c = make_cns(rng, w, h, kind, disc);
     rvk_ball_fit_candidate cand;
-    const int S = static_cast<int>(rng() % 12);
+    // mostly small windows; some S >= 46 so that 2S+1 rows exceed one fit_rows call
+    // (kMaxBlock / (2S+1) rows) and the search combines blocks
+    const int S = it % 40 == 5 ? 46 + static_cast<int>(rng() % 10) : static_cast<int>(rng() % 12);
     int rmin = 2 + static_cast<int>(rng() % 28);
     int rmax = rmin + static_cast<int>(rng() % 5);
     int x0 = static_cast<int>(rng() % (w + 40)) - 20;
@@ -242,13 +261,18 @@ TEST_P(BallFitExact, RandomContentWindowsAndRadii) {
     EXPECT_EQ(r.y16, want.y16);
     EXPECT_EQ(r.radius16, want.r16);
     EXPECT_EQ(r.response, want.q);
+    // without the grid (the search then skips the per-centre Q): the same result
+    rvk_ball_fit_result r2;
+    r2.struct_size = sizeof r2;
+    ASSERT_EQ(rvk_ball_fit(c.px.data(), 2 * w, w, h, &cand, &r2, nullptr, 0), RVK_OK);
+    EXPECT_EQ(0, std::memcmp(&r, &r2, sizeof r));
     EXPECT_EQ(grid.back(), 0xBEEF);  // nothing past the documented size
     grid.pop_back();
     EXPECT_EQ(grid, want_grid);
     ++cases;
     refined += (want.x16 % 16 != 0) + (want.y16 % 16 != 0) + (want.r16 % 16 != 0);
   }
-  EXPECT_EQ(cases, 120);
+  EXPECT_EQ(cases, 160);
   EXPECT_GT(refined, 20);  // the refinement is exercised, not only delta = 0
 }
 

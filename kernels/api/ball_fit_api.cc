@@ -13,8 +13,8 @@
 
 namespace rvk {
 
-const IsaTable<FitRowFn>& fit_table() {
-  static const IsaTable<FitRowFn> table = RVK_ISA_TABLE(fit_row);
+const IsaTable<FitRowsFn>& fit_table() {
+  static const IsaTable<FitRowsFn> table = RVK_ISA_TABLE(fit_rows);
   return table;
 }
 
@@ -84,7 +84,7 @@ rvk_ball_fit_result to_result(const FitOutcome& o) {
   return r;
 }
 
-FitOutcome fit_circle(const CnsView& v, FitRowFn row, const rvk_ball_fit_candidate& c,
+FitOutcome fit_circle(const CnsView& v, FitRowsFn row, const rvk_ball_fit_candidate& c,
                       uint16_t* grid) {
   return fit_search(v, row, c.x, c.y, c.half_window, c.radius_min, c.radius_max, kMinRadius,
                     kMaxRadius, [](int32_t r, FitPoint* p) { return circle_contour(r, p); }, grid);
@@ -121,7 +121,7 @@ int32_t run_fit(const uint8_t* cns, int64_t stride, int32_t width, int32_t heigh
       overlaps(grid, grid_span, cns, cns_span) || overlaps(grid, grid_span, cands, cand_span) ||
       overlaps(grid, grid_span, results, span))
     return RVK_ERR_OVERLAP;
-  const FitRowFn row = fit_table().select();
+  const FitRowsFn row = fit_table().select();
   const CnsView v{cns, stride, width, height};
   uint8_t* out = reinterpret_cast<uint8_t*>(results);
   for (int32_t k = 0; k < count; ++k) {
@@ -218,7 +218,7 @@ int32_t detect_common(const uint8_t* gray, int64_t stride, int32_t width, int32_
       overlaps(results, span, params, par_span))
     return RVK_ERR_OVERLAP;
 
-  const FitRowFn row = fit_table().select();
+  const FitRowsFn row = fit_table().select();
   uint8_t* cns = static_cast<uint8_t*>(scratch);
   const int64_t cns_stride = 2 * static_cast<int64_t>(width);
   const CnsView v{cns, cns_stride, width, height};
@@ -352,7 +352,7 @@ RVK_API int32_t rvk_contour_fit(const uint8_t* cns, int64_t cns_stride, int32_t 
       overlaps(grid, grid_span, offsets, 4 * int64_t{count}) ||
       overlaps(grid, grid_span, normals, 2 * int64_t{count}) || overlaps(grid, grid_span, result, size))
     return RVK_ERR_OVERLAP;
-  const FitRowFn row = fit_table().select();
+  const FitRowsFn row = fit_table().select();
   const CnsView v{cns, cns_stride, width, height};
   const FitOutcome o = fit_search(
       v, row, x0, y0, half_window, 0, 0, 1, -1,  // one index; no r refinement
@@ -421,7 +421,7 @@ RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int3
       overlaps(grid, grid_span, params, params ? sizeof *params : 0) ||
       overlaps(grid, grid_span, result, size))
     return RVK_ERR_OVERLAP;
-  const FitRowFn row = fit_table().select();
+  const FitRowsFn row = fit_table().select();
   const CnsView v{cns, cns_stride, width, height};
   const FitOutcome o = fit_search(
       v, row, su.x0, su.y0, p.half_window, p.step_min, p.step_max, p.step_min, p.step_max,

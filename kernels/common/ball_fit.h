@@ -26,21 +26,23 @@ struct CnsView {
   int32_t height;
 };
 
-// R(p) = sum_k floor(v_k^2 / 65536), v_k = gx(p + o_k) nx_k + gy(p + o_k) ny_k, for the n
-// centres p = (cx + i, cy), i = 0 ... n-1, into R[i] (exactly; R <= 4032 K). 1 <= n <= kMaxRow,
-// 1 <= K <= kMaxPoints, |cx|, |cy| <= kMaxCoord. Reads only CNS pixels inside the plane (whole
-// pixels, 2 bytes each); the SIMD paths may also read pixels of the plane that no centre of the
-// row needs (lanes past n), never a byte outside it.
-using FitRowFn = void (*)(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx,
-                          int32_t cy, int32_t n, uint32_t* R);
+// R(p) = sum_k floor(v_k^2 / 65536), v_k = gx(p + o_k) nx_k + gy(p + o_k) ny_k, for the n x m
+// centres p = (cx + i, cy + j), i = 0 ... n-1, j = 0 ... m-1, into R[j * n + i] (exactly;
+// R <= 4032 K). 1 <= n <= kMaxRow, 1 <= m, n * m <= kMaxBlock, 1 <= K <= kMaxPoints,
+// |cx|, |cy| <= kMaxCoord + kMaxWindow + 1. Reads only CNS pixels inside the plane (whole pixels,
+// 2 bytes each); the SIMD paths may also read pixels of the plane that no centre needs (lanes
+// past n), never a byte outside it.
+using FitRowsFn = void (*)(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx,
+                           int32_t cy, int32_t n, int32_t m, uint32_t* R);
 
-RVK_DECLARE_ALL_ISAS(void fit_row(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx,
-                                  int32_t cy, int32_t n, uint32_t* R))
+RVK_DECLARE_ALL_ISAS(void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx,
+                                   int32_t cy, int32_t n, int32_t m, uint32_t* R))
 
 namespace fit_math {
 
 constexpr int32_t kMaxPoints = 4096;  // points per coded contour
-constexpr int32_t kMaxRow = 1024;     // centres per row call (2 * kMaxWindow + 1 <= it)
+constexpr int32_t kMaxRow = 1024;     // centres per row (2 * kMaxWindow + 1 <= it)
+constexpr int32_t kMaxBlock = 4096;   // centres per fit_rows call
 constexpr int32_t kMaxWindow = 255;   // half-window S
 constexpr int32_t kMinRadius = 2, kMaxRadius = 512;
 constexpr int32_t kMaxCoord = 1 << 24;  // |candidate centre|
@@ -70,6 +72,17 @@ inline int32_t response_q(uint32_t R, int64_t D) {
   return q > 65535 ? 65535 : static_cast<int32_t>(q);
 }
 
+// The same Q without a 64-bit division per centre (the search's hot scalar step): q from the
+// double product with inv = 1.0 / D (relative error < 2^-51, so q is off by at most one where
+// 65535 R / D is within 2^-30 of an integer), then corrected exactly with integer products.
+inline int32_t response_q_fast(uint32_t R, int64_t D, double inv) {
+  const int64_t num = 65535 * static_cast<int64_t>(R);
+  int64_t q = static_cast<int64_t>(static_cast<double>(num) * inv);
+  if (q * D > num) --q;
+  else if ((q + 1) * D <= num) ++q;
+  return q > 65535 ? 65535 : static_cast<int32_t>(q);
+}
+
 // delta = round(8 (qm - qp) / den) (halves away from zero) clamped to [-8, 8] if den =
 // qm - 2 q0 + qp < 0, else 0.
 int32_t refine_delta(int32_t qm, int32_t q0, int32_t qp);
@@ -88,7 +101,7 @@ struct FitOutcome {
 // grid is non-null. index_min/index_max: the valid range of indices for the refinement step
 // outside [lo, hi] (an index outside it gives delta 0).
 template <class ContourFn>
-FitOutcome fit_search(const CnsView& cns, FitRowFn row, int32_t x0, int32_t y0, int32_t S,
+FitOutcome fit_search(const CnsView& cns, FitRowsFn rows, int32_t x0, int32_t y0, int32_t S,
                       int32_t lo, int32_t hi, int32_t index_min, int32_t index_max,
                       ContourFn&& contour, uint16_t* grid);
 

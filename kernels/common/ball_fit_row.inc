@@ -1,51 +1,120 @@
-// The SPEC §7 response row written once over an ISA's primitives (included by the ssse3, avx2
-// and neon ball_fit.cc files, compiled with their flags). Isa provides:
-//   kLanes                      centres per vector (consecutive pixels of one CNS row)
-//   Sq                          kLanes unsigned 16-bit floor(v^2 / 65536) terms
-//   Acc                         kLanes uint32 sums
-//   Sq sq_zero(); Acc acc_zero();
-//   Sq squares(const uint8_t* p, int nx, int ny)  floor(v^2/65536) of the kLanes pixels at p
-//   Sq sq_add(Sq, Sq);  Acc widen_add(Acc, Sq);  void store(uint32_t*, Acc)
-// Per vector of centres and per point: if every lane's pixel lies inside the plane the whole
-// vector is one load (2 kLanes bytes, all inside the row); else the lanes whose pixel is inside
-// are summed in scalar (pixels outside read as 0). Up to 16 terms (<= 16 * 4032 < 2^16) are
-// summed in 16 bits, then widened.
+// The SPEC §7 response rows written once over an ISA's primitives (included by the ssse3, avx2
+// and neon ball_fit.cc files inside their anonymous namespace, compiled with their flags).
+// Isa provides:
+//   kLanes        centres per vector (consecutive pixels of one CNS row)
+//   Pt            a point's normal pair and its 128 (nx + ny) correction, as vectors
+//   Sq            kLanes 16-bit (or wider) sums of floor(v^2 / 65536) terms
+//   Pt point(int nx, int ny);  Sq sq_zero();  Sq sq_add(Sq, Sq);
+//   Sq squares(const uint8_t* p, const Pt&)   floor(v^2 / 65536) of the kLanes pixels at p
+//   void store_widened(uint32_t* out, Sq)     the kLanes sums as uint32, in order
+// Loop: blocks of 16 points (16 * 4032 < 2^16: the sums fit 16 bits), the block's Pt vectors
+// made once; per row of centres, groups of up to kGroup vectors whose sums stay in registers;
+// per point, the row and column bounds are checked once for the whole group: inside, one load
+// per vector (2 kLanes bytes, all inside the CNS row); else the lanes whose pixel is inside
+// are summed in scalar (pixels outside read as 0).
 #ifndef RVK_KERNELS_COMMON_BALL_FIT_ROW_INC
 #define RVK_KERNELS_COMMON_BALL_FIT_ROW_INC
 
+constexpr int32_t kGroup = 4;
+constexpr int32_t kBlock = 16;
+
+// A block of points: their vectors, byte offsets oy * stride + 2 ox, and bounding box.
 template <class Isa>
-inline void fit_row_impl(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx,
-                         int32_t cy, int32_t n, uint32_t* R) {
+struct PointBlock {
+  typename Isa::Pt pv[kBlock];
+  int64_t off[kBlock];
+  int32_t ox_min, ox_max, oy_min, oy_max;
+};
+
+// One group of NC vectors of row y0 (centres cx ...) over the points [k0, k1) of a block: adds
+// the sums of its `lanes` valid centres into R (which points at the group's first centre).
+// When every point of the block lands inside the plane for every lane, the loop is one address
+// add and NC vector steps per point.
+template <class Isa, int NC>
+inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<Isa>& b,
+                      int32_t k0, int32_t k1, int64_t cx, int64_t y0, int32_t lanes, uint32_t* R) {
   constexpr int32_t L = Isa::kLanes;
-  for (int32_t i0 = 0; i0 < n; i0 += L) {
-    const int32_t lanes = n - i0 < L ? n - i0 : L;
-    typename Isa::Acc acc = Isa::acc_zero();
-    uint32_t extra[L] = {};
-    for (int32_t k0 = 0; k0 < K; k0 += 16) {
-      const int32_t k1 = K - k0 < 16 ? K : k0 + 16;
-      typename Isa::Sq sq = Isa::sq_zero();
-      for (int32_t k = k0; k < k1; ++k) {
-        const int64_t y = static_cast<int64_t>(cy) + pts[k].oy;
-        if (y < 0 || y >= cns.height) continue;
-        const uint8_t* rowp = cns.data + y * cns.stride;
-        const int64_t xb = static_cast<int64_t>(cx) + i0 + pts[k].ox;
-        const int nx = pts[k].nx, ny = pts[k].ny;
-        if (xb >= 0 && xb + L <= cns.width) {
-          sq = Isa::sq_add(sq, Isa::squares(rowp + 2 * xb, nx, ny));
-        } else {
-          for (int32_t i = 0; i < lanes; ++i) {
-            const int64_t x = xb + i;
-            if (x < 0 || x >= cns.width) continue;
-            const int32_t v = (rowp[2 * x] - 128) * nx + (rowp[2 * x + 1] - 128) * ny;
-            extra[i] += static_cast<uint32_t>(v * v) >> 16;
-          }
+  typename Isa::Sq sq[NC];
+  for (int c = 0; c < NC; ++c) sq[c] = Isa::sq_zero();
+  if (y0 + b.oy_min >= 0 && y0 + b.oy_max < cns.height && cx + b.ox_min >= 0 &&
+      cx + b.ox_max + NC * L <= cns.width) {
+    const uint8_t* base = cns.data + y0 * cns.stride + 2 * cx;
+    for (int32_t k = 0; k < k1 - k0; ++k) {
+      const uint8_t* p = base + b.off[k];
+      const typename Isa::Pt pt = b.pv[k];
+      for (int c = 0; c < NC; ++c) sq[c] = Isa::sq_add(sq[c], Isa::squares(p + 2 * L * c, pt));
+    }
+    uint32_t out[NC * L];
+    for (int c = 0; c < NC; ++c) Isa::store_widened(out + L * c, sq[c]);
+    for (int32_t i = 0; i < lanes; ++i) R[i] += out[i];
+    return;
+  }
+  const typename Isa::Pt* pv = b.pv;
+  uint32_t extra[NC * L];
+  bool any_extra = false;
+  for (int32_t k = k0; k < k1; ++k) {
+    const int64_t y = y0 + pts[k].oy;
+    if (y < 0 || y >= cns.height) continue;
+    const uint8_t* rowp = cns.data + y * cns.stride;
+    const int64_t xb = cx + pts[k].ox;
+    if (xb >= 0 && xb + NC * L <= cns.width) {
+      const uint8_t* p = rowp + 2 * xb;
+      for (int c = 0; c < NC; ++c) sq[c] = Isa::sq_add(sq[c], Isa::squares(p + 2 * L * c, pv[k - k0]));
+      continue;
+    }
+    if (!any_extra) {
+      for (int32_t i = 0; i < NC * L; ++i) extra[i] = 0;
+      any_extra = true;
+    }
+    const int32_t nx = pts[k].nx, ny = pts[k].ny;
+    for (int32_t i = 0; i < lanes; ++i) {
+      const int64_t x = xb + i;
+      if (x < 0 || x >= cns.width) continue;
+      const int32_t v = (rowp[2 * x] - 128) * nx + (rowp[2 * x + 1] - 128) * ny;
+      extra[i] += static_cast<uint32_t>(v * v) >> 16;
+    }
+  }
+  uint32_t out[NC * L];
+  for (int c = 0; c < NC; ++c) Isa::store_widened(out + L * c, sq[c]);
+  if (any_extra)
+    for (int32_t i = 0; i < lanes; ++i) R[i] += out[i] + extra[i];
+  else
+    for (int32_t i = 0; i < lanes; ++i) R[i] += out[i];
+}
+
+template <class Isa>
+inline void fit_rows_impl(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx,
+                          int32_t cy, int32_t n, int32_t m, uint32_t* R) {
+  constexpr int32_t L = Isa::kLanes;
+  for (int64_t t = 0; t < static_cast<int64_t>(n) * m; ++t) R[t] = 0;
+  PointBlock<Isa> b;
+  for (int32_t k0 = 0; k0 < K; k0 += kBlock) {
+    const int32_t k1 = K - k0 < kBlock ? K : k0 + kBlock;
+    b.ox_min = b.oy_min = INT32_MAX;
+    b.ox_max = b.oy_max = INT32_MIN;
+    for (int32_t k = k0; k < k1; ++k) {
+      const FitPoint& q = pts[k];
+      b.pv[k - k0] = Isa::point(q.nx, q.ny);
+      b.off[k - k0] = q.oy * cns.stride + 2 * static_cast<int64_t>(q.ox);
+      b.ox_min = q.ox < b.ox_min ? q.ox : b.ox_min;
+      b.ox_max = q.ox > b.ox_max ? q.ox : b.ox_max;
+      b.oy_min = q.oy < b.oy_min ? q.oy : b.oy_min;
+      b.oy_max = q.oy > b.oy_max ? q.oy : b.oy_max;
+    }
+    for (int32_t j = 0; j < m; ++j) {
+      uint32_t* Rj = R + static_cast<int64_t>(j) * n;
+      const int64_t y0 = static_cast<int64_t>(cy) + j;
+      for (int32_t i0 = 0; i0 < n; i0 += kGroup * L) {
+        const int32_t lanes = n - i0 < kGroup * L ? n - i0 : kGroup * L;
+        const int64_t x0 = static_cast<int64_t>(cx) + i0;
+        switch ((lanes + L - 1) / L) {
+          case 1: fit_group<Isa, 1>(cns, pts, b, k0, k1, x0, y0, lanes, Rj + i0); break;
+          case 2: fit_group<Isa, 2>(cns, pts, b, k0, k1, x0, y0, lanes, Rj + i0); break;
+          case 3: fit_group<Isa, 3>(cns, pts, b, k0, k1, x0, y0, lanes, Rj + i0); break;
+          default: fit_group<Isa, 4>(cns, pts, b, k0, k1, x0, y0, lanes, Rj + i0); break;
         }
       }
-      acc = Isa::widen_add(acc, sq);
     }
-    uint32_t out[L];
-    Isa::store(out, acc);
-    for (int32_t i = 0; i < lanes; ++i) R[i0 + i] = out[i] + extra[i];
   }
 }
 

@@ -5,6 +5,8 @@
 namespace rvk {
 namespace portable {
 
+namespace {
+
 void fit_row(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
              int32_t n, uint32_t* R) {
   for (int32_t i = 0; i < n; ++i) R[i] = 0;
@@ -22,6 +24,13 @@ void fit_row(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int
       R[i] += static_cast<uint32_t>(v * v) >> 16;
     }
   }
+}
+
+}  // namespace
+
+void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
+              int32_t n, int32_t m, uint32_t* R) {
+  for (int32_t j = 0; j < m; ++j) fit_row(cns, pts, K, cx, cy + j, n, R + static_cast<int64_t>(j) * n);
 }
 
 }  // namespace portable
