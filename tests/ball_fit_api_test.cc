@@ -280,6 +280,15 @@ TEST(BallFitApi, DetectBadInput) {
        [](E e) { return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, nullptr, 0, nullptr, e.scratch.data(), 2 * W * H, nullptr); }},
       {"batch second candidate bad", RVK_ERR_BAD_PARAM, [](E e) { e.cand[1].radius = -1; },
        [](E e) { return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, e.cand, 2, nullptr, e.scratch.data(), 2 * W * H, e.dr); }},
+      {"plan NULL candidate", RVK_ERR_NULL_POINTER, nullptr,
+       [](E e) { return rvk_ball_detect_plan(nullptr, nullptr, &e.fc, nullptr); }},
+      {"plan no output", RVK_ERR_NO_OUTPUT, nullptr, [](E e) { return rvk_ball_detect_plan(e.cand, nullptr, nullptr, nullptr); }},
+      {"plan params struct_size", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dp.struct_size = 3; },
+       [](E e) { return rvk_ball_detect_plan(e.cand, &e.dp, &e.fc, nullptr); }},
+      {"plan bad candidate", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].radius = kNaN; },
+       [](E e) { return rvk_ball_detect_plan(e.cand, nullptr, &e.fc, nullptr); }},
+      {"plan bad params", RVK_ERR_BAD_PARAM, [](E e) { e.dp.window_percent = -1; },
+       [](E e) { return rvk_ball_detect_plan(e.cand, &e.dp, &e.fc, nullptr); }},
       {"scratch bytes NULL", RVK_ERR_NULL_POINTER, nullptr, [](E) { return rvk_ball_detect_scratch_bytes(W, H, nullptr); }},
       {"scratch bytes width 0", RVK_ERR_BAD_SIZE, nullptr,
        [](E) {
@@ -368,6 +377,15 @@ TEST(BallFitApi, DetectBatchEqualsSingleAndDocumentedSteps) {
     fc.half_window = std::min(64, static_cast<int>(std::ceil(c[k].radius * 70 / 100.0)));
     fc.radius_min = std::min(512, std::max(2, static_cast<int>(std::floor(c[k].radius * 75 / 100.0))));
     fc.radius_max = std::min(512, std::max(fc.radius_min, static_cast<int>(std::ceil(c[k].radius * 125 / 100.0))));
+    rvk_ball_fit_candidate planned;
+    rvk_rect rect;
+    ASSERT_EQ(rvk_ball_detect_plan(&c[k], nullptr, &planned, &rect), RVK_OK);
+    EXPECT_EQ(0, std::memcmp(&planned, &fc, sizeof fc)) << k;
+    const int reach = fc.half_window + 1 + fc.radius_max;
+    EXPECT_EQ(rect.x, fc.x - reach);
+    EXPECT_EQ(rect.y, fc.y - reach);
+    EXPECT_EQ(rect.width, 2 * reach + 16);
+    EXPECT_EQ(rect.height, 2 * reach + 1);
     rvk_ball_fit_result fr;
     fr.struct_size = sizeof fr;
     ASSERT_EQ(rvk_ball_fit(e.cns.data(), 2 * W, W, H, &fc, &fr, nullptr, 0), RVK_OK);

@@ -1176,6 +1176,17 @@ typedef struct rvk_ball_detect_result {
  * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_STRUCT_SIZE. */
 RVK_API int32_t rvk_ball_detect_params_default(rvk_ball_detect_params* params);
 
+/* Steps 1 and 2 of rvk_ball_detect for one candidate, without running them: the fit candidate
+ * (step 1) into *fit and the CNS rectangle (step 2, not clipped to any image: rvk_cns_rois clips)
+ * into *rect, {x0 - reach, y0 - reach, 2 reach + 1 + 15, 2 reach + 1}, reach = S + 1 + radius_max.
+ * For callers that compute CNS themselves (rvk_cns_rois, then rvk_ball_fit) or draw it.
+ * params NULL = defaults. Either output NULL-able, not both.
+ * Errors: RVK_ERR_NULL_POINTER (candidate), RVK_ERR_NO_OUTPUT, RVK_ERR_BAD_STRUCT_SIZE (params),
+ * RVK_ERR_BAD_PARAM (params or candidate as for rvk_ball_detect). */
+RVK_API int32_t rvk_ball_detect_plan(const rvk_ball_candidate* candidate,
+                                     const rvk_ball_detect_params* params,
+                                     rvk_ball_fit_candidate* fit, rvk_rect* rect);
+
 /* *bytes = the scratch rvk_ball_detect needs for a width x height gray plane (2 * width * height).
  * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_SIZE (width or height <= 0). */
 RVK_API int32_t rvk_ball_detect_scratch_bytes(int32_t width, int32_t height, int64_t* bytes);

@@ -183,6 +183,12 @@ rvk_ball_fit_candidate fit_candidate(const rvk_ball_candidate& c, const rvk_ball
   return f;
 }
 
+// Step 2's rectangle (before clipping): |x0| <= 2^24, reach <= 255 + 1 + 512: fits int32.
+rvk_rect cns_rect(const rvk_ball_fit_candidate& fc) {
+  const int32_t reach = fc.half_window + 1 + fc.radius_max;
+  return rvk_rect{fc.x - reach, fc.y - reach, 2 * reach + 1 + 15, 2 * reach + 1};
+}
+
 int32_t detect_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
                       const rvk_ball_table* table, const rvk_ball_candidate* cands,
                       int32_t count, const rvk_ball_detect_params* params, void* scratch,
@@ -231,10 +237,9 @@ int32_t detect_common(const uint8_t* gray, int64_t stride, int32_t width, int32_
   for (int32_t k = 0; k < count; ++k) {
     const rvk_ball_fit_candidate fc = fit_candidate(cands[k], p);
     // Step 2: CNS of the pixels the search reads (+15 columns for the vector lanes).
-    const int64_t reach = static_cast<int64_t>(fc.half_window) + 1 + fc.radius_max;
-    rvk_rect rect;
-    const int64_t rx0 = fc.x - reach, ry0 = fc.y - reach;
-    const int64_t rx1 = fc.x + reach + 1 + 15, ry1 = fc.y + reach + 1;
+    rvk_rect rect = cns_rect(fc);
+    const int64_t rx0 = rect.x, ry0 = rect.y;
+    const int64_t rx1 = rx0 + rect.width, ry1 = ry0 + rect.height;
     const int64_t cx0 = rx0 < 0 ? 0 : rx0, cy0 = ry0 < 0 ? 0 : ry0;
     const int64_t cx1 = rx1 > width ? width : rx1, cy1 = ry1 > height ? height : ry1;
     rvk_ball_detect_result r;
@@ -438,6 +443,22 @@ RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int3
 RVK_API int32_t rvk_ball_detect_params_default(rvk_ball_detect_params* params) {
   if (!params) return RVK_ERR_NULL_POINTER;
   return rvk::write_struct(rvk::detect_defaults(), params);
+}
+
+RVK_API int32_t rvk_ball_detect_plan(const rvk_ball_candidate* candidate,
+                                     const rvk_ball_detect_params* params,
+                                     rvk_ball_fit_candidate* fit, rvk_rect* rect) {
+  using namespace rvk;
+  if (!candidate) return RVK_ERR_NULL_POINTER;
+  if (!fit && !rect) return RVK_ERR_NO_OUTPUT;
+  rvk_ball_detect_params p = detect_defaults();
+  const int32_t st = read_params(params, &p);
+  if (st != RVK_OK) return st;
+  if (!params_ok(p) || !valid(*candidate)) return RVK_ERR_BAD_PARAM;
+  const rvk_ball_fit_candidate fc = fit_candidate(*candidate, p);
+  if (fit) *fit = fc;
+  if (rect) *rect = cns_rect(fc);
+  return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_detect_scratch_bytes(int32_t width, int32_t height, int64_t* bytes) {

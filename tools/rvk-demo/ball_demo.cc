@@ -339,3 +339,7 @@ CommandRegistrar ball_cmd("ball", "rvk_ball_detect of --candidate X,Y,R on any f
                           ball_command);
 
 }  // namespace
+
+std::vector<rvk_ball_candidate> rvk_demo::demo_ball_candidates(const DemoInput& in) {
+  return known_candidates(in);
+}

@@ -41,15 +41,25 @@ Rgb8 cns_colour(int b0, int b1) {
   return hsv_to_rgb(((hue % 256) + 256) % 256, 255, value);
 }
 
-// The rectangles of the _cns_rois picture: side s = max(2, min(W, H) * 2 / 15) (64 at 640x480),
-// centred at (W/2, H/2), (W/4, H/4), (3W/4, H/4), (W/4, 3H/4), (3W/4, 3H/4) and (0, H/2) (that
-// one half outside the image, to show the clipping and the (128, 128) border). Integer division.
-std::vector<rvk_rect> cns_demo_rects(int32_t w, int32_t h) {
+// The rectangles of the _cns_rois picture. On a frame with known balls (the built-in frame, the
+// README frames that show one): per ball, the rectangle rvk_ball_detect computes CNS of for that
+// rough candidate with the default parameters (rvk_ball_detect_plan: the fit's window and radii
+// around it, plus 15 columns for the vector lanes). Otherwise six fixed squares of side
+// s = max(2, min(W, H) * 2 / 15) (64 at 640x480), centred at (W/2, H/2), (W/4, H/4),
+// (3W/4, H/4), (W/4, 3H/4), (3W/4, 3H/4) and (0, H/2) (that one half outside the image, to
+// show the clipping and the (128, 128) border). Integer division.
+std::vector<rvk_rect> cns_demo_rects(const DemoInput& in) {
+  std::vector<rvk_rect> r;
+  for (const rvk_ball_candidate& c : demo_ball_candidates(in)) {
+    rvk_rect rect;
+    if (rvk_ball_detect_plan(&c, nullptr, nullptr, &rect) == RVK_OK) r.push_back(rect);
+  }
+  if (!r.empty()) return r;
+  const int32_t w = in.width, h = in.height;
   const int32_t s = std::max(2, std::min(w, h) * 2 / 15);
   const int32_t centres[6][2] = {{w / 2, h / 2},         {w / 4, h / 4},
                                  {3 * w / 4, h / 4},     {w / 4, 3 * h / 4},
                                  {3 * w / 4, 3 * h / 4}, {0, h / 2}};
-  std::vector<rvk_rect> r;
   for (const auto& c : centres) r.push_back({c[0] - s / 2, c[1] - s / 2, s, s});
   return r;
 }
@@ -80,7 +90,7 @@ int run_cns(const DemoInput& in, const DemoOptions& opt) {
                                 nullptr, gray.data(), w, nullptr, 0, nullptr, 0, nullptr, 0);
   if (st != RVK_OK) return st;
   if ((st = rvk_cns(gray.data(), w, w, h, nullptr, grad.data(), ds)) != RVK_OK) return st;
-  const std::vector<rvk_rect> rects = cns_demo_rects(w, h);
+  const std::vector<rvk_rect> rects = cns_demo_rects(in);
   if ((st = rvk_cns_rois(gray.data(), w, w, h, nullptr, rects.data(),
                          static_cast<int32_t>(rects.size()), roi.data(), ds)) != RVK_OK)
     return st;
@@ -108,8 +118,9 @@ int run_cns(const DemoInput& in, const DemoOptions& opt) {
   for (size_t i = 0; i < n; ++i)
     if (roi[2 * i] | roi[2 * i + 1]) put(&rois, i, lut[(roi[2 * i] << 8) | roi[2 * i + 1]]);
 
-  std::printf("  min_contrast 10; pixels with |(gx, gy)| >= 32: %.1f%%; %zu rectangles of %dx%d\n",
-              100.0 * edges / n, rects.size(), rects[0].width, rects[0].height);
+  std::printf("  min_contrast 10; pixels with |(gx, gy)| >= 32: %.1f%%; %zu rectangles of %dx%d%s\n",
+              100.0 * edges / n, rects.size(), rects[0].width, rects[0].height,
+              demo_ball_candidates(in).empty() ? "" : " (rvk_ball_detect's, around the ball candidates)");
   if ((st = save_rgb(opt, in, "cns", full, w, h)) != RVK_OK ||
       (st = save_rgb(opt, in, "cns_rois", rois, w, h)) != RVK_OK)
     return st;

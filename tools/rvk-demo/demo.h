@@ -112,6 +112,11 @@ void print_timing_header();
 int32_t time_per_isa(const std::string& label, int32_t kernel, int repeat,
                      const std::function<int32_t()>& fn);
 
+// ---- ball candidates ---------------------------------------------------------------------
+// The frame's known balls as rough candidates (ball_demo.cc): the built-in frame's ball, or the
+// README position of a real frame that shows one; empty otherwise.
+std::vector<rvk_ball_candidate> demo_ball_candidates(const DemoInput& in);
+
 }  // namespace rvk_demo
 
 #endif  // RVK_TOOLS_DEMO_DEMO_H

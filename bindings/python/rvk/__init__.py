@@ -32,8 +32,8 @@ from ._capi import BallCheckParams, BallGrid
 from .ball import (BallCheck, BallTable, BallTableInfo, Camera, ball_check, ball_check_batch,
                    ball_check_camera, ball_check_camera_batch, ball_sample_points)
 from ._capi import BallDetectParams, BallFitCameraParams
-from .fit import (BallDetection, BallFit, DetectScratch, ball_detect, ball_fit, ball_fit_camera,
-                  contour_fit)
+from .fit import (BallDetection, BallFit, DetectScratch, ball_detect, ball_detect_plan, ball_fit,
+                  ball_fit_camera, contour_fit)
 
 for _name, _value in _capi.constants().items():
     globals()[_name[len("RVK_"):]] = _value
@@ -54,4 +54,4 @@ __all__ = ["ABI_VERSION", "CnsParams", "Error", "LibraryError", "Rect", "SplitPa
            "ball_check", "ball_check_batch", "ball_check_camera", "ball_check_camera_batch",
            "ball_sample_points",
            "BallDetectParams", "BallDetection", "BallFit", "BallFitCameraParams", "DetectScratch",
-           "ball_detect", "ball_fit", "ball_fit_camera", "contour_fit"]
+           "ball_detect", "ball_detect_plan", "ball_fit", "ball_fit_camera", "contour_fit"]

@@ -732,6 +732,7 @@ _FIT_FUNCTIONS = (
     ("rvk_ball_fit_camera", i32, (u8p, i64, i32, i32, POINTER(Camera), POINTER(BallCandidate3d),
                                   POINTER(BallFitCameraParams), _BFR_P, c_void_p, i64)),
     ("rvk_ball_detect_params_default", i32, (_BDP_P,)),
+    ("rvk_ball_detect_plan", i32, (POINTER(BallCandidate), _BDP_P, _BFC_P, _RECT_P)),
     ("rvk_ball_detect_scratch_bytes", i32, (i32, i32, POINTER(c_int64))),
     ("rvk_ball_detect", i32, (u8p, i64, i32, i32, c_void_p, POINTER(BallCandidate), _BDP_P,
                               c_void_p, i64, _BDR_P)),

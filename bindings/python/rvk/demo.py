@@ -201,10 +201,18 @@ def _cns_lut():
     return _CNS_LUT[0]
 
 
-def cns_demo_rects(width, height):
-    """The rectangles of _cns_rois.png: side s = max(2, min(W, H) * 2 // 15) (64 at 640x480),
-    centred at (W/2, H/2), (W/4, H/4), (3W/4, H/4), (W/4, 3H/4), (3W/4, 3H/4) and (0, H/2)
-    (half outside the image: clipping and the border); integer division, as (x, y, w, h)."""
+def cns_demo_rects(width, height, name=None):
+    """The rectangles of _cns_rois.png, as (x, y, w, h). On a frame with known balls
+    (ball_candidates(name, ...)): per ball, the rectangle rvk_ball_detect computes CNS of for
+    that rough candidate with the default parameters (rvk.ball_detect_plan). Otherwise six fixed
+    squares of side s = max(2, min(W, H) * 2 // 15) (64 at 640x480), centred at (W/2, H/2),
+    (W/4, H/4), (3W/4, H/4), (W/4, 3H/4), (3W/4, 3H/4) and (0, H/2) (half outside the image:
+    clipping and the border); integer division."""
+    if name is not None:
+        from .fit import ball_detect_plan
+        rects = [ball_detect_plan(c)[1] for c in ball_candidates(name, width, height)]
+        if rects:
+            return rects
     w, h = width, height
     s = max(2, min(w, h) * 2 // 15)
     centres = ((w // 2, h // 2), (w // 4, h // 4), (3 * w // 4, h // 4), (w // 4, 3 * h // 4),
@@ -225,10 +233,11 @@ def _outline(rect, width, height):
             yield yy * width + xx
 
 
-def cns_pictures(gray, width, height):
-    """(full, rois): packed RGB bytes of the two CNS pictures of a contiguous W*H gray plane."""
+def cns_pictures(gray, width, height, name=None):
+    """(full, rois): packed RGB bytes of the two CNS pictures of a contiguous W*H gray plane
+    (name: the frame's, for its ball candidates' rectangles)."""
     lut = _cns_lut()
-    rects = cns_demo_rects(width, height)
+    rects = cns_demo_rects(width, height, name)
     grad = cns(gray, width=width, height=height)
     roi = cns(gray, rois=rects, width=width, height=height)  # zero-filled outside the rects
     n = width * height
@@ -265,7 +274,7 @@ def cns_pictures(gray, width, height):
 def write_cns_pngs(gray, name, out_dir, width, height):
     """Writes <name>_cns.png and <name>_cns_rois.png of a contiguous gray plane; their paths."""
     paths = []
-    for suffix, data in zip(("cns", "cns_rois"), cns_pictures(gray, width, height)):
+    for suffix, data in zip(("cns", "cns_rois"), cns_pictures(gray, width, height, name)):
         path = os.path.join(out_dir, "%s_%s.png" % (name, suffix))
         write_png(path, data, width, height, 3)
         paths.append(path)

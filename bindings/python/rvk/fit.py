@@ -244,6 +244,19 @@ class DetectScratch:
         return ctypes.addressof(self._buf)
 
 
+def ball_detect_plan(candidate, params=None):
+    """Steps 1 and 2 of ball_detect without running them (rvk_ball_detect_plan): for a rough
+    (cx, cy, radius), the fit candidate (x, y, radius_min, radius_max, half_window) and the CNS
+    rectangle (x, y, w, h) it computes (not clipped to an image)."""
+    c = BallCandidate(*[float(v) for v in candidate])
+    p = _param(params, BallDetectParams, "cns_min_contrast, window_percent, ...")
+    fc, rect = BallFitCandidate(), _capi.Rect()
+    check(lib.rvk_ball_detect_plan(ctypes.byref(c), ctypes.byref(p) if p is not None else None,
+                                   ctypes.byref(fc), ctypes.byref(rect)), "rvk_ball_detect_plan")
+    return ((fc.x, fc.y, fc.radius_min, fc.radius_max, fc.half_window),
+            (rect.x, rect.y, rect.width, rect.height))
+
+
 def detect_dtype():
     """The numpy dtype of ball_detect's batch result (the fields of rvk_ball_detect_result)."""
     return np.dtype(BallDetectResult)
@@ -291,5 +304,6 @@ def ball_detect(gray, table, candidates, params=None, *, scratch=None, width=Non
     return np.ctypeslib.as_array(results).copy()
 
 
-__all__ = ["BallDetection", "BallFit", "DetectScratch", "FIT_COLUMNS", "ball_detect", "ball_fit",
+__all__ = ["BallDetection", "BallFit", "DetectScratch", "FIT_COLUMNS", "ball_detect",
+           "ball_detect_plan", "ball_fit",
            "ball_fit_camera", "contour_fit", "detect_dtype"]

@@ -61,21 +61,32 @@ def ref_cns_colour(gx, gy):
     return tuple(ref_hsv(hue, 255, value))
 
 
-def ref_cns_pictures(gray, w, h):
-    """(full, rois) RGB bytes of the two CNS PNGs, restated from the demo's documentation: the
-    rectangles have side max(2, 2 * min(W, H) // 15) around six fixed points; the rois picture
+def ref_cns_pictures(gray, w, h, ball=None):
+    """(full, rois) RGB bytes of the two CNS PNGs, restated from the demo's documentation: with
+    a known ball (cx, cy, r), the rectangle rvk_ball_detect computes CNS of with its defaults
+    (rvk.h steps 1 and 2: S = min(64, ceil(0.7 r)), radius_max = min(512, ceil(1.25 r)),
+    reach = S + 1 + radius_max around (floor(cx + 0.5), floor(cy + 0.5)), 15 more columns);
+    else squares of side max(2, 2 * min(W, H) // 15) around six fixed points; the rois picture
     is gray // 2, white on the ring just outside each rectangle, CNS colours inside them."""
     grad = plane_bytes(rvk.cns(gray, width=w, height=h))  # the kernel itself: see test_cns.py
     colour = [ref_cns_colour(grad[2 * i] - 128, grad[2 * i + 1] - 128) for i in range(w * h)]
     full = b"".join(bytes(c) for c in colour)
-    s = max(2, 2 * min(w, h) // 15)
-    rects = [(cx - s // 2, cy - s // 2) for cx, cy in ((w // 2, h // 2), (w // 4, h // 4),
-             (3 * w // 4, h // 4), (w // 4, 3 * h // 4), (3 * w // 4, 3 * h // 4), (0, h // 2))]
+    if ball is not None:
+        cx, cy, r = ball
+        S = min(64, math.ceil(r * 70 / 100))
+        rmin = min(512, max(2, math.floor(r * 75 / 100)))
+        reach = S + 1 + min(512, max(rmin, math.ceil(r * 125 / 100)))
+        x0, y0 = math.floor(cx + 0.5), math.floor(cy + 0.5)
+        rects = [(x0 - reach, y0 - reach, 2 * reach + 1 + 15, 2 * reach + 1)]
+    else:
+        s = max(2, 2 * min(w, h) // 15)
+        rects = [(cx - s // 2, cy - s // 2, s, s) for cx, cy in ((w // 2, h // 2), (w // 4, h // 4),
+                 (3 * w // 4, h // 4), (w // 4, 3 * h // 4), (3 * w // 4, 3 * h // 4), (0, h // 2))]
     rois = []
     for y in range(h):
         for x in range(w):
-            inside = any(x0 <= x < x0 + s and y0 <= y < y0 + s for x0, y0 in rects)
-            ring = any(x0 - 1 <= x <= x0 + s and y0 - 1 <= y <= y0 + s for x0, y0 in rects)
+            inside = any(x0 <= x < x0 + rw and y0 <= y < y0 + rh for x0, y0, rw, rh in rects)
+            ring = any(x0 - 1 <= x <= x0 + rw and y0 - 1 <= y <= y0 + rh for x0, y0, rw, rh in rects)
             rois.append(colour[y * w + x] if inside else (255, 255, 255) if ring else (gray[y * w + x] // 2,) * 3)
     return full, b"".join(bytes(c) for c in rois)
 
@@ -225,7 +236,8 @@ def test_demo_builtin_frame(tmp_path):
     gray = rvk.split(frame, outputs=("gray",), width=640, height=480)["gray"]
     assert read_png(tmp_path / "demo_640x480_gray.png") == (640, 480, "gray", plane_bytes(gray))
     assert len(os.listdir(tmp_path)) == len(DEMO_SUFFIXES) + 1  # + demo_640x480_ball.png (its ball)
-    full, rois = ref_cns_pictures(plane_bytes(gray), 640, 480)
+    # the built-in frame's ball: canvas centre (130, 420), radius 40 -> pixel (129.5, 419.5)
+    full, rois = ref_cns_pictures(plane_bytes(gray), 640, 480, ball=(129.5, 419.5, 40))
     assert read_png(tmp_path / "demo_640x480_cns.png") == (640, 480, "rgb", full)
     assert read_png(tmp_path / "demo_640x480_cns_rois.png") == (640, 480, "rgb", rois)
 
