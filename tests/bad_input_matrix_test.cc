@@ -161,7 +161,7 @@ TEST(BadInputMatrix, CoreAndIsa) {
       CASE("set_isa 16", RVK_ERR_BAD_PARAM, RUN(rvk_set_isa(16))),
       CASE("set_isa INT32_MIN", RVK_ERR_BAD_PARAM, RUN(rvk_set_isa(INT32_MIN))),
       CASE("selected_isa 0", RVK_ERR_BAD_PARAM, RUN(rvk_selected_isa(0))),
-      CASE("selected_isa 9", RVK_ERR_BAD_PARAM, RUN(rvk_selected_isa(9))),
+      CASE("selected_isa 10", RVK_ERR_BAD_PARAM, RUN(rvk_selected_isa(10))),
       CASE("selected_isa -1", RVK_ERR_BAD_PARAM, RUN(rvk_selected_isa(-1))),
   });
   // An ISA that is not supported here: refused, restriction unchanged.
