@@ -1128,8 +1128,9 @@ RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int3
  *     recheck_steps, each at the fitted centre and then shifted by (-1, 0), (+1, 0), (0, -1),
  *     (0, +1) px; the first accepted circle wins (k, then that centre order). A ball's black
  *     pattern is best sampled a little inside its edge, where the fitted outline of a small or
- *     blurred ball can be a pixel too big (measured on real frames: it recovers small and noisy
- *     balls; false accepts stay below 0.5 % of random and hand-picked non-ball spots).
+ *     blurred ball can be a pixel too big (measured on real NAO frames: it recovers small and
+ *     noisy balls, with about 0.3 % false accepts at random non-ball spots and none at 220
+ *     hand-picked ones; tests/ball_detect_real_test.cc).
  *  The result has the fit, the check's verdict (RVK_BALL_ACCEPTED or the rejecting step), its
  *  pattern, threshold and means, and the circle they belong to: the accepted one, else the
  *  fitted circle (check_index: 0 the fitted circle, 1 + 5 (k - 1) + c for recheck k at centre c,
