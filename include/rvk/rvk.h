@@ -976,8 +976,8 @@ RVK_API int32_t rvk_render_demo_frame(int32_t width, int32_t height, uint8_t* ds
  * CNS bytes with a normal pair, then - 128 (nx + ny), pmulhw(v, v) = floor(v^2 / 65536) exactly;
  * AVX2 the same on 16 centres; NEON widening multiplies); every path gives the same R.
  * Every function below: no allocation, no state, thread-safe; reads only the CNS pixels inside
- * the image (whole pixels); nothing written on an error. Working memory is on the stack: up to
- * about 100 KiB (rvk_contour_fit with 4096 points; 64 KiB for the circle and camera fits).
+ * the image (whole pixels); nothing written on an error. Working memory is on the stack: about
+ * 64 KiB (a 4096-point contour buffer and 4096 responses; the camera fit adds its contours).
  */
 
 #define RVK_KERNEL_BALL_FIT 9 /* rvk_ball_fit*, rvk_contour_fit, the fit of rvk_ball_detect */
