@@ -1,0 +1,50 @@
+// NEON SPEC §7 response rows, 8 centres per vector: vld2 splits the gx and gy bytes, widened to
+// 16 bits minus 128; v = gx nx + gy ny in 16 bits (|v| <= 16 256); vmull squares it into 32 bits
+// exactly and a shift by 16 gives floor(v^2 / 65536) (v^2 >= 0); the sums stay 32-bit.
+// (Not compiled on this project's x86 CI; the AArch64 build and its emulated tests check it.)
+#include <arm_neon.h>
+
+#include "kernels/common/ball_fit.h"
+
+namespace rvk {
+namespace neon {
+namespace {
+
+#include "kernels/common/ball_fit_row.inc"
+
+struct Isa {
+  static constexpr int32_t kLanes = 8;
+  struct Sq {
+    uint32x4_t lo, hi;
+  };
+  struct Pt {
+    int16_t nx, ny;
+  };
+  static Pt point(int nx, int ny) { return {static_cast<int16_t>(nx), static_cast<int16_t>(ny)}; }
+  static Sq sq_zero() { return {vdupq_n_u32(0), vdupq_n_u32(0)}; }
+  static Sq squares(const uint8_t* p, const Pt& pt) {
+    const uint8x8x2_t g = vld2_u8(p);
+    const int16x8_t c = vdupq_n_s16(128);
+    const int16x8_t gx = vsubq_s16(vreinterpretq_s16_u16(vmovl_u8(g.val[0])), c);
+    const int16x8_t gy = vsubq_s16(vreinterpretq_s16_u16(vmovl_u8(g.val[1])), c);
+    const int16x8_t v = vmlaq_n_s16(vmulq_n_s16(gx, pt.nx), gy, pt.ny);  // |v| <= 16 256
+    const int32x4_t lo = vmull_s16(vget_low_s16(v), vget_low_s16(v));
+    const int32x4_t hi = vmull_high_s16(v, v);
+    return {vshrq_n_u32(vreinterpretq_u32_s32(lo), 16), vshrq_n_u32(vreinterpretq_u32_s32(hi), 16)};
+  }
+  static Sq sq_add(Sq a, Sq b) { return {vaddq_u32(a.lo, b.lo), vaddq_u32(a.hi, b.hi)}; }
+  static void store_widened(uint32_t* out, Sq s) {
+    vst1q_u32(out, s.lo);
+    vst1q_u32(out + 4, s.hi);
+  }
+};
+
+}  // namespace
+
+void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
+              int32_t n, int32_t m, uint32_t* R) {
+  fit_rows_impl<Isa>(cns, pts, K, cx, cy, n, m, R);
+}
+
+}  // namespace neon
+}  // namespace rvk
