@@ -118,8 +118,7 @@ int run_cns(const DemoInput& in, const DemoOptions& opt) {
   for (size_t i = 0; i < n; ++i)
     if (roi[2 * i] | roi[2 * i + 1]) put(&rois, i, lut[(roi[2 * i] << 8) | roi[2 * i + 1]]);
 
-  std::printf("  min_contrast 10; pixels with |(gx, gy)| >= 32: %.1f%%; %zu rectangles of %dx%d%s
-",
+  std::printf("  min_contrast 10; pixels with |(gx, gy)| >= 32: %.1f%%; %zu rectangles of %dx%d%s\n",
               100.0 * edges / n, rects.size(), rects[0].width, rects[0].height,
               demo_ball_candidates(in).empty() ? "" : " (rvk_ball_detect's, around the ball candidates)");
   // The direction wheel: the colour of a full-scale gradient pointing each way.
