@@ -156,6 +156,55 @@ TEST_P(SplitExhaustive, AllTriplesClassOnlyParameterSets) {
   }
 }
 
+// The class for every threshold T = 0 ... 256 (the SIMD paths derive a per-row factor from T
+// for the class without the saturation plane, and byte thresholds for the one with it), over
+// every (Y, r): one (U, V) per representable r = u^2 + v^2, each with all 256 Y. The portable
+// path compares its saturation with T directly (AllTriplesClassOnlyParameterSets covers it).
+TEST_P(SplitExhaustive, EveryThresholdEveryYAndRadius) {
+  if (isa() == RVK_ISA_PORTABLE) GTEST_SKIP() << "the portable path has no per-threshold factor";
+  ScopedIsa isa_scope(isa());
+  std::vector<int> uv_of_r(32769, -1);
+  for (int U = 0; U < 256; ++U)
+    for (int V = 0; V < 256; ++V) {
+      const int r = (U - 128) * (U - 128) + (V - 128) * (V - 128);
+      if (uv_of_r[r] < 0) uv_of_r[r] = U << 8 | V;
+    }
+  std::vector<uint8_t> frame, want_sat, want_hue;
+  for (int r = 0; r <= 32768; ++r) {
+    if (uv_of_r[r] < 0) continue;
+    const int U = uv_of_r[r] >> 8, V = uv_of_r[r] & 255;
+    for (int y = 0; y < 256; y += 2) {
+      frame.insert(frame.end(), {static_cast<uint8_t>(y), static_cast<uint8_t>(U),
+                                 static_cast<uint8_t>(y + 1), static_cast<uint8_t>(V)});
+      for (int k = 0; k < 2; ++k) {
+        want_sat.push_back(ref_saturation_exact(y + k, U, V));
+        want_hue.push_back(ref_hue(U, V));
+      }
+    }
+  }
+  const int32_t w = 256, h = static_cast<int32_t>(frame.size() / (2 * w));
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<uint8_t> cls(n), sat(n);
+  for (int t = 0; t <= 256; ++t) {
+    const rvk_split_params p = make_params(t, 110, 140, 215);
+    for (bool with_sat : {false, true}) {
+      ASSERT_EQ(rvk_yuv422_split(frame.data(), 2 * w, w, h, RVK_FORMAT_YUYV, &p, nullptr, 0, cls.data(), w,
+                                 with_sat ? sat.data() : nullptr, w, nullptr, 0),
+                RVK_OK);
+      size_t bad = 0;
+      for (size_t i = 0; i < n; ++i) {
+        const int y = frame[(i / 2) * 4 + (i & 1) * 2];
+        const uint8_t want = ref_class(y, want_sat[i], want_hue[i], p);
+        if (cls[i] != want && ++bad <= 5)
+          ADD_FAILURE() << "T=" << t << (with_sat ? " with" : " without") << " saturation plane, Y=" << y
+                        << " U=" << int(frame[(i / 2) * 4 + 1]) << " V=" << int(frame[(i / 2) * 4 + 3])
+                        << " class " << int(cls[i]) << " want " << int(want);
+      }
+      ASSERT_EQ(bad, 0u);
+    }
+  }
+}
+
 RVK_INSTANTIATE_FOR_ALL_ISAS(SplitExhaustive);
 
 }  // namespace

@@ -2,38 +2,16 @@
 // bytes = 32 pixels = 16 pixel pairs; the last partial block is staged through
 // stack buffers (the row loop, shared with the SSSE3 path, is kernels/common/split_row_loop.inc).
 //
-// Exact math (the same as kernels/ssse3/split.cc except where noted: this path keeps the
-// correctly rounded vsqrtps / vdivps, fast on AVX2 machines; the SSSE3 path avoids them). Per 8
-// pairs one vsqrtps (saturation plane) and one vdivps (hue plane); the class alone needs neither:
-//  * Q = floor(sqrt(524288 r)) per pair (saturation plane only): q0 = trunc(512 * vsqrtps(2r))
-//    is within 1 of Q (the float root is correctly rounded, 512 * 256 * 2^-24 < 1); the integer
-//    residual e = (2r << 18) - q0^2, computed mod 2^32 (its true value is within +-2^19), moves
-//    q0 to Q.
-//  * saturation = min(255, floor((Q + Y) / 2Y)) (kernels/common/split.h): Q + Y < 2^24 and 2Y
-//    are exact floats; a non-integer quotient below 256 is at least 1/510 below the next
-//    integer, far more than the division's rounding error (< 256 * 2^-24), so truncating
-//    vdivps is the floor, and a quotient >= 256 stays >= 256. Y = 0 gives NaN/inf, converted
-//    to INT32_MIN, which the saturating pack turns into 0.
-//  * hue: with x = u, y = v, atan2(y, x) = atan(y / x) (+ 180 degrees if x < 0) where |y| <= |x|,
-//    and +-90 degrees - atan(x / y) (+ for y > 0) where |y| > |x| ("steep"): hue =
-//    trunc(base + K atan(num / den)) & 255, K = 128/pi, |num / den| <= 1, base = 256.5 plus 0,
-//    128, 64 or 192 (positive: trunc = floor; the 0.5 rounds). atan by a degree-11 odd polynomial
-//    in float (Horner). Error budget in hue units: approximation below 6.8e-5 on [-1, 1]; the
-//    quotient's relative error (vdivps: 2^-24; the SSSE3 path's rcp_nr:
-//    < 6.3 * 2^-24) moves atan by at most 40.75 * 6.3 * 2^-24 < 1.6e-5; the
-//    polynomial's float evaluation adds below 1e-5 and the sum with base (< 512) at most
-//    2^-16 < 1.6e-5. An emulation of this float sequence over all 65536 (u, v), with the
-//    quotient perturbed by +-4e-7, stays below 9.3e-5 in total. No exact value lies within
-//    2.0e-4 of a half-integer (SPEC §1; tests/split_exact_test.cc), so the hue is exact.
-//    (0, 0): den = 0 makes the quotient NaN, converted to INT32_MIN, whose low byte is 0, the
-//    hue of (0, 0).
-//  * class: coloured iff s >= T. With the saturation plane at hand, a byte compare. Without it,
-//    per pair W = min(65025, floor(524288 r / (2T - 1)^2)) in double with a rounded-up factor
-//    (exact: split_math::colour_w_factor), and per pixel the exact 16-bit test Y^2 - 1 >= W
-//    (mod 2^16) for "uncoloured": Y >= 1 and Y^2 > W, or Y = 0 (65535 >= every W).
-//  * field without the hue plane: which side of the range's two boundaries (u, v) lies on, as
-//    exact integer cross products with split_math::kHueBoundary (one pmaddwd each; see
-//    field_mask).
+// The method and the exactness arguments are those of kernels/ssse3/split.cc (see its top
+// comment), except where noted: per pair, hue and Q come from split_math::kPairTable, here
+// with two vpgatherdd per block; this path keeps the correctly rounded vdivps for the
+// saturation, fast on AVX2 machines (the SSSE3 path avoids it):
+//  * saturation = min(255, floor(t + 1/2)), t = Q / 2Y, as trunc(fl(fl(128 Q / 256 Y) + 1/2)):
+//    if t + 1/2 is an integer m, t = m - 1/2 is a float, so both steps are exact; otherwise
+//    t + 1/2 lies in (m, m + 1 - 1/510] (denominator 2Y <= 510): rounding is monotone and
+//    m - 1/2 a float, so the result is >= m, and for m <= 255 the two roundings add below
+//    2^-16 + 2^-15 < 1/510, so it stays below m + 1; t + 1/2 >= 255 gives >= 255 (saturated
+//    by the packs). Y = 0: 128 Q / 0 is inf or NaN, converted to INT32_MIN, packed to 0.
 #include "kernels/common/split.h"
 
 #include <cstring>
@@ -48,39 +26,30 @@ using namespace simd;
 
 constexpr int kBlockBytes = 64;  // input bytes per block (32 pixels)
 
-// atan(a) * 128/pi ~= a * P(a^2) on [0, 1], P's coefficients from the constant term up (the
-// same numbers as in kernels/ssse3/split.cc). Found by an iteratively reweighted least-squares
-// fit (towards minimax) of a * P(a^2) to atan on Chebyshev nodes of [0, 1], rounded to float:
-// approximation error below 6.8e-5 units on [0, 1] (see the top comment for the whole budget).
-constexpr int kAtanTerms = 6;
-constexpr float kAtanPoly[kAtanTerms] = {40.74273681640625f,  -13.55227279663086f,
-                                         7.8855438232421875f, -4.7436394691467285f,
-                                         2.1450438499450684f, -0.47747957706451416f};
-
-// pshufb masks for 16 input bytes (4 pairs; applied to each 128-bit lane), per format.
-// 0x80 (-128) bytes give zero.
-struct alignas(16) Masks {
-  int8_t y[16];       // Y of pixels 0-7 into bytes 0-7
-  int8_t uv[16];      // (U, V) of pairs 0-3 as zero-extended 16-bit pairs
-  int8_t y32_lo[16];  // Y of pixels 0-3 as zero-extended 32-bit lanes
-  int8_t y32_hi[16];  // Y of pixels 4-7 likewise
+// pshufb masks for the 16 input bytes (4 pairs) of each 128-bit lane, per format, stored for
+// both lanes (32 bytes) so that vpshufb reads them as memory operands. 0x80 (-128) bytes give
+// zero.
+struct alignas(32) Masks {
+  int8_t y[32];        // Y of pixels 0-7 into bytes 0-7
+  int8_t idx[32];      // the table index U | V << 8 of pairs 0-3 as 32-bit lanes
+  int8_t y256_lo[32];  // 256 Y of pixels 0-3 as 32-bit lanes (Y into byte 1 of each lane)
+  int8_t y256_hi[32];  // likewise pixels 4-7
 };
 
 // iy0, iu, iy1, iv: byte positions of Y0, U, Y1, V inside a 4-byte pair.
 constexpr Masks make_masks(int iy0, int iu, int iy1, int iv) {
   Masks m{};
-  for (int i = 0; i < 16; ++i) m.y[i] = m.uv[i] = m.y32_lo[i] = m.y32_hi[i] = -128;
-  for (int px = 0; px < 8; ++px) {
-    const int at = 4 * (px / 2) + ((px & 1) ? iy1 : iy0);
-    m.y[px] = static_cast<int8_t>(at);
-    if (px < 4)
-      m.y32_lo[4 * px] = static_cast<int8_t>(at);
-    else
-      m.y32_hi[4 * (px - 4)] = static_cast<int8_t>(at);
-  }
-  for (int k = 0; k < 4; ++k) {
-    m.uv[4 * k] = static_cast<int8_t>(4 * k + iu);
-    m.uv[4 * k + 2] = static_cast<int8_t>(4 * k + iv);
+  for (int i = 0; i < 32; ++i) m.y[i] = m.idx[i] = m.y256_lo[i] = m.y256_hi[i] = -128;
+  for (int lane = 0; lane < 32; lane += 16) {
+    for (int px = 0; px < 8; ++px) {
+      const int at = 4 * (px / 2) + ((px & 1) ? iy1 : iy0);
+      m.y[lane + px] = static_cast<int8_t>(at);
+      (px < 4 ? m.y256_lo : m.y256_hi)[lane + 4 * (px & 3) + 1] = static_cast<int8_t>(at);
+    }
+    for (int k = 0; k < 4; ++k) {
+      m.idx[lane + 4 * k] = static_cast<int8_t>(4 * k + iu);
+      m.idx[lane + 4 * k + 1] = static_cast<int8_t>(4 * k + iv);
+    }
   }
   return m;
 }
@@ -88,30 +57,38 @@ constexpr Masks make_masks(int iy0, int iu, int iy1, int iv) {
 constexpr Masks kYuyvMasks = make_masks(0, 1, 2, 3);
 constexpr Masks kUyvyMasks = make_masks(1, 0, 3, 2);
 
-// Bytes 0-7 each twice: per-pair bytes to the two pixels of the pair.
-alignas(16) constexpr int8_t kDupLo[16] = {0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7};
+// Byte b of each 32-bit lane of 4 pairs, twice (to both pixels of the pair), into bytes 0-7
+// (lo) or 8-15 (hi) of each 128-bit lane: b = 3 is the hue of a table entry, b = 0 a small
+// integer lane.
+struct alignas(32) PairBytes {
+  int8_t lo[32], hi[32];
+};
+constexpr PairBytes make_pair_bytes(int b) {
+  PairBytes m{};
+  for (int i = 0; i < 32; ++i) m.lo[i] = m.hi[i] = -128;
+  for (int lane = 0; lane < 32; lane += 16)
+    for (int i = 0; i < 8; ++i)
+      m.lo[lane + i] = m.hi[lane + 8 + i] = static_cast<int8_t>(4 * (i / 2) + b);
+  return m;
+}
+constexpr PairBytes kHueBytes = make_pair_bytes(3);
+constexpr PairBytes kLowBytes = make_pair_bytes(0);
 
+// The constants of a row: the format's masks stay in memory (vpshufb reads them as
+// operands), so a row sets up only what its parameters decide.
 struct Consts {
-  V shuf_y, shuf_uv, shuf_y32_lo, shuf_y32_hi, dup_lo;
-  __m256d w_factor, w_max;  // see colour_w
+  const Masks* m;
+  F m_factor;  // split_math::colour_m_factor(T), see kernels/ssse3/split.cc
   V sat_tm1, sat_keep, bw_dm1, bw_keep, hue_min, hue_width;
-  V arc_lo, arc_hi, arc_lo_t, arc_hi_t, arc_t;  // see field_mask
 };
 
-// The constants of a row; the gray-only path needs nothing but its shuffle.
 template <bool kSat, bool kHue, bool kCls>
 Consts make_consts(const SplitRowParams& p) {
-  const Masks& m = p.format == RVK_FORMAT_YUYV ? kYuyvMasks : kUyvyMasks;
   Consts c{};
-  c.shuf_y = load_table(m.y);
+  c.m = p.format == RVK_FORMAT_YUYV ? &kYuyvMasks : &kUyvyMasks;
   if (!kSat && !kHue && !kCls) return c;
-  c.shuf_uv = load_table(m.uv);
-  c.shuf_y32_lo = load_table(m.y32_lo);
-  c.shuf_y32_hi = load_table(m.y32_hi);
-  c.dup_lo = load_table(kDupLo);
   const int t = p.max_non_color_saturation, d = p.black_white_delimiter;
-  c.w_factor = _mm256_set1_pd(split_math::colour_w_factor(t));
-  c.w_max = _mm256_set1_pd(65025.0);
+  c.m_factor = _mm256_set1_ps(split_math::colour_m_factor(t));
   // s < T  <=>  s <= T - 1; T = 0: sat_keep = 0 (nothing uncoloured).
   c.sat_tm1 = _mm256_set1_epi8(static_cast<char>(t > 0 ? t - 1 : 0));
   c.sat_keep = _mm256_set1_epi8(static_cast<char>(t > 0 ? -1 : 0));
@@ -121,107 +98,25 @@ Consts make_consts(const SplitRowParams& p) {
   // hue in [min, max], wrapping or not  <=>  (hue - min) mod 256 <= (max - min) mod 256.
   c.hue_min = _mm256_set1_epi8(static_cast<char>(p.field_hue_min));
   c.hue_width = _mm256_set1_epi8(static_cast<char>((p.field_hue_max - p.field_hue_min) & 255));
-  // The field arc runs counter-clockwise from boundary min to boundary max + 1 (width + 1
-  // units). Multipliers for pmaddwd on (u, v): cross(lo, P) = C v - S u -> (-S, C);
-  // cross(P, hi) = S u - C v -> (S, -C).
-  const int16_t* lo = split_math::kHueBoundary[p.field_hue_min];
-  const int16_t* hi = split_math::kHueBoundary[(p.field_hue_max + 1) & 255];
-  auto pair16 = [](int lo16, int hi16) {
-    return _mm256_set1_epi32(static_cast<int32_t>((static_cast<uint32_t>(hi16 & 0xFFFF) << 16) |
-                                                  static_cast<uint32_t>(lo16 & 0xFFFF)));
-  };
-  c.arc_lo = pair16(-lo[1], lo[0]);
-  c.arc_hi = pair16(hi[1], -hi[0]);
-  // (u, v) = 0 has hue 0, the hue of (1, 0): its cross products are 0, those of (1, 0) are
-  // -S_lo and S_hi; comparing with -1 instead of 0 where those are positive gives (0, 0) the
-  // side of (1, 0), and changes nothing else (no other cross product is 0).
-  c.arc_lo_t = _mm256_set1_epi16(static_cast<int16_t>(-lo[1] > 0 ? -1 : 0));
-  c.arc_hi_t = _mm256_set1_epi16(static_cast<int16_t>(hi[1] > 0 ? -1 : 0));
-  c.arc_t = _mm256_set1_epi16(
-      static_cast<int16_t>(((p.field_hue_max - p.field_hue_min) & 255) + 1 > 128 ? 0 : -1));
   return c;
 }
 
-// Q = floor(sqrt(524288 r)) from r = u^2 + v^2 (int32 lanes).
-inline V saturation_root(V r) {
-  const V m = _mm256_slli_epi32(r, 1);
-  const V q = _mm256_cvttps_epi32(
-      _mm256_mul_ps(_mm256_sqrt_ps(_mm256_cvtepi32_ps(m)), _mm256_set1_ps(512.0f)));
-  const V e = _mm256_sub_epi32(_mm256_slli_epi32(m, 18), mullo32(q, q));
-  const V too_big = sign_mask32(e);                                   // q^2 > 2r * 2^18
-  const V too_small = _mm256_cmpgt_epi32(e, _mm256_add_epi32(q, q));  // (q + 1)^2 <= 2r * 2^18
-  return _mm256_sub_epi32(_mm256_add_epi32(q, too_big), too_small);
+// The table entries of the eight pairs whose indices U | V << 8 are the 32-bit lanes of idx.
+inline V lookup(V idx) {
+  return _mm256_i32gather_epi32(reinterpret_cast<const int*>(split_math::kPairTable.e), idx, 4);
 }
 
-// floor((Q + Y) / 2Y) per pixel (int32 lanes; Y = 0 gives INT32_MIN, see the top comment).
-inline V saturation(V q, V y) {
-  return _mm256_cvttps_epi32(_mm256_div_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(q, y)),
-                                           _mm256_cvtepi32_ps(_mm256_add_epi32(y, y))));
+// floor(Q / 2Y + 1/2) = floor((Q + Y) / 2Y) per pixel from q128 = 128 Q (float, exact) and
+// y256 = 256 Y (int32 lanes); Y = 0 gives INT32_MIN (see the top comment).
+inline V saturation(F q128, V y256) {
+  const F t = _mm256_div_ps(q128, _mm256_cvtepi32_ps(y256));
+  return _mm256_cvttps_epi32(_mm256_add_ps(t, _mm256_set1_ps(0.5f)));
 }
 
-// Per pair (int32 lanes) W = min(65025, floor(524288 r / (2T - 1)^2)), exactly (see
-// split_math::colour_w_factor); W >= 65025 = 255^2 already makes every Y >= 1 coloured.
-inline V colour_w(V r, const Consts& c) {
-  auto half = [&c](__m128i x) {
-    return _mm256_cvttpd_epi32(
-        _mm256_min_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(x), c.w_factor), c.w_max));
-  };
-  return _mm256_set_m128i(half(_mm256_extracti128_si256(r, 1)), half(_mm256_castsi256_si128(r)));
-}
-
-// Per pixel, all ones where the pixel is uncoloured (s < T; T >= 1 assumed, the caller masks
-// T = 0): Y^2 - 1 >= W in unsigned 16 bits, which is Y^2 > W for Y >= 1 and always true for
-// Y = 0 (65535 >= W). r_a / r_b: pairs 0-3 | 8-11 and 4-7 | 12-15; y: pixels 0-15 | 16-31.
-inline V uncoloured_of(V r_a, V r_b, V y, const Consts& c) {
-  const V w = _mm256_packus_epi32(colour_w(r_a, c), colour_w(r_b, c));  // pairs 0-7 | 8-15
-  const V zero = _mm256_setzero_si256(), one = _mm256_set1_epi16(1);
-  const V y_lo = _mm256_unpacklo_epi8(y, zero), y_hi = _mm256_unpackhi_epi8(y, zero);
-  const V x_lo = _mm256_sub_epi16(_mm256_mullo_epi16(y_lo, y_lo), one);  // pixels 0-7 | 16-23
-  const V x_hi = _mm256_sub_epi16(_mm256_mullo_epi16(y_hi, y_hi), one);  // pixels 8-15 | 24-31
-  return _mm256_packs_epi16(ge_u16(x_lo, _mm256_unpacklo_epi16(w, w)),
-                            ge_u16(x_hi, _mm256_unpackhi_epi16(w, w)));
-}
-
-// Per pair (int16 lanes, pairs 0-7 | 8-15), all ones if the hue is in the field range, without
-// computing the hue: the hues in [min, max] are exactly the directions in the open arc from
-// boundary lo (hue min - 1/2) to boundary hi (hue max + 1/2). With A = "(u, v) is less than
-// 180 degrees counter-clockwise of lo" (cross(lo, P) > 0) and B = "less than 180 degrees
-// clockwise of hi" (cross(P, hi) > 0), the arc is A & B when it spans <= 180 degrees, else
-// A | B (the complement of the shorter arc); with A, B = -1 / 0 that is A + B < -1, resp. < 0.
-// The cross products are exact integers (kHueBoundary), never 0 but for (0, 0) (see
-// make_consts); packing them to 16 bits saturates but keeps their signs.
-inline V field_mask(V uv_a, V uv_b, const Consts& c) {
-  const V lo =
-      _mm256_packs_epi32(_mm256_madd_epi16(uv_a, c.arc_lo), _mm256_madd_epi16(uv_b, c.arc_lo));
-  const V hi =
-      _mm256_packs_epi32(_mm256_madd_epi16(uv_a, c.arc_hi), _mm256_madd_epi16(uv_b, c.arc_hi));
-  const V a = _mm256_cmpgt_epi16(lo, c.arc_lo_t), b = _mm256_cmpgt_epi16(hi, c.arc_hi_t);
-  return _mm256_cmpgt_epi16(c.arc_t, _mm256_add_epi16(a, b));
-}
-
-// Hue per pair from (u, v) as int16 pairs in each 32-bit lane, in 0 ... 255: with x = u, y = v,
-// atan2(y, x) is atan(y / x) (+ 180 degrees if x < 0) where |y| <= |x|, and +-90 degrees -
-// atan(x / y) (+ for y > 0) where |y| > |x| ("steep"); so hue = round(base + K atan(num / den))
-// mod 256 with |num / den| <= 1, K = 128/pi, base 0, 128, 64 or 192, plus 256.5 to make the
-// sum positive (trunc = floor) and to round. (0, 0): 0 / 0 = NaN, so the sum is NaN, converted
-// to INT32_MIN, whose low byte is 0: the hue of (0, 0).
-inline V hue_of(V uv) {
-  const V ui = lo16_to_32(uv), vi = hi16_to_32(uv);
-  const F x = _mm256_cvtepi32_ps(ui), y = _mm256_cvtepi32_ps(vi), sign = _mm256_set1_ps(-0.0f);
-  const F steep = _mm256_cmp_ps(_mm256_andnot_ps(sign, y), _mm256_andnot_ps(sign, x), _CMP_GT_OQ);
-  const F num = _mm256_blendv_ps(y, _mm256_xor_ps(x, sign), steep);
-  const F den = _mm256_blendv_ps(x, y, steep);
-  const F q = _mm256_div_ps(num, den);
-  // q * P(q^2) by Horner's scheme; the error budget (top comment) is for this operation order.
-  const F t = _mm256_mul_ps(q, q);
-  F p = _mm256_set1_ps(kAtanPoly[kAtanTerms - 1]);
-  for (int j = kAtanTerms - 2; j >= 0; --j)
-    p = _mm256_add_ps(_mm256_mul_ps(p, t), _mm256_set1_ps(kAtanPoly[j]));
-  p = _mm256_mul_ps(p, q);
-  const F base =
-      _mm256_blendv_ps(_mm256_blendv_ps(_mm256_set1_ps(256.5f), _mm256_set1_ps(384.5f), x),
-                       _mm256_blendv_ps(_mm256_set1_ps(320.5f), _mm256_set1_ps(448.5f), y), steep);
-  return _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(base, p)), _mm256_set1_epi32(255));
+// m = min(255, floor(Q / (2T - 1))) per pair from q128 = 128 Q (see kernels/ssse3/split.cc).
+inline V colour_m(F q128, const Consts& c) {
+  const F x = _mm256_mul_ps(q128, c.m_factor);
+  return _mm256_cvttps_epi32(_mm256_min_ps(x, _mm256_set1_ps(255.0f)));
 }
 
 struct Out {
@@ -238,47 +133,43 @@ struct Out {
 // none of them this is the gray-only shuffle-and-store.
 template <bool kSat, bool kHue, bool kCls>
 inline void block(const uint8_t* in, const Consts& c, const Out& o) {
+  const Masks& m = *c.m;
   const V a = load_2x128(in, in + 32), b = load_2x128(in + 16, in + 48);
-  const V y =
-      _mm256_unpacklo_epi64(_mm256_shuffle_epi8(a, c.shuf_y), _mm256_shuffle_epi8(b, c.shuf_y));
+  const V shuf_y = load_table(m.y);
+  const V y = _mm256_unpacklo_epi64(_mm256_shuffle_epi8(a, shuf_y), _mm256_shuffle_epi8(b, shuf_y));
   // Gray only: gray is non-null (split_row), no test.
   constexpr bool kGrayOnly = !kSat && !kHue && !kCls;
   if (kGrayOnly || o.gray) store(o.gray, y);
   if (kGrayOnly) return;
-  const V bias = _mm256_set1_epi16(128);
-  const V uv_a = _mm256_sub_epi16(_mm256_shuffle_epi8(a, c.shuf_uv), bias);  // pairs 0-3 | 8-11
-  const V uv_b = _mm256_sub_epi16(_mm256_shuffle_epi8(b, c.shuf_uv), bias);  // pairs 4-7 | 12-15
-  V r_a = _mm256_setzero_si256(), r_b = r_a;
-  if (kSat || kCls) {
-    r_a = _mm256_madd_epi16(uv_a, uv_a);
-    r_b = _mm256_madd_epi16(uv_b, uv_b);
-  }
-  V sat = _mm256_setzero_si256();
+  // Table entries, pairs 0-3 | 8-11 and 4-7 | 12-15.
+  const V idx = load_table(m.idx);
+  const V ea = lookup(_mm256_shuffle_epi8(a, idx)), eb = lookup(_mm256_shuffle_epi8(b, idx));
+  // The hue of each pixel (its pair's).
+  const V h = _mm256_or_si256(_mm256_shuffle_epi8(ea, load_table(kHueBytes.lo)),
+                              _mm256_shuffle_epi8(eb, load_table(kHueBytes.hi)));
+  if (kHue) store(o.hue, h);
+  if (!kSat && !kCls) return;
+  const V q_bits = _mm256_set1_epi32(0x00FFFFFF);
+  const F qa = _mm256_cvtepi32_ps(_mm256_and_si256(ea, q_bits));  // 128 Q
+  const F qb = _mm256_cvtepi32_ps(_mm256_and_si256(eb, q_bits));
+  V uncoloured;
   if (kSat) {
-    const V q_a = saturation_root(r_a), q_b = saturation_root(r_b);
-    sat = pack_u8(saturation(dup_lo32(q_a), _mm256_shuffle_epi8(a, c.shuf_y32_lo)),
-                  saturation(dup_hi32(q_a), _mm256_shuffle_epi8(a, c.shuf_y32_hi)),
-                  saturation(dup_lo32(q_b), _mm256_shuffle_epi8(b, c.shuf_y32_lo)),
-                  saturation(dup_hi32(q_b), _mm256_shuffle_epi8(b, c.shuf_y32_hi)));
+    const V y_lo = load_table(m.y256_lo), y_hi = load_table(m.y256_hi);
+    const V sat = pack_u8(saturation(_mm256_unpacklo_ps(qa, qa), _mm256_shuffle_epi8(a, y_lo)),
+                          saturation(_mm256_unpackhi_ps(qa, qa), _mm256_shuffle_epi8(a, y_hi)),
+                          saturation(_mm256_unpacklo_ps(qb, qb), _mm256_shuffle_epi8(b, y_lo)),
+                          saturation(_mm256_unpackhi_ps(qb, qb), _mm256_shuffle_epi8(b, y_hi)));
     store(o.sat, sat);
-  }
-  if (!kHue && !kCls) return;
-  // Per pair, per lane (pairs 0-7 | 8-15): the hue, or without the hue plane the field mask;
-  // then each byte to its two pixels.
-  V h;
-  if (kHue) {
-    const V h16 = _mm256_packs_epi32(hue_of(uv_a), hue_of(uv_b));
-    h = _mm256_shuffle_epi8(_mm256_packus_epi16(h16, h16), c.dup_lo);
-    store(o.hue, h);
+    if (!kCls) return;
+    uncoloured = le_u8(sat, c.sat_tm1);
   } else {
-    const V f16 = field_mask(uv_a, uv_b, c);
-    h = _mm256_shuffle_epi8(_mm256_packs_epi16(f16, f16), c.dup_lo);
+    const V m_px = _mm256_or_si256(_mm256_shuffle_epi8(colour_m(qa, c), load_table(kLowBytes.lo)),
+                                   _mm256_shuffle_epi8(colour_m(qb, c), load_table(kLowBytes.hi)));
+    uncoloured = le_u8(m_px, _mm256_sub_epi8(y, _mm256_set1_epi8(1)));
   }
-  if (!kCls) return;
-  const V uncoloured =
-      _mm256_and_si256(kSat ? le_u8(sat, c.sat_tm1) : uncoloured_of(r_a, r_b, y, c), c.sat_keep);
+  uncoloured = _mm256_and_si256(uncoloured, c.sat_keep);
   const V black = _mm256_and_si256(le_u8(y, c.bw_dm1), c.bw_keep);
-  const V field = kHue ? le_u8(_mm256_sub_epi8(h, c.hue_min), c.hue_width) : h;
+  const V field = le_u8(_mm256_sub_epi8(h, c.hue_min), c.hue_width);
   const V white_black = _mm256_sub_epi8(_mm256_set1_epi8(RVK_CLASS_WHITE), black);  // 1 or 2
   const V field_none = _mm256_and_si256(field, _mm256_set1_epi8(RVK_CLASS_FIELD));  // 3 or 0
   store(o.cls, select(uncoloured, white_black, field_none));

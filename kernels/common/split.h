@@ -115,20 +115,36 @@ constexpr int16_t kHueBoundary[256][2] = {
 };
 // clang-format on
 
-// Class without the saturation plane: for 1 <= T <= 255 and D = 2T - 1, a pixel is coloured
-// (s >= T) iff Y >= 1 and (D Y)^2 <= 524288 r, i.e. iff Y >= 1 and Y^2 <= W with
-// W = floor(524288 r / D^2). colour_w_factor(T) is c = the correctly rounded 524288 / D^2
-// (D^2 is exact) times (1 + 2^-52), i.e. one or two ulps above it: 524288 / D^2 < c <
-// (1 + 2^-50) 524288 / D^2. Then floor(fl(r * c)) = W for every r in 0 ... 32768: r * c >= the
-// true quotient and fl is monotone, so the product never falls below an integer the quotient
-// reaches; and it exceeds the quotient (<= 2^34 / D^2) by less than 2^-49 * 2^34 / D^2 < 1 / D^2,
-// while a non-integer quotient r * 524288 / D^2 is at least 1 / D^2 below the next integer.
-// T = 256 gives c = 0 (W = 0: nothing with Y >= 1 has Y^2 <= 0).
-inline double colour_w_factor(int t) {
-  if (t <= 0 || t >= 256) return 0.0;
-  const double d = 2.0 * t - 1.0;
-  return 524288.0 / (d * d) * (1.0 + 0x1p-52);
+// The per-pair table of the SIMD paths, indexed by the raw bytes U | V << 8: entry =
+// hue << 24 | min(Q, 131071) << 7, with the exact hue (as split_math::hue) and Q (as
+// saturation_root) of (u, v) = (U - 128, V - 128). 256 KiB of read-only data, generated at
+// compile time in kernels/common/split_table.cc (baseline-compiled, shared by every ISA).
+// The mask 0x00FFFFFF leaves 128 Q, a float-exact integer (Q has at most 17 significant bits).
+// Clamping Q at 131071 changes only (U, V) = (0, 0), Q = 131072, and changes no output: every
+// saturation with Q >= 131071 is 255 ((131071 + Y) / 2Y > 257), and the class tests compare Q
+// with (2T - 1) Y <= 509 * 255 < 131071.
+struct PairTable {
+  uint32_t e[65536];
+};
+extern const PairTable kPairTable;
+
+// Class without the saturation plane (SSSE3, AVX2): for 1 <= T <= 255 and D = 2T - 1, the
+// float c in [1 / (128 D), (1 + 2^-23) / (128 D)], so that trunc(fl(128 Q * c)) is
+// floor(Q / D) below 256 (the proof is in kernels/ssse3/split.cc); 0 for T = 256 (nothing is
+// coloured) and T = 0 (unused: everything is coloured). The float nearest 1 / (128 D), one
+// step up if it is below: c * 128 D is exact in double (24 + 9 bits), so the test is exact.
+// In an unnamed namespace: each ISA's translation unit keeps its own copy, compiled with its
+// own flags (an inline function with external linkage could be merged by the linker with
+// another ISA's copy).
+namespace {
+inline float colour_m_factor(int t) {
+  if (t <= 0 || t >= 256) return 0.0f;
+  const double d128 = 128.0 * (2 * t - 1);
+  float c = static_cast<float>(1.0 / d128);
+  if (static_cast<double>(c) * d128 < 1.0) c = std::nextafter(c, 1.0f);
+  return c;
 }
+}  // namespace
 
 }  // namespace split_math
 }  // namespace rvk

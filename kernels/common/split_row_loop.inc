@@ -45,7 +45,7 @@ void split_row(const uint8_t* src, int32_t width, const SplitRowParams& p, uint8
                uint8_t* cls, uint8_t* sat, uint8_t* hue) {
   const Out o{gray, cls, sat, hue};
   // The output set is tested once per row; gray only runs nothing but the shuffle-and-store.
-  // kHue only when the hue plane is wanted: the class alone tests the field arc directly.
+  // kHue only when the hue plane is wanted (the class reads the hue without storing it).
   if (cls && sat)
     return hue ? row<true, true, true>(src, width, p, o) : row<true, false, true>(src, width, p, o);
   if (cls)
