@@ -5,11 +5,16 @@
 //   split/{gray,gray_class,all}/<isa>/<W>x<H>, memcpy/<W>x<H>, libyuv_YUY2ToY/<W>x<H>,
 //   opencv_YUV2GRAY_YUY2/<W>x<H>
 //
+// Cold input (as the camera's DMA leaves a frame): split/all_cold/<isa>/<W>x<H> (every SIMD
+// path, all four outputs) and memcpy_cold/<W>x<H> read the next frame of a ring of copies
+// larger than 64 MiB (bench_util's ColdRing) in every iteration; outputs stay the same buffers.
+//
 // Run:  rvk_split_bench --benchmark_out=split.json --benchmark_out_format=json
 //       /usr/bin/python3 bench/report.py split.json
 #include <benchmark/benchmark.h>
 
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,7 +37,8 @@ struct Mode {
   const char* name;
   bool cls, sat_hue;
 };
-constexpr Mode kModes[] = {{"gray", false, false}, {"gray_class", true, false}, {"all", true, true}};
+constexpr Mode kAllFour = {"all", true, true};
+constexpr Mode kModes[] = {{"gray", false, false}, {"gray_class", true, false}, kAllFour};
 
 // Frames live for the whole run; benchmarks refer to them by pointer.
 std::vector<Frame>& frames() {
@@ -53,7 +59,8 @@ void set_counters(benchmark::State& state, const Frame& f) {
   state.SetItemsProcessed(state.iterations() * px);
 }
 
-void bm_split(benchmark::State& state, const Frame* f, Mode mode, int32_t isa) {
+// cold: every iteration reads the next frame of a ColdRing instead of the same buffer.
+void bm_split(benchmark::State& state, const Frame* f, Mode mode, int32_t isa, bool cold) {
   rvk_bench::ScopedIsa scoped(isa);
   if (!scoped.ok() || rvk_selected_isa(RVK_KERNEL_SPLIT) != isa) {
     state.SkipWithError("ISA path not available");
@@ -62,8 +69,11 @@ void bm_split(benchmark::State& state, const Frame* f, Mode mode, int32_t isa) {
   const int32_t w = f->width, h = f->height;
   const size_t n = static_cast<size_t>(w) * h;
   Buffer src = input_copy(*f), gray(n), cls(n), sat(n), hue(n);
+  std::unique_ptr<rvk_bench::ColdRing> ring;
+  if (cold) ring = std::make_unique<rvk_bench::ColdRing>(f->yuyv.data(), f->yuyv.size());
   for (auto _ : state) {
-    const int32_t st = rvk_yuv422_split(src.data(), 2 * w, w, h, RVK_FORMAT_YUYV, nullptr, gray.data(), w,
+    const uint8_t* in = cold ? ring->next() : src.data();
+    const int32_t st = rvk_yuv422_split(in, 2 * w, w, h, RVK_FORMAT_YUYV, nullptr, gray.data(), w,
                                         mode.cls ? cls.data() : nullptr, w,
                                         mode.sat_hue ? sat.data() : nullptr, w,
                                         mode.sat_hue ? hue.data() : nullptr, w);
@@ -77,10 +87,12 @@ void bm_split(benchmark::State& state, const Frame* f, Mode mode, int32_t isa) {
   set_counters(state, *f);
 }
 
-void bm_memcpy(benchmark::State& state, const Frame* f) {
+void bm_memcpy(benchmark::State& state, const Frame* f, bool cold) {
   Buffer src = input_copy(*f), dst(f->yuyv.size());
+  std::unique_ptr<rvk_bench::ColdRing> ring;
+  if (cold) ring = std::make_unique<rvk_bench::ColdRing>(f->yuyv.data(), f->yuyv.size());
   for (auto _ : state) {
-    std::memcpy(dst.data(), src.data(), src.size());
+    std::memcpy(dst.data(), cold ? ring->next() : src.data(), src.size());
     benchmark::DoNotOptimize(dst.data());
     benchmark::ClobberMemory();
   }
@@ -164,8 +176,13 @@ int main(int argc, char** argv) {
       for (int32_t isa : isas)
         benchmark::RegisterBenchmark(
             ("split/" + std::string(m.name) + "/" + rvk_isa_name(isa) + "/" + size).c_str(), bm_split, fp,
-            m, isa);
-    benchmark::RegisterBenchmark(("memcpy/" + size).c_str(), bm_memcpy, fp);
+            m, isa, false);
+    benchmark::RegisterBenchmark(("memcpy/" + size).c_str(), bm_memcpy, fp, false);
+    for (int32_t isa : isas)
+      if (isa != RVK_ISA_PORTABLE)
+        benchmark::RegisterBenchmark(("split/all_cold/" + std::string(rvk_isa_name(isa)) + "/" + size).c_str(),
+                                     bm_split, fp, kAllFour, isa, true);
+    benchmark::RegisterBenchmark(("memcpy_cold/" + size).c_str(), bm_memcpy, fp, true);
 #if defined(RVK_WITH_ORACLES)
     benchmark::RegisterBenchmark(("libyuv_YUY2ToY/" + size).c_str(), bm_libyuv, fp);
     benchmark::RegisterBenchmark(("opencv_YUV2GRAY_YUY2/" + size).c_str(), bm_opencv, fp);

@@ -80,6 +80,19 @@ Buffer::Buffer(size_t bytes) : size_(bytes) {
   data_.reset(static_cast<uint8_t*>(p));
 }
 
+ColdRing::ColdRing(const uint8_t* data, size_t bytes)
+    : stride_((bytes + 63) / 64 * 64),
+      copies_(kColdRingBytes / (stride_ ? stride_ : 64) + 1),
+      buf_(stride_ * copies_) {
+  for (size_t i = 0; i < copies_; ++i) std::memcpy(buf_.data() + i * stride_, data, bytes);
+}
+
+const uint8_t* ColdRing::next() {
+  const uint8_t* p = buf_.data() + at_ * stride_;
+  at_ = at_ + 1 == copies_ ? 0 : at_ + 1;
+  return p;
+}
+
 std::string shared_dir() {
   const char* env = std::getenv("RVK_SHARED_DIR");
   const std::string dir = env && *env ? env : RVK_DEFAULT_SHARED_DIR;

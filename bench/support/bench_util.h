@@ -34,6 +34,21 @@ class Buffer {
   size_t size_;
 };
 
+// Cold input: copies of one input in a ring of more than kColdRingBytes in all (larger than the
+// last-level caches), each 64-byte aligned; an iteration that reads next() finds its input in
+// memory, not in the caches, as the camera's DMA leaves a frame on the robot.
+constexpr size_t kColdRingBytes = size_t(64) << 20;
+class ColdRing {
+ public:
+  ColdRing(const uint8_t* data, size_t bytes);
+  const uint8_t* next();  // the next copy, round the ring
+  size_t copies() const { return copies_; }
+
+ private:
+  size_t stride_, copies_, at_ = 0;
+  Buffer buf_;
+};
+
 struct Frame {
   int32_t width = 0, height = 0;
   std::string source;         // e.g. "real htwk_benchmark_image_640x480.yuyv"
