@@ -26,12 +26,6 @@ inline V load_2x128(const uint8_t* lo, const uint8_t* hi) {
 // stored).
 inline V load_table(const int8_t* p) { return _mm256_load_si256(reinterpret_cast<const V*>(p)); }
 
-// Int32 lanes to bytes with unsigned saturation (negative -> 0, > 255 -> 255), per 128-bit
-// lane: lane j of the result is (a, b, c, d)'s lanes j packed in that order.
-inline V pack_u8(V a, V b, V c, V d) {
-  return _mm256_packus_epi16(_mm256_packs_epi32(a, b), _mm256_packs_epi32(c, d));
-}
-
 // Unsigned bytes a <= b (all ones / zero per byte): a saturating a - b is zero exactly then.
 inline V le_u8(V a, V b) {
   return _mm256_cmpeq_epi8(_mm256_subs_epu8(a, b), _mm256_setzero_si256());

@@ -32,19 +32,19 @@ constexpr int kBlockBytes = 64;  // input bytes per block (32 pixels)
 struct alignas(32) Masks {
   int8_t y[32];        // Y of pixels 0-7 into bytes 0-7
   int8_t idx[32];      // the table index U | V << 8 of pairs 0-3 as 32-bit lanes
-  int8_t y256_lo[32];  // 256 Y of pixels 0-3 as 32-bit lanes (Y into byte 1 of each lane)
-  int8_t y256_hi[32];  // likewise pixels 4-7
+  int8_t y256_0[32];   // 256 Y0 of pairs 0-3 as 32-bit lanes (Y0 into byte 1 of each lane)
+  int8_t y256_1[32];   // likewise Y1
 };
 
 // iy0, iu, iy1, iv: byte positions of Y0, U, Y1, V inside a 4-byte pair.
 constexpr Masks make_masks(int iy0, int iu, int iy1, int iv) {
   Masks m{};
-  for (int i = 0; i < 32; ++i) m.y[i] = m.idx[i] = m.y256_lo[i] = m.y256_hi[i] = -128;
+  for (int i = 0; i < 32; ++i) m.y[i] = m.idx[i] = m.y256_0[i] = m.y256_1[i] = -128;
   for (int lane = 0; lane < 32; lane += 16) {
     for (int px = 0; px < 8; ++px) {
       const int at = 4 * (px / 2) + ((px & 1) ? iy1 : iy0);
       m.y[lane + px] = static_cast<int8_t>(at);
-      (px < 4 ? m.y256_lo : m.y256_hi)[lane + 4 * (px & 3) + 1] = static_cast<int8_t>(at);
+      ((px & 1) ? m.y256_1 : m.y256_0)[lane + 4 * (px / 2) + 1] = static_cast<int8_t>(at);
     }
     for (int k = 0; k < 4; ++k) {
       m.idx[lane + 4 * k] = static_cast<int8_t>(4 * k + iu);
@@ -73,6 +73,12 @@ constexpr PairBytes make_pair_bytes(int b) {
 }
 constexpr PairBytes kHueBytes = make_pair_bytes(3);
 constexpr PairBytes kLowBytes = make_pair_bytes(0);
+
+// In each 128-bit lane, bytes 0-7 and 8-15 interleaved: (pixel 0 of 8 pairs, pixel 1 of the
+// same pairs) to pixel order.
+alignas(32) constexpr int8_t kInterleave[32] = {
+    0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15,   // low lane
+    0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15};  // high lane
 
 // The constants of a row: the format's masks stay in memory (vpshufb reads them as
 // operands), so a row sets up only what its parameters decide.
@@ -154,11 +160,14 @@ inline void block(const uint8_t* in, const Consts& c, const Out& o) {
   const F qb = _mm256_cvtepi32_ps(_mm256_and_si256(eb, q_bits));
   V uncoloured;
   if (kSat) {
-    const V y_lo = load_table(m.y256_lo), y_hi = load_table(m.y256_hi);
-    const V sat = pack_u8(saturation(_mm256_unpacklo_ps(qa, qa), _mm256_shuffle_epi8(a, y_lo)),
-                          saturation(_mm256_unpackhi_ps(qa, qa), _mm256_shuffle_epi8(a, y_hi)),
-                          saturation(_mm256_unpacklo_ps(qb, qb), _mm256_shuffle_epi8(b, y_lo)),
-                          saturation(_mm256_unpackhi_ps(qb, qb), _mm256_shuffle_epi8(b, y_hi)));
+    // Per pair (pairs 0-7 | 8-15) the saturation of its pixel 0 and of its pixel 1, then
+    // pixel order.
+    const V y0 = load_table(m.y256_0), y1 = load_table(m.y256_1);
+    const V s0 = _mm256_packs_epi32(saturation(qa, _mm256_shuffle_epi8(a, y0)),
+                                    saturation(qb, _mm256_shuffle_epi8(b, y0)));
+    const V s1 = _mm256_packs_epi32(saturation(qa, _mm256_shuffle_epi8(a, y1)),
+                                    saturation(qb, _mm256_shuffle_epi8(b, y1)));
+    const V sat = _mm256_shuffle_epi8(_mm256_packus_epi16(s0, s1), load_table(kInterleave));
     store(o.sat, sat);
     if (!kCls) return;
     uncoloured = le_u8(sat, c.sat_tm1);

@@ -20,12 +20,6 @@ inline void store(uint8_t* p, V x) { _mm_storeu_si128(reinterpret_cast<V*>(p), x
 // A 16-byte table that the caller keeps 16-byte aligned (shuffle masks).
 inline V load_table(const int8_t* p) { return _mm_load_si128(reinterpret_cast<const V*>(p)); }
 
-// Sixteen int32 lanes (in order a, b, c, d) to sixteen bytes with unsigned saturation
-// (negative -> 0, > 255 -> 255), via signed-saturating 16-bit packing.
-inline V pack_u8(V a, V b, V c, V d) {
-  return _mm_packus_epi16(_mm_packs_epi32(a, b), _mm_packs_epi32(c, d));
-}
-
 // Unsigned bytes a <= b (all ones / zero per byte): SSE has only signed byte compares, but a
 // saturating a - b is zero exactly when a <= b.
 inline V le_u8(V a, V b) { return _mm_cmpeq_epi8(_mm_subs_epu8(a, b), _mm_setzero_si128()); }

@@ -47,19 +47,19 @@ constexpr int kBlockBytes = 32;  // input bytes per block (16 pixels)
 struct alignas(16) Masks {
   int8_t y[16];         // Y of pixels 0-7 into bytes 0-7
   int8_t idx[16];       // the table index U | V << 8 of pairs 0-3 as 32-bit lanes
-  int8_t y256_lo[16];   // 256 Y of pixels 0-3 as 32-bit lanes (Y into byte 1 of each lane)
-  int8_t y256_hi[16];   // likewise pixels 4-7
+  int8_t y256_0[16];    // 256 Y0 of pairs 0-3 as 32-bit lanes (Y0 into byte 1 of each lane)
+  int8_t y256_1[16];    // likewise Y1
 };
 
 // iy0, iu, iy1, iv: byte positions of Y0, U, Y1, V inside a 4-byte pair.
 constexpr Masks make_masks(int iy0, int iu, int iy1, int iv) {
   Masks m{};
   for (int i = 0; i < 16; ++i)
-    m.y[i] = m.idx[i] = m.y256_lo[i] = m.y256_hi[i] = -128;
+    m.y[i] = m.idx[i] = m.y256_0[i] = m.y256_1[i] = -128;
   for (int px = 0; px < 8; ++px) {
     const int at = 4 * (px / 2) + ((px & 1) ? iy1 : iy0);
     m.y[px] = static_cast<int8_t>(at);
-    (px < 4 ? m.y256_lo : m.y256_hi)[4 * (px & 3) + 1] = static_cast<int8_t>(at);
+    ((px & 1) ? m.y256_1 : m.y256_0)[4 * (px / 2) + 1] = static_cast<int8_t>(at);
   }
   for (int k = 0; k < 4; ++k) {
     m.idx[4 * k] = static_cast<int8_t>(4 * k + iu);
@@ -84,6 +84,10 @@ constexpr PairBytes make_pair_bytes(int b) {
 }
 constexpr PairBytes kHueBytes = make_pair_bytes(3);
 constexpr PairBytes kLowBytes = make_pair_bytes(0);
+
+// Bytes 0-7 and 8-15 interleaved: (pixel 0 of pairs 0-7, pixel 1 of pairs 0-7) to pixel order.
+alignas(16) constexpr int8_t kInterleave[16] = {0, 8,  1, 9,  2, 10, 3, 11,
+                                                4, 12, 5, 13, 6, 14, 7, 15};
 
 // The constants of a row: the format's masks stay in memory (pshufb reads them as operands),
 // so a row sets up only what its parameters decide.
@@ -166,11 +170,13 @@ inline void block(const uint8_t* in, const Consts& c, const Out& o) {
   const F qb = _mm_cvtepi32_ps(_mm_and_si128(eb, q_bits));  // pairs 4-7
   V uncoloured;
   if (kSat) {
-    const V y_lo = load_table(m.y256_lo), y_hi = load_table(m.y256_hi);
-    const V sat = pack_u8(saturation(_mm_unpacklo_ps(qa, qa), _mm_shuffle_epi8(a, y_lo)),
-                          saturation(_mm_unpackhi_ps(qa, qa), _mm_shuffle_epi8(a, y_hi)),
-                          saturation(_mm_unpacklo_ps(qb, qb), _mm_shuffle_epi8(b, y_lo)),
-                          saturation(_mm_unpackhi_ps(qb, qb), _mm_shuffle_epi8(b, y_hi)));
+    // Per pair (pairs 0-7) the saturation of its pixel 0 and of its pixel 1, then pixel order.
+    const V y0 = load_table(m.y256_0), y1 = load_table(m.y256_1);
+    const V s0 = _mm_packs_epi32(saturation(qa, _mm_shuffle_epi8(a, y0)),
+                                 saturation(qb, _mm_shuffle_epi8(b, y0)));
+    const V s1 = _mm_packs_epi32(saturation(qa, _mm_shuffle_epi8(a, y1)),
+                                 saturation(qb, _mm_shuffle_epi8(b, y1)));
+    const V sat = _mm_shuffle_epi8(_mm_packus_epi16(s0, s1), load_table(kInterleave));
     store(o.sat, sat);
     if (!kCls) return;
     uncoloured = le_u8(sat, c.sat_tm1);
