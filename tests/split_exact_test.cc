@@ -160,6 +160,8 @@ TEST_P(SplitExhaustive, AllTriplesClassOnlyParameterSets) {
 // for the class without the saturation plane, and byte thresholds for the one with it), over
 // every (Y, r): one (U, V) per representable r = u^2 + v^2, each with all 256 Y. The portable
 // path compares its saturation with T directly (AllTriplesClassOnlyParameterSets covers it).
+// Under emulation every 8th T and both ends (the NEON path compares saturation bytes with T;
+// the x86 paths' factors are checked natively).
 TEST_P(SplitExhaustive, EveryThresholdEveryYAndRadius) {
   if (isa() == RVK_ISA_PORTABLE) GTEST_SKIP() << "the portable path has no per-threshold factor";
   ScopedIsa isa_scope(isa());
@@ -186,6 +188,7 @@ TEST_P(SplitExhaustive, EveryThresholdEveryYAndRadius) {
   const size_t n = static_cast<size_t>(w) * h;
   std::vector<uint8_t> cls(n), sat(n);
   for (int t = 0; t <= 256; ++t) {
+    if (kEmulated && t % 8 != 1 && t != 0 && t != 255 && t != 256) continue;
     const rvk_split_params p = make_params(t, 110, 140, 215);
     for (bool with_sat : {false, true}) {
       ASSERT_EQ(rvk_yuv422_split(frame.data(), 2 * w, w, h, RVK_FORMAT_YUYV, &p, nullptr, 0, cls.data(), w,

@@ -10,17 +10,6 @@ namespace rvk {
 namespace neon {
 namespace simd {
 
-// mask ? a : b, lane-wise, for float lanes under an integer mask.
-inline float32x4_t select(uint32x4_t mask, float32x4_t a, float32x4_t b) { return vbslq_f32(mask, a, b); }
-
-// c - p where mask is set, p elsewhere (mirroring an angle into another octant/quadrant).
-inline float32x4_t reflect(float32x4_t p, uint32x4_t mask, float c) {
-  return vbslq_f32(mask, vsubq_f32(vdupq_n_f32(c), p), p);
-}
-
-// trunc(n / d): vcvtq_s32_f32 truncates towards zero whatever FPCR's rounding mode says.
-inline int32x4_t div_trunc(float32x4_t n, float32x4_t d) { return vcvtq_s32_f32(vdivq_f32(n, d)); }
-
 // Sixteen int32 lanes (a, b, c, d in order) to sixteen bytes with unsigned saturation.
 inline uint8x16_t pack_u8(int32x4_t a, int32x4_t b, int32x4_t c, int32x4_t d) {
   const int16x8_t ab = vcombine_s16(vqmovn_s32(a), vqmovn_s32(b));

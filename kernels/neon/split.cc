@@ -1,10 +1,13 @@
 // NEON YUV 4:2:2 split (SPEC §1), bit-identical to the portable path. One block is 64 input
 // bytes = 32 pixels = 16 pairs: vld4q de-interleaves Y0, U, Y1, V (YUYV) or U, Y0, V, Y1 (UYVY)
 // into four registers at once, and vst2q interleaves the two pixels of each pair on the way out.
-// The exact math is that of kernels/ssse3/split.cc (see its top comment for the proofs):
-//  * Q = isqrt(524288 r) from a float root corrected by an exact 32-bit residual;
-//  * saturation = min(255, trunc((Q + Y) / 2Y)), Y = 0 masked to 0;
-//  * hue = trunc(atan polynomial mirrored into the octant + 0.5) & 255, the same polynomial.
+// Per pair, hue and Q come from split_math::kPairTable (as in kernels/ssse3/split.cc; sixteen
+// scalar loads per block, NEON has no gather):
+//  * hue: the entries' top bytes (one vqtbl4q);
+//  * saturation = min(255, trunc(fl(fl(Q/2 / Y) + 1/2))), Q/2 = 128 Q / 256 exact, with the
+//    correctly rounded vdivq (the proof of kernels/avx2/split.cc), Y = 0 masked to 0 (NEON's
+//    conversion saturates instead of giving INT32_MIN);
+//  * class: byte compares of the saturation and hue.
 // The last partial block goes through stack buffers (never a byte outside the row).
 #include <cstring>
 
@@ -19,10 +22,8 @@ using namespace simd;
 
 constexpr int kBlockBytes = 64;  // input bytes per block (32 pixels)
 
-// atan(a) * 128/pi ~= a * P(a^2) on [0, 1]: the coefficients of kernels/ssse3/split.cc.
-constexpr float kAtanPoly[8] = {40.74363708496094f,  -13.57980728149414f, 8.126961708068848f,
-                                -5.666884899139404f, 3.928581476211548f,  -2.278067111968994f,
-                                0.8907721042633057f, -0.16519638895988464f};
+// Byte 3 (the hue) of each of the 16 table entries of a block, from four registers.
+constexpr uint8_t kHueBytes[16] = {3, 7, 11, 15, 19, 23, 27, 31, 35, 39, 43, 47, 51, 55, 59, 63};
 
 struct Consts {
   bool yuyv;
@@ -44,37 +45,22 @@ Consts make_consts(const SplitRowParams& p) {
   return c;
 }
 
-// Q = floor(sqrt(524288 r)) from r = u^2 + v^2.
-inline int32x4_t saturation_root(int32x4_t r) {
-  const int32x4_t m = vshlq_n_s32(r, 1);
-  const int32x4_t q = vcvtq_s32_f32(vmulq_f32(vsqrtq_f32(vcvtq_f32_s32(m)), vdupq_n_f32(512.0f)));
-  const int32x4_t e = vsubq_s32(vshlq_n_s32(m, 18), vmulq_s32(q, q));  // exact mod 2^32
-  const int32x4_t too_big = vreinterpretq_s32_u32(vcltzq_s32(e));          // q^2 > 2r * 2^18
-  const int32x4_t too_small = vreinterpretq_s32_u32(vcgtq_s32(e, vaddq_s32(q, q)));
-  return vsubq_s32(vaddq_s32(q, too_big), too_small);  // masks are -1
+// The table entries of the four pairs whose indices U | V << 8 are idx[0 ... 3].
+inline uint32x4_t lookup(const uint16_t* idx) {
+  const uint32_t* t = split_math::kPairTable.e;
+  uint32x4_t e = vdupq_n_u32(0);
+  e = vld1q_lane_u32(t + idx[0], e, 0);
+  e = vld1q_lane_u32(t + idx[1], e, 1);
+  e = vld1q_lane_u32(t + idx[2], e, 2);
+  return vld1q_lane_u32(t + idx[3], e, 3);
 }
 
-// min(255, floor((Q + Y) / 2Y)), 0 for Y = 0, as int32 lanes (saturated later by pack_u8).
-inline int32x4_t saturation(int32x4_t q, int32x4_t y) {
-  const int32x4_t s = div_trunc(vcvtq_f32_s32(vaddq_s32(q, y)), vcvtq_f32_s32(vaddq_s32(y, y)));
+// min(255, floor(Q/2 / Y + 1/2)) = min(255, floor((Q + Y) / 2Y)), 0 for Y = 0, as int32 lanes
+// (saturated later by pack_u8), from qh = Q / 2 (float, exact).
+inline int32x4_t saturation(float32x4_t qh, int32x4_t y) {
+  const float32x4_t t = vdivq_f32(qh, vcvtq_f32_s32(y));
+  const int32x4_t s = vcvtq_s32_f32(vaddq_f32(t, vdupq_n_f32(0.5f)));
   return vandq_s32(s, vreinterpretq_s32_u32(vtstq_s32(y, y)));
-}
-
-inline int32x4_t hue_of(int32x4_t u, int32x4_t v) {
-  const float32x4_t ax = vcvtq_f32_s32(vabsq_s32(u)), ay = vcvtq_f32_s32(vabsq_s32(v));
-  const float32x4_t mx = vmaxq_f32(ax, ay);
-  // u = v = 0 (mx = 0): a = 0 instead of 0/0; no mirror applies, so the hue is 0.
-  const uint32x4_t nonzero = vcgtq_f32(mx, vdupq_n_f32(0.0f));
-  const float32x4_t a = vreinterpretq_f32_u32(
-      vandq_u32(vreinterpretq_u32_f32(vdivq_f32(vminq_f32(ax, ay), mx)), nonzero));
-  const float32x4_t t = vmulq_f32(a, a);
-  float32x4_t p = vdupq_n_f32(kAtanPoly[7]);
-  for (int k = 6; k >= 0; --k) p = vaddq_f32(vmulq_f32(p, t), vdupq_n_f32(kAtanPoly[k]));
-  p = vmulq_f32(p, a);
-  p = reflect(p, vcgtq_f32(ay, ax), 64.0f);
-  p = reflect(p, vcltzq_s32(u), 128.0f);
-  p = reflect(p, vcltzq_s32(v), 256.0f);
-  return vandq_s32(vcvtq_s32_f32(vaddq_f32(p, vdupq_n_f32(0.5f))), vdupq_n_s32(255));
 }
 
 struct Out {
@@ -100,17 +86,24 @@ inline void block(const uint8_t* in, const Consts& c, const Out& o) {
   const uint8x16_t U = c.yuyv ? q.val[1] : q.val[0], V = c.yuyv ? q.val[3] : q.val[2];
   if (o.gray) vst2q_u8(o.gray, (uint8x16x2_t{{y0, y1}}));
   if (!kColour) return;
-  const U8x16As32 u32 = widen_u8(U), v32 = widen_u8(V), y0_32 = widen_u8(y0), y1_32 = widen_u8(y1);
-  int32x4_t s0[4], s1[4], h[4];
+  alignas(16) uint16_t idx[16];  // U | V << 8 per pair
+  vst1q_u8(reinterpret_cast<uint8_t*>(idx), vzip1q_u8(U, V));
+  vst1q_u8(reinterpret_cast<uint8_t*>(idx + 8), vzip2q_u8(U, V));
+  uint32x4_t e[4];
+  for (int k = 0; k < 4; ++k) e[k] = lookup(idx + 4 * k);
+  const uint8x16x4_t entries = {{vreinterpretq_u8_u32(e[0]), vreinterpretq_u8_u32(e[1]),
+                                 vreinterpretq_u8_u32(e[2]), vreinterpretq_u8_u32(e[3])}};
+  const uint8x16_t hue = vqtbl4q_u8(entries, vld1q_u8(kHueBytes));
+  const U8x16As32 y0_32 = widen_u8(y0), y1_32 = widen_u8(y1);
+  int32x4_t s0[4], s1[4];
   for (int k = 0; k < 4; ++k) {
-    const int32x4_t u = vsubq_s32(u32.v[k], vdupq_n_s32(128)), v = vsubq_s32(v32.v[k], vdupq_n_s32(128));
-    const int32x4_t Q = saturation_root(vaddq_s32(vmulq_s32(u, u), vmulq_s32(v, v)));
-    s0[k] = saturation(Q, y0_32.v[k]);
-    s1[k] = saturation(Q, y1_32.v[k]);
-    h[k] = hue_of(u, v);
+    // 128 Q (the entry's low 24 bits) / 256 = Q / 2, exact.
+    const float32x4_t qh = vmulq_f32(vcvtq_f32_u32(vandq_u32(e[k], vdupq_n_u32(0x00FFFFFF))),
+                                     vdupq_n_f32(1.0f / 256.0f));
+    s0[k] = saturation(qh, y0_32.v[k]);
+    s1[k] = saturation(qh, y1_32.v[k]);
   }
   const uint8x16_t sat0 = pack_u8(s0[0], s0[1], s0[2], s0[3]), sat1 = pack_u8(s1[0], s1[1], s1[2], s1[3]);
-  const uint8x16_t hue = pack_u8(h[0], h[1], h[2], h[3]);
   if (o.sat) vst2q_u8(o.sat, (uint8x16x2_t{{sat0, sat1}}));
   if (o.hue) vst2q_u8(o.hue, (uint8x16x2_t{{hue, hue}}));
   if (o.cls) vst2q_u8(o.cls, (uint8x16x2_t{{classify(y0, sat0, hue, c), classify(y1, sat1, hue, c)}}));
