@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "kernels/dispatch/dispatch.h"
 
@@ -66,16 +67,17 @@ inline uint8_t classify(int y, int s, bool field_hue, const SplitRowParams& p) {
   return static_cast<uint8_t>(field_hue ? RVK_CLASS_FIELD : RVK_CLASS_NONE);
 }
 
-// ---- Shared by the SIMD paths (exact integer forms of the tests above) ----
+// ---- Shared by the SIMD paths ----
 
 // Integer direction vectors (C, S) of the 256 hue boundaries: boundary i lies between hue i - 1
 // and hue i, at angle (i - 1/2) * 360/256 degrees from +U towards +V. For every (u, v) != (0, 0)
 // with u, v in [-128, 127], the integer cross product C * v - S * u is never 0 and has the sign
 // of cos(b) * v - sin(b) * u for the true boundary angle b, so "which side of boundary i" is an
-// exact 16 x 16 -> 32-bit multiply-add (pmaddwd). Found offline: around each boundary direction
-// and its opposite, the nearest lattice directions of +-(u, v) on either side, and their sum
-// (reduced), which lies strictly between them; components are at most 218 in magnitude.
-// Checked for every boundary as both ends of a field range by SplitParity.ExhaustiveFieldArcs.
+// exact integer test: kernels/common/split_table.cc finds every hue of kPairTable with them.
+// Found offline: around each boundary direction and its opposite, the nearest lattice
+// directions of +-(u, v) on either side, and their sum (reduced), which lies strictly between
+// them; components are at most 218 in magnitude. Checked through the table for every (u, v)
+// (SplitPairTable.EveryEntryIsHueAndRootOfItsPair).
 // clang-format off
 constexpr int16_t kHueBoundary[256][2] = {
     {163, -2}, {163, 2}, {136, 5}, {179, 11}, {151, 13}, {136, 15}, {184, 25}, {143, 23}, {145, 27},
@@ -133,6 +135,8 @@ extern const PairTable kPairTable;
 // floor(Q / D) below 256 (the proof is in kernels/ssse3/split.cc); 0 for T = 256 (nothing is
 // coloured) and T = 0 (unused: everything is coloured). The float nearest 1 / (128 D), one
 // step up if it is below: c * 128 D is exact in double (24 + 9 bits), so the test is exact.
+// (The step is integer code, not a call of libm's nextafterf: legacy-SSE library code called
+// from the AVX2 row loop once per row cost more than the row itself.)
 // In an unnamed namespace: each ISA's translation unit keeps its own copy, compiled with its
 // own flags (an inline function with external linkage could be merged by the linker with
 // another ISA's copy).
@@ -141,7 +145,12 @@ inline float colour_m_factor(int t) {
   if (t <= 0 || t >= 256) return 0.0f;
   const double d128 = 128.0 * (2 * t - 1);
   float c = static_cast<float>(1.0 / d128);
-  if (static_cast<double>(c) * d128 < 1.0) c = std::nextafter(c, 1.0f);
+  if (static_cast<double>(c) * d128 < 1.0) {  // one step up: c is positive and normal
+    uint32_t bits;
+    std::memcpy(&bits, &c, sizeof bits);
+    ++bits;
+    std::memcpy(&c, &bits, sizeof c);
+  }
   return c;
 }
 }  // namespace
