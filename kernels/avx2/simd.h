@@ -34,6 +34,14 @@ inline V le_u8(V a, V b) {
 // mask ? a : b per byte (mask bytes all ones or zero).
 inline V select(V mask, V a, V b) { return _mm256_blendv_epi8(b, a, mask); }
 
+// 1/d with one Newton step from vrcpps: r1 = r0 (2 - d r0), as in kernels/ssse3/simd.h
+// (vrcpps has the same relative error bound as rcpps, 1.5 * 2^-12): relative error below
+// 5.3 * 2^-24. d = 0 gives NaN (0 * inf).
+inline F rcp_nr(F d) {
+  const F r0 = _mm256_rcp_ps(d);
+  return _mm256_mul_ps(r0, _mm256_sub_ps(_mm256_set1_ps(2.0f), _mm256_mul_ps(d, r0)));
+}
+
 }  // namespace simd
 }  // namespace avx2
 }  // namespace rvk

@@ -3,15 +3,9 @@
 // stack buffers (the row loop, shared with the SSSE3 path, is kernels/common/split_row_loop.inc).
 //
 // The method and the exactness arguments are those of kernels/ssse3/split.cc (see its top
-// comment), except where noted: per pair, hue and Q come from split_math::kPairTable, here
-// with two vpgatherdd per block; this path keeps the correctly rounded vdivps for the
-// saturation, fast on AVX2 machines (the SSSE3 path avoids it):
-//  * saturation = min(255, floor(t + 1/2)), t = Q / 2Y, as trunc(fl(fl(128 Q / 256 Y) + 1/2)):
-//    if t + 1/2 is an integer m, t = m - 1/2 is a float, so both steps are exact; otherwise
-//    t + 1/2 lies in (m, m + 1 - 1/510] (denominator 2Y <= 510): rounding is monotone and
-//    m - 1/2 a float, so the result is >= m, and for m <= 255 the two roundings add below
-//    2^-16 + 2^-15 < 1/510, so it stays below m + 1; t + 1/2 >= 255 gives >= 255 (saturated
-//    by the packs). Y = 0: 128 Q / 0 is inf or NaN, converted to INT32_MIN, packed to 0.
+// comment), with 256-bit vectors: per pair, hue and Q come from split_math::kPairTable, here
+// with two vpgatherdd per block; the saturation uses rcp_nr like the SSSE3 path (vdivps, one
+// per 8 pixels, made the row divider-bound: about 12 % slower here).
 #include "kernels/common/split.h"
 
 #include <cstring>
@@ -113,10 +107,10 @@ inline V lookup(V idx) {
 }
 
 // floor(Q / 2Y + 1/2) = floor((Q + Y) / 2Y) per pixel from q128 = 128 Q (float, exact) and
-// y256 = 256 Y (int32 lanes); Y = 0 gives INT32_MIN (see the top comment).
+// y256 = 256 Y (int32 lanes); Y = 0 gives INT32_MIN (see kernels/ssse3/split.cc).
 inline V saturation(F q128, V y256) {
-  const F t = _mm256_div_ps(q128, _mm256_cvtepi32_ps(y256));
-  return _mm256_cvttps_epi32(_mm256_add_ps(t, _mm256_set1_ps(0.5f)));
+  const F x = _mm256_mul_ps(q128, rcp_nr(_mm256_cvtepi32_ps(y256)));
+  return _mm256_cvttps_epi32(_mm256_add_ps(x, _mm256_set1_ps(0.5f + 0x1p-10f)));
 }
 
 // m = min(255, floor(Q / (2T - 1))) per pair from q128 = 128 Q (see kernels/ssse3/split.cc).
