@@ -82,7 +82,11 @@ TEST(ErrorDetail, FileErrorsNameThePathAndErrno) {
   EXPECT_EQ(rvk_ball_table_load_file(t, "/nonexistent-rvk-dir/t.rvkball"), RVK_ERR_IO);
   EXPECT_EQ(detail(), "rvk_ball_table_load_file: cannot open \"/nonexistent-rvk-dir/t.rvkball\": No such file or directory");
   EXPECT_EQ(rvk_ball_table_save_file(t, "/nonexistent-rvk-dir/t.rvkball"), RVK_ERR_IO);
-  EXPECT_EQ(detail(), "rvk_ball_table_save_file: cannot create \"/nonexistent-rvk-dir/t.rvkball.tmp\": No such file or directory");
+  // the temporary's name is unique (kernels/api/file_io.h); the detail names the target
+  EXPECT_EQ(detail(), "rvk_ball_table_save_file: cannot create a temporary beside "
+                      "\"/nonexistent-rvk-dir/t.rvkball\": No such file or directory");
+  EXPECT_EQ(rvk_ball_table_load_file(t, "/"), RVK_ERR_IO);
+  EXPECT_EQ(detail(), "rvk_ball_table_load_file: \"/\" is not a regular file");
   rvk_ball_table_destroy(t);
 }
 

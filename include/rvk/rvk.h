@@ -246,6 +246,20 @@ typedef struct rvk_rect {
  *   rvk_hcl_classes_default, rvk_ball_grid_preset
  *                                   params, classes, grid: the struct, up to its struct_size
  *   rvk_render_demo_frame           dst: 2*W x H bytes (YUYV)
+ *   rvk_ball_fit_grid_count         count: one int64_t
+ *   rvk_ball_fit, rvk_contour_fit, rvk_ball_fit_camera
+ *                                   result: one rvk_ball_fit_result (up to its struct_size); grid
+ *                                   (NULL-able): rvk_ball_fit_grid_count uint16_t (contour:
+ *                                   (2S+1)^2; camera: steps * (2S+1)^2)
+ *   rvk_ball_fit_batch              results: count rvk_ball_fit_result, each results[0].struct_size
+ *   rvk_ball_fit_camera_params_default, rvk_ball_detect_params_default
+ *                                   params: the struct, up to its struct_size
+ *   rvk_ball_detect_plan            fit: one rvk_ball_fit_candidate; rect: one rvk_rect
+ *   rvk_ball_detect_scratch_bytes   bytes: one int64_t (= 2*W*H)
+ *   rvk_ball_detect                 result: one rvk_ball_detect_result (up to its struct_size);
+ *                                   scratch: rvk_ball_detect_scratch_bytes() (contents undefined)
+ *   rvk_ball_detect_batch           results: count rvk_ball_detect_result, each
+ *                                   results[0].struct_size; scratch: as rvk_ball_detect
  *
  * (scripts/gen_api_docs.py checks that every writable pointer parameter of every RVK_API
  * function, other than rvk_ball_table handles and callback user data, is named in this table.)

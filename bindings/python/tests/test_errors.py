@@ -166,12 +166,13 @@ def test_io_error_names_path_and_errno(tmp_path):
     with pytest.raises(rvk.Error) as e:
         rvk.BallTable.load_file(tmp_path)  # a folder
     assert e.value.status == rvk.ERR_IO
-    assert 'cannot read "%s": Is a directory' % tmp_path in str(e.value)
+    assert '"%s" is not a regular file' % tmp_path in str(e.value)
     with pytest.raises(FileNotFoundError):
         rvk.BallTable.load_file(tmp_path / "missing")
     with pytest.raises(rvk.Error) as e:
         rvk.BallTable().save_file(tmp_path / "no" / "such" / "dir.rvkball")
-    assert "No such file or directory" in str(e.value) and "dir.rvkball.tmp" in str(e.value)
+    assert "No such file or directory" in str(e.value) and "dir.rvkball" in str(e.value)
+    assert "temporary" in str(e.value)
 
 
 def test_detail_of_another_function_is_not_attached(np):
