@@ -13,7 +13,9 @@ allocates) and applied per frame (rvk_hcl_apply: one byte look-up per pixel).
 """
 
 import ctypes
+import errno
 import os
+import stat
 import tempfile
 import operator
 from collections.abc import Mapping
@@ -230,10 +232,26 @@ class HclTable:
     @classmethod
     def load_file(cls, path):
         """load() of the bytes of a file save_file() (or save()) wrote; FileNotFoundError if
-        there is no such file, OSError if it cannot be read, rvk.Error as load()."""
-        with open(path, "rb") as f:
-            data = f.read()
-        return cls.load(data)
+        there is no such file, OSError if it cannot be read or is not a regular file (opened
+        non-blocking, so a FIFO or device never blocks the call; at most the largest table's
+        size is read), rvk.Error as load()."""
+        path = os.fspath(path)
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                raise OSError(errno.EINVAL, "not a regular file", path)
+            os.set_blocking(fd, True)
+            limit = _OVERHEAD + (1 << 24) + 1  # the largest table, and one byte to see a longer file
+            chunks, got = [], 0
+            while got < limit:
+                chunk = os.read(fd, limit - got)
+                if not chunk:
+                    break
+                chunks.append(chunk)
+                got += len(chunk)
+        finally:
+            os.close(fd)
+        return cls.load(b"".join(chunks))
 
     def save_file(self, path):
         """save() into a file, as BallTable.save_file writes: through a new, uniquely named

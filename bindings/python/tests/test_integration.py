@@ -123,3 +123,14 @@ def test_hcl_save_file_never_writes_through_a_planted_tmp(tmp_path):
     mask = os.umask(0)
     os.umask(mask)
     assert os.stat(p).st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_hcl_load_file_refuses_a_fifo_without_blocking(tmp_path):
+    # issue 16 item 4, the Python side: a FIFO with no writer must not block the call
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    with pytest.raises(OSError) as e:
+        rvk.HclTable.load_file(fifo)
+    assert not isinstance(e.value, rvk.Error) and "not a regular file" in str(e.value)
+    with pytest.raises(OSError):
+        rvk.HclTable.load_file(tmp_path)  # a folder
