@@ -365,8 +365,8 @@ int ball_command(int argc, char** argv) {
   const std::vector<LegendEntry> legend = {
       {true, {255, 220, 0}, "candidate"},        {true, {0, 255, 0}, "fit, accepted"},
       {true, {255, 0, 0}, "fit, rejected"},      {false, {0, 0, 0}, "bar: response q (full = 65535)"},
-      {true, {255, 255, 255}, "sample bit 1"},   {true, {0, 0, 0}, "bit 0"},
-      {true, {255, 255, 0}, "inset: enlarged"}};
+      {true, {0, 128, 255}, "ring: a sample"},  {true, {255, 255, 255}, "its bit 1"},
+      {true, {0, 0, 0}, "bit 0"},                {true, {255, 255, 0}, "inset: enlarged"}};
   DemoOptions opt;
   opt.out_dir = out_dir;
   if ((st = make_dirs(out_dir)) != RVK_OK || (st = save_rgb(opt, in, "ball_fit", rgb, w, h, legend)) != RVK_OK) {
