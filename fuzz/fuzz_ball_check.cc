@@ -8,22 +8,8 @@
 #include "fuzz/fuzz_input.h"
 
 namespace {
-rvk_ball_table* table() {
-  static rvk_ball_table* t = [] {
-    rvk_ball_table* p = nullptr;
-    if (rvk_ball_table_create(&p) != RVK_OK) __builtin_trap();
-    for (uint32_t k = 0; k < 4096; ++k) rvk_ball_table_insert(p, (k * 2654435761u) & 0xFFFFFu);
-    return p;
-  }();
-  return t;
-}
-
-// A double: mostly a small value in a useful range, sometimes raw bits (NaN, inf, denormals).
-double value(rvk_fuzz::Input& in, double scale, double offset) {
-  const uint8_t m = in.take<uint8_t>();
-  if (m < 200) return offset + scale * (in.take<int16_t>() / 32768.0);
-  return in.take<double>();
-}
+rvk_ball_table* table() { return rvk_fuzz::patterned_table(); }
+double value(rvk_fuzz::Input& in, double scale, double offset) { return rvk_fuzz::real_value(in, scale, offset); }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -40,15 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (mode & 2) p.struct_size = in.take<uint8_t>();
   const uint32_t rsize = (mode & 4) ? in.take<uint8_t>() : sizeof(rvk_ball_check_result);
-  rvk_camera cam;
-  std::memset(&cam, 0, sizeof cam);
-  cam.struct_size = (mode & 8) ? in.take<uint8_t>() : sizeof cam;
-  cam.fx = value(in, 600, 600);
-  cam.fy = value(in, 600, 600);
-  cam.cx = value(in, 400, 160);
-  cam.cy = value(in, 400, 120);
-  const double level[9] = {0, 0, 1, -1, 0, 0, 0, -1, 0};
-  for (int k = 0; k < 9; ++k) cam.cam_to_upright[k] = (mode & 16) ? value(in, 1, 0) : level[k];
+  const rvk_camera cam = rvk_fuzz::camera(in, mode & 8, mode & 16);
   constexpr int kMax = 4;
   rvk_ball_candidate c2[kMax];
   rvk_ball_candidate_3d c3[kMax];

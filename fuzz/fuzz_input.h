@@ -110,6 +110,40 @@ inline rvk_ball_table* shared_table() {
   return t;
 }
 
+// A double: mostly offset + scale * [-1, 1), sometimes raw bits (NaN, inf, denormals, huge).
+inline double real_value(Input& in, double scale, double offset) {
+  const uint8_t m = in.take<uint8_t>();
+  if (m < 200) return offset + scale * (in.take<int16_t>() / 32768.0);
+  return in.take<double>();
+}
+
+// A pinhole camera: struct_size sizeof or any byte, raw-ish focal lengths and principal point,
+// a level rotation or nine raw values.
+inline rvk_camera camera(Input& in, bool random_size, bool random_rotation) {
+  rvk_camera cam;
+  std::memset(&cam, 0, sizeof cam);
+  cam.struct_size = random_size ? in.take<uint8_t>() : sizeof cam;
+  cam.fx = real_value(in, 600, 600);
+  cam.fy = real_value(in, 600, 600);
+  cam.cx = real_value(in, 400, 160);
+  cam.cy = real_value(in, 400, 120);
+  const double level[9] = {0, 0, 1, -1, 0, 0, 0, -1, 0};
+  for (int k = 0; k < 9; ++k) cam.cam_to_upright[k] = random_rotation ? real_value(in, 1, 0) : level[k];
+  return cam;
+}
+
+// One ball table with 4096 scattered patterns per fuzzer process (some checks accept), created
+// on first use and kept.
+inline rvk_ball_table* patterned_table() {
+  static rvk_ball_table* t = [] {
+    rvk_ball_table* p = nullptr;
+    if (rvk_ball_table_create(&p) != RVK_OK) __builtin_trap();
+    for (uint32_t k = 0; k < 4096; ++k) rvk_ball_table_insert(p, (k * 2654435761u) & 0xFFFFFu);
+    return p;
+  }();
+  return t;
+}
+
 }  // namespace rvk_fuzz
 
 #endif
