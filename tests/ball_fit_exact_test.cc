@@ -330,6 +330,42 @@ TEST_P(BallFitExact, CodedContours) {
   }
 }
 
+// Found by fuzz/fuzz_ball_fit: 16 points in a row whose normals all have |nx| + |ny| = 128 on
+// CNS bytes 0 (gx = gy = -128) give 16 terms of 4096, whose sum 2^16 wrapped the SIMD paths'
+// 16-bit sums to 0 (tests/fuzz_regressions/fuzz_ball_fit/contour_16_full_terms).
+TEST_P(BallFitExact, SixteenFullTermsInARow) {
+  rvk_test::ScopedIsa scoped(isa());
+  const int8_t kFull[4][2] = {{-128, 0}, {0, -128}, {64, 64}, {-64, -64}};  // each v = +-16384 here
+  std::mt19937 rng(16);
+  for (int K : {16, 17, 31, 32, 33, 48, 64, 100}) {
+    const int w = 40, h = 30;
+    Cns c{w, h, std::vector<uint8_t>(2 * static_cast<size_t>(w) * h, 0)};
+    for (size_t i = 0; i < c.px.size(); i += 1 + rng() % 40) c.px[i] = static_cast<uint8_t>(rng());
+    std::vector<int16_t> off(2 * K);
+    std::vector<int8_t> nrm(2 * K);
+    std::vector<P4> pts;
+    for (int k = 0; k < K; ++k) {
+      off[2 * k] = static_cast<int16_t>(static_cast<int>(rng() % 11) - 5);
+      off[2 * k + 1] = static_cast<int16_t>(static_cast<int>(rng() % 11) - 5);
+      const int8_t* n = kFull[(K == 100 ? k / 16 : k) % 4];
+      nrm[2 * k] = n[0];
+      nrm[2 * k + 1] = n[1];
+      pts.push_back({off[2 * k], off[2 * k + 1], n[0], n[1]});
+    }
+    const int S = 4, x0 = 6 + static_cast<int>(rng() % 28), y0 = 6 + static_cast<int>(rng() % 18);
+    std::vector<uint16_t> want, grid((2 * S + 1) * (2 * S + 1));
+    for (int dy = -S; dy <= S; ++dy)
+      for (int dx = -S; dx <= S; ++dx) want.push_back(static_cast<uint16_t>(Q_ref(c, pts, x0 + dx, y0 + dy)));
+    rvk_ball_fit_result r;
+    r.struct_size = sizeof r;
+    ASSERT_EQ(rvk_contour_fit(c.px.data(), 2 * w, w, h, off.data(), nrm.data(), K, x0, y0, S, &r, grid.data(),
+                              static_cast<int64_t>(grid.size())),
+              RVK_OK);
+    EXPECT_EQ(grid, want) << "K=" << K;
+    EXPECT_EQ(r.response, *std::max_element(want.begin(), want.end())) << "K=" << K;
+  }
+}
+
 RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitExact);
 
 // ---- Parity on page-guarded planes ----------------------------------------------------------

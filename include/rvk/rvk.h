@@ -1070,8 +1070,8 @@ RVK_API int32_t rvk_render_demo_frame(int32_t width, int32_t height, uint8_t* ds
  * |nx| + |ny| <= 128.
  * Response of a contour at an integer centre p on a CNS image (gx = byte 2x - 128, gy = byte
  * 2x+1 - 128 of a CNS row; pixels outside the image read as gx = gy = 0):
- *   v_k  = gx(p + o_k) * nx_k + gy(p + o_k) * ny_k                (|v_k| <= 16 256)
- *   R(p) = sum_k floor(v_k^2 / 65536)                              (each term <= 4 032)
+ *   v_k  = gx(p + o_k) * nx_k + gy(p + o_k) * ny_k                (|v_k| <= 16 384)
+ *   R(p) = sum_k floor(v_k^2 / 65536)                              (each term <= 4 096)
  *   D    = sum_k floor((nx_k^2 + ny_k^2) / 4)
  *   Q(p) = min(65535, floor(65535 * R(p) / D))                     (the response, 0 ... 65535)
  * Q/65535 is about the mean of (g . n^)^2 / 128^2 along the outline, so B-Human's thresholds

@@ -28,7 +28,7 @@ struct CnsView {
 
 // R(p) = sum_k floor(v_k^2 / 65536), v_k = gx(p + o_k) nx_k + gy(p + o_k) ny_k, for the n x m
 // centres p = (cx + i, cy + j), i = 0 ... n-1, j = 0 ... m-1, into R[j * n + i] (exactly;
-// R <= 4032 K). 1 <= n <= kMaxRow, 1 <= m, n * m <= kMaxBlock, 1 <= K <= kMaxPoints,
+// R <= 4096 K). 1 <= n <= kMaxRow, 1 <= m, n * m <= kMaxBlock, 1 <= K <= kMaxPoints,
 // |cx|, |cy| <= kMaxCoord + kMaxWindow + 1. Reads only CNS pixels inside the plane (whole pixels,
 // 2 bytes each); the SIMD paths may also read pixels of the plane that no centre needs (lanes
 // past n), never a byte outside it.

@@ -7,11 +7,14 @@
 //   Pt point(int nx, int ny);  Sq sq_zero();  Sq sq_add(Sq, Sq);
 //   Sq squares(const uint8_t* p, const Pt&)   floor(v^2 / 65536) of the kLanes pixels at p
 //   void store_widened(uint32_t* out, Sq)     the kLanes sums as uint32, in order
-// Loop: blocks of 16 points (16 * 4032 < 2^16: the sums fit 16 bits), the block's Pt vectors
-// made once; per row of centres, groups of up to kGroup vectors whose sums stay in registers;
-// per point, the row and column bounds are checked once for the whole group: inside, one load
-// per vector (2 kLanes bytes, all inside the CNS row); else the lanes whose pixel is inside
-// are summed in scalar (pixels outside read as 0).
+// Loop: blocks of 16 points, the block's Pt vectors made once. A term reaches 4096 only when
+// |v| = 16384, which needs |nx| + |ny| = 128 (else |v| <= 128 * 127, term <= 4032), so 16 terms
+// fit the 16-bit sums (15 * 4096 + 4032 < 2^16) unless all 16 points have |nx| + |ny| = 128:
+// such a block takes 15 points (16 * 4096 = 2^16 would wrap to 0). Per row of centres, groups
+// of up to kGroup vectors whose sums stay in registers; per point, the row and column bounds
+// are checked once for the whole group: inside, one load per vector (2 kLanes bytes, all
+// inside the CNS row); else the lanes whose pixel is inside are summed in scalar (pixels
+// outside read as 0).
 #ifndef RVK_KERNELS_COMMON_BALL_FIT_ROW_INC
 #define RVK_KERNELS_COMMON_BALL_FIT_ROW_INC
 
@@ -88,8 +91,14 @@ inline void fit_rows_impl(const CnsView& cns, const FitPoint* pts, int32_t K, in
   constexpr int32_t L = Isa::kLanes;
   for (int64_t t = 0; t < static_cast<int64_t>(n) * m; ++t) R[t] = 0;
   PointBlock<Isa> b;
-  for (int32_t k0 = 0; k0 < K; k0 += kBlock) {
-    const int32_t k1 = K - k0 < kBlock ? K : k0 + kBlock;
+  for (int32_t k0 = 0, k1 = 0; k0 < K; k0 = k1) {
+    k1 = K - k0 < kBlock ? K : k0 + kBlock;
+    if (k1 - k0 == kBlock) {
+      bool all_full = true;
+      for (int32_t k = k0; k < k1; ++k)
+        all_full &= (pts[k].nx < 0 ? -pts[k].nx : pts[k].nx) + (pts[k].ny < 0 ? -pts[k].ny : pts[k].ny) == 128;
+      k1 -= all_full;
+    }
     b.ox_min = b.oy_min = INT32_MAX;
     b.ox_max = b.oy_max = INT32_MIN;
     for (int32_t k = k0; k < k1; ++k) {

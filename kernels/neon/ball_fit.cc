@@ -1,5 +1,5 @@
 // NEON SPEC §7 response rows, 8 centres per vector: vld2 splits the gx and gy bytes, widened to
-// 16 bits minus 128; v = gx nx + gy ny in 16 bits (|v| <= 16 256); vmull squares it into 32 bits
+// 16 bits minus 128; v = gx nx + gy ny in 16 bits (|v| <= 16 384); vmull squares it into 32 bits
 // exactly and a shift by 16 gives floor(v^2 / 65536) (v^2 >= 0); the sums stay 32-bit.
 // (Not compiled on this project's x86 CI; the AArch64 build and its emulated tests check it.)
 #include <arm_neon.h>
@@ -27,7 +27,7 @@ struct Isa {
     const int16x8_t c = vdupq_n_s16(128);
     const int16x8_t gx = vsubq_s16(vreinterpretq_s16_u16(vmovl_u8(g.val[0])), c);
     const int16x8_t gy = vsubq_s16(vreinterpretq_s16_u16(vmovl_u8(g.val[1])), c);
-    const int16x8_t v = vmlaq_n_s16(vmulq_n_s16(gx, pt.nx), gy, pt.ny);  // |v| <= 16 256
+    const int16x8_t v = vmlaq_n_s16(vmulq_n_s16(gx, pt.nx), gy, pt.ny);  // |v| <= 16 384
     const int32x4_t lo = vmull_s16(vget_low_s16(v), vget_low_s16(v));
     const int32x4_t hi = vmull_high_s16(v, v);
     return {vshrq_n_u32(vreinterpretq_u32_s32(lo), 16), vshrq_n_u32(vreinterpretq_u32_s32(hi), 16)};
