@@ -366,6 +366,44 @@ TEST_P(BallFitExact, SixteenFullTermsInARow) {
   }
 }
 
+// Found by fuzz/fuzz_ball_fit: a one-row plane may have any stride (only (height - 1) * stride
+// counts), and the SIMD paths formed oy * stride in int64 (signed overflow, undefined) for
+// points above or below the row (tests/fuzz_regressions/fuzz_ball_fit/one_row_huge_stride).
+// Every fit on such a plane must equal the fit on the same row with a tight stride.
+TEST_P(BallFitExact, OneRowPlaneHugeStride) {
+  rvk_test::ScopedIsa scoped(isa());
+  std::mt19937 rng(61);
+  const int w = 70;
+  std::vector<uint8_t> row(2 * w);
+  for (auto& b : row) b = static_cast<uint8_t>(rng());
+  for (int64_t stride : {int64_t{2} * w, int64_t{1} << 40, int64_t{1} << 61, INT64_MAX}) {
+    for (int t = 0; t < 20; ++t) {
+      const int rmin = 2 + static_cast<int>(rng() % 20);
+      const rvk_ball_fit_candidate cand{static_cast<int>(rng() % (w + 40)) - 20, static_cast<int>(rng() % 41) - 20,
+                                        rmin, rmin + static_cast<int>(rng() % 3), static_cast<int>(rng() % 25)};
+      rvk_ball_fit_result a, b;
+      a.struct_size = b.struct_size = sizeof a;
+      ASSERT_EQ(rvk_ball_fit(row.data(), 2 * w, w, 1, &cand, &a, nullptr, 0), RVK_OK);
+      ASSERT_EQ(rvk_ball_fit(row.data(), stride, w, 1, &cand, &b, nullptr, 0), RVK_OK);
+      EXPECT_EQ(0, std::memcmp(&a, &b, sizeof a)) << "stride=" << stride << " t=" << t;
+    }
+    rvk_camera cam;
+    std::memset(&cam, 0, sizeof cam);
+    cam.struct_size = sizeof cam;
+    cam.fx = cam.fy = 300;
+    cam.cx = 35;
+    cam.cy = 0;
+    const double level[9] = {0, 0, 1, -1, 0, 0, 0, -1, 0};
+    std::memcpy(cam.cam_to_upright, level, sizeof level);
+    const rvk_ball_candidate_3d ball{0.01, 0.02, 1.0, 0.05};
+    rvk_ball_fit_result a, b;
+    a.struct_size = b.struct_size = sizeof a;
+    ASSERT_EQ(rvk_ball_fit_camera(row.data(), 2 * w, w, 1, &cam, &ball, nullptr, &a, nullptr, 0), RVK_OK);
+    ASSERT_EQ(rvk_ball_fit_camera(row.data(), stride, w, 1, &cam, &ball, nullptr, &b, nullptr, 0), RVK_OK);
+    EXPECT_EQ(0, std::memcmp(&a, &b, sizeof a)) << "stride=" << stride;
+  }
+}
+
 RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitExact);
 
 // ---- Parity on page-guarded planes ----------------------------------------------------------

@@ -21,11 +21,14 @@
 constexpr int32_t kGroup = 4;
 constexpr int32_t kBlock = 16;
 
-// A block of points: their vectors, byte offsets oy * stride + 2 ox, and bounding box.
+// A block of points: their vectors, byte offsets oy * stride + 2 ox, and bounding box. The
+// offsets and the group's base address are computed modulo 2^64 (unsigned): oy * stride and
+// y0 * stride alone can exceed int64 (a one-row plane may have any stride; a point's row lies
+// in the plane only when y0 + oy does), the sum of the two is the in-plane address.
 template <class Isa>
 struct PointBlock {
   typename Isa::Pt pv[kBlock];
-  int64_t off[kBlock];
+  uint64_t off[kBlock];
   int32_t ox_min, ox_max, oy_min, oy_max;
 };
 
@@ -41,9 +44,10 @@ inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<
   for (int c = 0; c < NC; ++c) sq[c] = Isa::sq_zero();
   if (y0 + b.oy_min >= 0 && y0 + b.oy_max < cns.height && cx + b.ox_min >= 0 &&
       cx + b.ox_max + NC * L <= cns.width) {
-    const uint8_t* base = cns.data + y0 * cns.stride + 2 * cx;
+    const uint64_t base = reinterpret_cast<uintptr_t>(cns.data) +
+                          static_cast<uint64_t>(y0) * static_cast<uint64_t>(cns.stride) + 2 * static_cast<uint64_t>(cx);
     for (int32_t k = 0; k < k1 - k0; ++k) {
-      const uint8_t* p = base + b.off[k];
+      const uint8_t* p = reinterpret_cast<const uint8_t*>(static_cast<uintptr_t>(base + b.off[k]));
       const typename Isa::Pt pt = b.pv[k];
       for (int c = 0; c < NC; ++c) sq[c] = Isa::sq_add(sq[c], Isa::squares(p + 2 * L * c, pt));
     }
@@ -104,7 +108,8 @@ inline void fit_rows_impl(const CnsView& cns, const FitPoint* pts, int32_t K, in
     for (int32_t k = k0; k < k1; ++k) {
       const FitPoint& q = pts[k];
       b.pv[k - k0] = Isa::point(q.nx, q.ny);
-      b.off[k - k0] = q.oy * cns.stride + 2 * static_cast<int64_t>(q.ox);
+      b.off[k - k0] = static_cast<uint64_t>(int64_t{q.oy}) * static_cast<uint64_t>(cns.stride) +
+                      2 * static_cast<uint64_t>(int64_t{q.ox});
       b.ox_min = q.ox < b.ox_min ? q.ox : b.ox_min;
       b.ox_max = q.ox > b.ox_max ? q.ox : b.ox_max;
       b.oy_min = q.oy < b.oy_min ? q.oy : b.oy_min;
