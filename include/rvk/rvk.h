@@ -99,13 +99,13 @@ RVK_API const char* rvk_status_string(int32_t status);
 
 /* What the last failing rvk call on this thread found wrong, in one English sentence that
  * begins with the function's name: the argument, its value and the allowed range (e.g.
- * "rvk_yuv422_split: params->field_hue_min = 300, allowed 0 ... 255"), or for file I/O the path
- * and the errno text ("rvk_ball_table_load_file: cannot open \"t.rvkball\": No such file or
- * directory"). Per thread (thread-local storage), valid until this thread's next rvk call;
- * an entry point that records details clears it when it starts, so after a call that
- * returned RVK_OK it is "" or names that call with no complaint. Read it right after the
- * failing call; it names the function, so a detail left by another function is recognisable.
- * "" when the last failure recorded no detail. Never NULL; the caller must not free it. */
+ * "rvk_yuv422_split: params->field_hue_min = 300, allowed 0 ... 255"), for file I/O the path and
+ * the errno text ("rvk_ball_table_load_file: cannot open \"t.rvkball\": No such file or
+ * directory"), for serialized data the check that failed ("rvk_hcl_table_load: buf: checksum
+ * mismatch"). Per thread, valid until this thread's next rvk call. Every function that returns a
+ * status (all but rvk_abi_version, rvk_get_isa) records one: it clears it when it starts, so after
+ * RVK_OK it is "" or names that call with no complaint. Read it right after the failing call:
+ * it names the function, so another function's detail is recognisable. Never NULL; not freed. */
 RVK_API const char* rvk_last_error_detail(void);
 
 /* ============================================================================================

@@ -83,7 +83,8 @@ uint32_t ball_table_isa_paths() { return ball::ball_row_table().paths(); }
 extern "C" {
 
 RVK_API int32_t rvk_ball_sample_points(double* xyz) {
-  if (!xyz) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_sample_points");
+  if (!xyz) return rvk::fail(RVK_ERR_NULL_POINTER, "xyz is NULL");
   for (int i = 0; i < rvk::ball::kSampleCount; ++i) {
     xyz[3 * i] = rvk::ball::kSamples[i].x;
     xyz[3 * i + 1] = rvk::ball::kSamples[i].y;
@@ -93,9 +94,10 @@ RVK_API int32_t rvk_ball_sample_points(double* xyz) {
 }
 
 RVK_API int32_t rvk_ball_table_create(rvk_ball_table** out) {
-  if (!out) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_table_create");
+  if (!out) return rvk::fail(RVK_ERR_NULL_POINTER, "out is NULL");
   rvk_ball_table* t = new (std::nothrow) rvk_ball_table;
-  if (!t) return RVK_ERR_OUT_OF_MEMORY;
+  if (!t) return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate a table (%u bytes)", static_cast<unsigned>(sizeof *t));
   t->set.clear();
   reset_info(&t->info);
   *out = t;
@@ -105,30 +107,38 @@ RVK_API int32_t rvk_ball_table_create(rvk_ball_table** out) {
 RVK_API void rvk_ball_table_destroy(rvk_ball_table* table) { delete table; }
 
 RVK_API int32_t rvk_ball_table_clear(rvk_ball_table* table) {
-  if (!table) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_table_clear");
+  if (!table) return rvk::fail(RVK_ERR_NULL_POINTER, "table is NULL");
   table->set.clear();
   reset_info(&table->info);
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_table_insert(rvk_ball_table* table, uint32_t pattern) {
-  if (!table) return RVK_ERR_NULL_POINTER;
-  if (pattern >= rvk::ball::kPatternCount) return RVK_ERR_BAD_PARAM;
+  rvk::detail_begin("rvk_ball_table_insert");
+  if (!table) return rvk::fail(RVK_ERR_NULL_POINTER, "table is NULL");
+  if (pattern >= rvk::ball::kPatternCount)
+    return rvk::fail(RVK_ERR_BAD_PARAM, "pattern = %u, allowed 0 ... %u", pattern,
+                     static_cast<unsigned>(rvk::ball::kPatternCount - 1));
   table->set.insert(pattern);
   table->info.surface = RVK_BALL_SURFACE_EDITED;
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_table_count(const rvk_ball_table* table, uint32_t* count) {
-  if (!table || !count) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_table_count");
+  if (!table || !count) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "count" : "table");
   *count = table->set.count();
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_table_contains(const rvk_ball_table* table, uint32_t pattern,
                                         int32_t* found) {
-  if (!table || !found) return RVK_ERR_NULL_POINTER;
-  if (pattern >= rvk::ball::kPatternCount) return RVK_ERR_BAD_PARAM;
+  rvk::detail_begin("rvk_ball_table_contains");
+  if (!table || !found) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "found" : "table");
+  if (pattern >= rvk::ball::kPatternCount)
+    return rvk::fail(RVK_ERR_BAD_PARAM, "pattern = %u, allowed 0 ... %u", pattern,
+                     static_cast<unsigned>(rvk::ball::kPatternCount - 1));
   *found = table->set.contains(pattern) ? 1 : 0;
   return RVK_OK;
 }
@@ -136,15 +146,23 @@ RVK_API int32_t rvk_ball_table_contains(const rvk_ball_table* table, uint32_t pa
 RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
                                               const uint32_t* patterns, int32_t count,
                                               uint8_t* found) {
-  if (!table) return RVK_ERR_NULL_POINTER;
-  if (count < 0) return RVK_ERR_BAD_SIZE;
+  rvk::detail_begin("rvk_ball_table_contains_batch");
+  if (!table) return rvk::fail(RVK_ERR_NULL_POINTER, "table is NULL");
+  if (count < 0) return rvk::fail(RVK_ERR_BAD_SIZE, "count = %d, allowed >= 0", count);
   if (count == 0) return RVK_OK;
-  if (!patterns || !found) return RVK_ERR_NULL_POINTER;
+  if (!patterns || !found) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL (count = %d)", patterns ? "found" : "patterns", count);
   const size_t n = static_cast<size_t>(count);
   uint32_t any_high = 0;
   for (size_t i = 0; i < n; ++i) any_high |= patterns[i];
-  if (any_high >= rvk::ball::kPatternCount) return RVK_ERR_BAD_PARAM;
-  if (overlaps(patterns, n * sizeof(uint32_t), found, n)) return RVK_ERR_OVERLAP;
+  if (any_high >= rvk::ball::kPatternCount) {
+    size_t i = 0;
+    while (patterns[i] < rvk::ball::kPatternCount) ++i;
+    return rvk::fail(RVK_ERR_BAD_PARAM, "patterns[%zu] = %u, allowed 0 ... %u", i, patterns[i],
+                     static_cast<unsigned>(rvk::ball::kPatternCount - 1));
+  }
+  if (overlaps(patterns, n * sizeof(uint32_t), found, n))
+    return rvk::fail(RVK_ERR_OVERLAP, "patterns (%p, %zu bytes) and found (%p, %zu bytes) overlap",
+                     static_cast<const void*>(patterns), n * sizeof(uint32_t), static_cast<void*>(found), n);
   const uint64_t* w = table->set.words;
   for (size_t i = 0; i < n; ++i) {
     const uint32_t p = patterns[i];
@@ -154,26 +172,36 @@ RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
 }
 
 RVK_API int32_t rvk_ball_table_bits(const rvk_ball_table* table, uint8_t* bits, int64_t bytes) {
-  if (!table || !bits) return RVK_ERR_NULL_POINTER;
-  if (bytes < static_cast<int64_t>(rvk::ball::kPatternCount / 8)) return RVK_ERR_BUFFER_TOO_SMALL;
+  rvk::detail_begin("rvk_ball_table_bits");
+  if (!table || !bits) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "bits" : "table");
+  if (bytes < static_cast<int64_t>(rvk::ball::kPatternCount / 8))
+    return rvk::fail(RVK_ERR_BUFFER_TOO_SMALL, "bytes = %lld, allowed >= %lld (one bit per pattern)",
+                     static_cast<long long>(bytes), static_cast<long long>(rvk::ball::kPatternCount / 8));
   for (size_t i = 0; i < rvk::ball::kSetWords; ++i)
     for (int k = 0; k < 8; ++k) bits[8 * i + k] = static_cast<uint8_t>(table->set.words[i] >> (8 * k));
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_table_info* info) {
-  if (!table || !info) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_table_info_get");
+  if (!table || !info) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "info" : "table");
   rvk_ball_table_info full = table->info;
   full.struct_size = sizeof full;
   full.pattern_count = table->set.count();
-  return rvk::write_struct(full, info);
+  const int32_t st = rvk::write_struct(full, info);
+  return st == RVK_OK ? st : rvk::fail_struct_size(st, "info", info->struct_size, sizeof full, alignof(rvk_ball_table_info));
 }
 
 RVK_API int32_t rvk_ball_grid_preset(int32_t preset, rvk_ball_grid* grid) {
-  if (!grid) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_grid_preset");
+  if (!grid) return rvk::fail(RVK_ERR_NULL_POINTER, "grid is NULL");
   rvk_ball_grid g;
-  const int32_t st = rvk::grid_preset(preset, &g);
-  return st != RVK_OK ? st : rvk::write_struct(g, grid);
+  int32_t st = rvk::grid_preset(preset, &g);
+  if (st != RVK_OK)
+    return rvk::fail(st, "preset = %d, allowed RVK_BALL_GRID_FULL_1DEG (%d) or RVK_BALL_GRID_BHUMAN2016 (%d)", preset,
+                     RVK_BALL_GRID_FULL_1DEG, RVK_BALL_GRID_BHUMAN2016);
+  st = rvk::write_struct(g, grid);
+  return st == RVK_OK ? st : rvk::fail_struct_size(st, "grid", grid->struct_size, sizeof g, alignof(rvk_ball_grid));
 }
 
 RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_texture* texture,
@@ -193,7 +221,7 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
     if (size != sizeof(rvk_ball_texture))
       return fail(RVK_ERR_BAD_STRUCT_SIZE, "texture->struct_size = %u, allowed exactly sizeof(rvk_ball_texture) = %u",
                   size, static_cast<unsigned>(sizeof(rvk_ball_texture)));
-    int32_t st = read_params(texture, &tex);
+    int32_t st = read_params_named(texture, &tex, "texture");
     if (st != RVK_OK) return st;
     if (!tex.data) return fail(RVK_ERR_NULL_POINTER, "texture->data is NULL");
     if (tex.width < 1 || tex.height < 1 || tex.width > (1 << 24) || tex.height > (1 << 24))
@@ -237,9 +265,11 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
       job.texture = surface.get();
     }
   } catch (const std::bad_alloc&) {
-    return RVK_ERR_OUT_OF_MEMORY;
+    return fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate the pattern set or texture surface");
   }
-  if ((st = ball::generate(job, set.get())) != RVK_OK) return st;
+  if ((st = ball::generate(job, set.get())) != RVK_OK)
+    return st == RVK_ERR_CANCELLED ? fail(st, "progress returned nonzero: cancelled, table unchanged")
+                                   : fail(st, "generation failed (%s)", rvk_status_string(st));
   table->set = *set;
   reset_info(&table->info);
   table->info.surface = texture ? RVK_BALL_SURFACE_TEXTURE : RVK_BALL_SURFACE_PROCEDURAL;
@@ -255,27 +285,35 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
 
 RVK_API int32_t rvk_ball_table_save(const rvk_ball_table* table, uint8_t* buf, int64_t buf_bytes,
                                     int64_t* written) {
-  if (!table || !written) return RVK_ERR_NULL_POINTER;
+  rvk::detail_begin("rvk_ball_table_save");
+  if (!table || !written) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "written" : "table");
   if (!buf) {
     *written = rvk::ball::kTableBytes;
     return RVK_OK;
   }
   if (buf_bytes < rvk::ball::kTableBytes) {
     *written = rvk::ball::kTableBytes;
-    return RVK_ERR_BUFFER_TOO_SMALL;
+    return rvk::fail(RVK_ERR_BUFFER_TOO_SMALL, "buf_bytes = %lld, allowed >= %lld (the table's size)",
+                     static_cast<long long>(buf_bytes), static_cast<long long>(rvk::ball::kTableBytes));
   }
   if (overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), table, sizeof *table) ||
       overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), written, sizeof *written))
-    return RVK_ERR_OVERLAP;
+    return rvk::fail(RVK_ERR_OVERLAP, "buf (%p, %lld bytes) overlaps %s", static_cast<void*>(buf),
+                     static_cast<long long>(rvk::ball::kTableBytes),
+                     overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), table, sizeof *table) ? "table"
+                                                                                                     : "written");
   rvk::ball::serialize(*table, buf);
   *written = rvk::ball::kTableBytes;
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, int64_t bytes) {
-  if (!table || !buf) return RVK_ERR_NULL_POINTER;
-  if (bytes < 0) return RVK_ERR_BAD_SIZE;
-  if (overlaps(buf, static_cast<size_t>(bytes), table, sizeof *table)) return RVK_ERR_OVERLAP;
+  rvk::detail_begin("rvk_ball_table_load");
+  if (!table || !buf) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "buf" : "table");
+  if (bytes < 0) return rvk::fail(RVK_ERR_BAD_SIZE, "bytes = %lld, allowed >= 0", static_cast<long long>(bytes));
+  if (overlaps(buf, static_cast<size_t>(bytes), table, sizeof *table))
+    return rvk::fail(RVK_ERR_OVERLAP, "buf (%p, %lld bytes) and table overlap", static_cast<const void*>(buf),
+                     static_cast<long long>(bytes));
   return rvk::ball::deserialize(buf, bytes, table);
 }
 
@@ -283,7 +321,7 @@ RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char
   rvk::detail_begin("rvk_ball_table_save_file");
   if (!table || !path) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[rvk::ball::kTableBytes]);
-  if (!buf) return RVK_ERR_OUT_OF_MEMORY;
+  if (!buf) return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate %lld bytes", static_cast<long long>(rvk::ball::kTableBytes));
   rvk::ball::serialize(*table, buf.get());
   return rvk::write_file_atomic(path, buf.get(), static_cast<size_t>(rvk::ball::kTableBytes));
 }
@@ -293,7 +331,7 @@ RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path
   if (!table || !path) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
   const size_t cap = static_cast<size_t>(rvk::ball::kTableBytes) + 1;  // +1: detect longer files
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[cap]);
-  if (!buf) return RVK_ERR_OUT_OF_MEMORY;
+  if (!buf) return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate %zu bytes", cap);
   size_t n = 0;
   const int32_t st = rvk::read_regular_file(path, buf.get(), cap, &n);
   if (st != RVK_OK) return st;

@@ -12,6 +12,7 @@
 // gets its own Y, the pair shares the rounded mean chroma.
 #include <cstdint>
 
+#include "kernels/api/error_detail.h"
 #include "kernels/api/validate.h"
 
 namespace rvk {
@@ -282,11 +283,13 @@ extern "C" {
 RVK_API int32_t rvk_render_demo_frame(int32_t width, int32_t height, uint8_t* dst,
                                       int64_t dst_stride) {
   using namespace rvk;
-  if (!dst) return RVK_ERR_NULL_POINTER;
-  if (width < 16 || height < 16) return RVK_ERR_BAD_SIZE;
-  if (width & 1) return RVK_ERR_ODD_WIDTH;
-  const int32_t st = check_plane_layout({dst, dst_stride, width, height, 2});
+  detail_begin("rvk_render_demo_frame");
+  if (!dst) return fail(RVK_ERR_NULL_POINTER, "dst is NULL");
+  if (width < 16 || height < 16)
+    return fail(RVK_ERR_BAD_SIZE, "width = %d, height = %d, allowed: both >= 16", width, height);
+  int32_t st = check_even_width(width);
   if (st != RVK_OK) return st;
+  if ((st = check_plane_named({dst, dst_stride, width, height, 2}, "dst")) != RVK_OK) return st;
 
   for (int32_t y = 0; y < height; ++y) {
     uint8_t* row = dst + static_cast<int64_t>(y) * dst_stride;

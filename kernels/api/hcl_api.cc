@@ -217,11 +217,14 @@ extern "C" {
 
 RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes) {
   using namespace rvk;
-  if (!classes) return RVK_ERR_NULL_POINTER;
+  detail_begin("rvk_hcl_classes_default");
+  if (!classes) return fail(RVK_ERR_NULL_POINTER, "classes is NULL");
   uint32_t size = 0;
   std::memcpy(&size, classes, sizeof size);
   if (size % 4 != 0 || size < kHclDefaultsSize || size > sizeof(rvk_hcl_classes))
-    return RVK_ERR_BAD_STRUCT_SIZE;
+    return fail(RVK_ERR_BAD_STRUCT_SIZE,
+                "classes->struct_size = %u, allowed a multiple of 4 from %u (the %d default classes) up to %u", size,
+                kHclDefaultsSize, kHclDefaultCount, static_cast<unsigned>(sizeof(rvk_hcl_classes)));
   rvk_hcl_classes full;
   hcl_default_classes(&full);
   std::memcpy(reinterpret_cast<char*>(classes) + sizeof(uint32_t),
@@ -260,9 +263,9 @@ RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits
   try {
     return build(cs, bits_y, bits_u, bits_v, threads, table);
   } catch (const std::bad_alloc&) {
-    return RVK_ERR_OUT_OF_MEMORY;
+    return fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate the build's workers");
   } catch (...) {
-    return RVK_ERR_OUT_OF_MEMORY;
+    return fail(RVK_ERR_OUT_OF_MEMORY, "cannot start the build's workers");
   }
 }
 

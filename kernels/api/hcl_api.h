@@ -22,6 +22,9 @@ void hcl_default_classes(rvk_hcl_classes* out);
 // Reads a caller's class set (NULL = the default one) into *out with struct_size and range
 // checks (RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_BAD_PARAM); entries beyond count are zeroed.
 int32_t hcl_read_classes(const rvk_hcl_classes* user, rvk_hcl_classes* out);
+// hcl_check_bits and hcl_read_classes that also record a detail (error_detail.h) on failure.
+int32_t hcl_check_bits_named(int32_t by, int32_t bu, int32_t bv, int64_t* cells);
+int32_t hcl_read_classes_named(const rvk_hcl_classes* user, rvk_hcl_classes* out);
 // Bytes of the caller's struct that the library reads (for overlap checks).
 int64_t hcl_classes_span(const rvk_hcl_classes* user);
 // The kernels' form of a validated class set.

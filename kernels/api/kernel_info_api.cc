@@ -1,4 +1,5 @@
 // rvk_selected_isa: which path each kernel family would take now.
+#include "kernels/api/error_detail.h"
 #include "kernels/common/split.h"
 #include "rvk/rvk.h"
 
@@ -27,6 +28,7 @@ uint32_t ball_fit_isa_paths();
 extern "C" {
 
 RVK_API int32_t rvk_selected_isa(int32_t kernel) {
+  rvk::detail_begin("rvk_selected_isa");
   switch (kernel) {
     case RVK_KERNEL_SPLIT: return rvk::pick_isa(rvk::split_table().paths());
 
@@ -47,7 +49,9 @@ RVK_API int32_t rvk_selected_isa(int32_t kernel) {
     case RVK_KERNEL_BALL_FIT: return rvk::pick_isa(rvk::ball_fit_isa_paths());
 
 
-    default: return RVK_ERR_BAD_PARAM;
+    default:
+      return rvk::fail(RVK_ERR_BAD_PARAM, "kernel = %d, allowed RVK_KERNEL_SPLIT (%d) ... RVK_KERNEL_BALL_FIT (%d)",
+                       kernel, RVK_KERNEL_SPLIT, RVK_KERNEL_BALL_FIT);
   }
 }
 

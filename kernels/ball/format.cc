@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "kernels/api/error_detail.h"
 #include "kernels/ball/generate.h"
 
 namespace rvk {
@@ -81,20 +82,35 @@ static bool all_zero(const uint8_t* p, size_t n) {
 int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
   ScopedDefaultFloatEnv fenv;  // grid_valid's arithmetic
   // Identity first (a foreign file is "incompatible", not "corrupt"), then integrity.
-  if (bytes < 24) return bytes >= 8 && std::memcmp(buf, kMagic, 8) != 0 ? RVK_ERR_INCOMPATIBLE_DATA
-                                                                        : RVK_ERR_CORRUPT_DATA;
-  if (std::memcmp(buf, kMagic, 8) != 0) return RVK_ERR_INCOMPATIBLE_DATA;
-  if (get32(buf + 8) != kFormatVersion) return RVK_ERR_INCOMPATIBLE_DATA;
-  if (bytes != kTableBytes) return RVK_ERR_CORRUPT_DATA;
-  if (get64(buf + kSumOffset) != fnv1a(buf, kSumOffset)) return RVK_ERR_CORRUPT_DATA;
-  if (get32(buf + 12) != kHeaderBytes) return RVK_ERR_CORRUPT_DATA;
-  if (get32(buf + 16) != kSampleCount || get32(buf + 20) != kBitOrder ||
-      get64(buf + 24) != sample_hash())
-    return RVK_ERR_INCOMPATIBLE_DATA;
+  if (bytes < 24) {
+    if (bytes >= 8 && std::memcmp(buf, kMagic, 8) != 0)
+      return fail(RVK_ERR_INCOMPATIBLE_DATA, "buf: no \"RVKBALL\" magic (not a ball table)");
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: %lld bytes, truncated (a table has %lld)", static_cast<long long>(bytes),
+                static_cast<long long>(kTableBytes));
+  }
+  if (std::memcmp(buf, kMagic, 8) != 0)
+    return fail(RVK_ERR_INCOMPATIBLE_DATA, "buf: no \"RVKBALL\" magic (not a ball table)");
+  if (get32(buf + 8) != kFormatVersion)
+    return fail(RVK_ERR_INCOMPATIBLE_DATA, "buf: format version %u, this library reads %u", get32(buf + 8),
+                kFormatVersion);
+  if (bytes != kTableBytes)
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: %lld bytes, a table has exactly %lld", static_cast<long long>(bytes),
+                static_cast<long long>(kTableBytes));
+  if (get64(buf + kSumOffset) != fnv1a(buf, kSumOffset)) return fail(RVK_ERR_CORRUPT_DATA, "buf: checksum mismatch");
+  if (get32(buf + 12) != kHeaderBytes)
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: header size %u, allowed %u", get32(buf + 12), kHeaderBytes);
+  if (get32(buf + 16) != kSampleCount || get32(buf + 20) != kBitOrder || get64(buf + 24) != sample_hash())
+    return fail(RVK_ERR_INCOMPATIBLE_DATA,
+                "buf: sample points (count %u, bit order %u, hash 0x%016llx) differ from this library's "
+                "(count %u, bit order %u, hash 0x%016llx)",
+                get32(buf + 16), get32(buf + 20), static_cast<unsigned long long>(get64(buf + 24)),
+                static_cast<unsigned>(kSampleCount), static_cast<unsigned>(kBitOrder),
+                static_cast<unsigned long long>(sample_hash()));
   uint32_t count = 0;
   for (size_t i = 0; i < kSetWords; ++i)
     count += static_cast<uint32_t>(__builtin_popcountll(get64(buf + kBitsOffset + 8 * i)));
-  if (get32(buf + 32) != count) return RVK_ERR_CORRUPT_DATA;
+  if (get32(buf + 32) != count)
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: pattern count %u, the bit set holds %u", get32(buf + 32), count);
   rvk_ball_table_info in;
   std::memset(&in, 0, sizeof in);
   in.struct_size = sizeof in;
@@ -123,7 +139,8 @@ int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
   // Grid: blur entries beyond blur_count are zero bytes (the writer zeroes them).
   if (in.surface < RVK_BALL_SURFACE_NONE || in.surface > RVK_BALL_SURFACE_EDITED ||
       get32(buf + 60) != 0)
-    return RVK_ERR_CORRUPT_DATA;
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: surface %d (reserved %u), allowed RVK_BALL_SURFACE_NONE ... _EDITED (reserved 0)",
+                in.surface, get32(buf + 60));
   const bool no_texture = all_zero(buf + 40, 16);  // width, height, hash
   const bool no_grid = all_zero(buf + 56, kHeaderBytes - 56);
   const bool texture_ok = in.texture_width >= 1 && in.texture_width <= (1 << 24) &&
@@ -140,7 +157,9 @@ int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
     default:  // EDITED
       consistent = count > 0 && ((no_texture && no_grid) || ((no_texture || texture_ok) && grid_ok));
   }
-  if (!consistent) return RVK_ERR_CORRUPT_DATA;
+  if (!consistent)
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: surface %d with %u patterns does not match its texture and grid fields",
+                in.surface, count);
   for (size_t i = 0; i < kSetWords; ++i) out->set.words[i] = get64(buf + kBitsOffset + 8 * i);
   out->info = in;
   return RVK_OK;
