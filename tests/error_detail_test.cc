@@ -266,6 +266,11 @@ TEST(ErrorDetail, BallFitAndDetect) {
             RVK_ERR_BAD_SIZE);
   EXPECT_EQ(detail(), "rvk_ball_detect_batch: count = -2, allowed >= 0");
   EXPECT_EQ(rvk_ball_detect(gray.data(), 32, 32, 16, t, &bc, nullptr, scratch.data(), 1024, &dr), RVK_OK);
+  rvk_ball_check_result cr;
+  cr.struct_size = 2;
+  EXPECT_EQ(rvk_ball_check(gray.data(), 32, 32, 16, t, &bc, nullptr, &cr), RVK_ERR_BAD_STRUCT_SIZE);
+  EXPECT_EQ(detail(), "rvk_ball_check: result->struct_size = 2, allowed a multiple of 4 from 4 up to " +
+                          std::to_string(sizeof(rvk_ball_check_result)));
   rvk_ball_table_destroy(t);
 }
 

@@ -52,13 +52,16 @@ int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t
     uint32_t size = 0;
     std::memcpy(&size, results, sizeof size);
     if (size < sizeof(uint32_t) || size > sizeof(rvk_ball_check_result) || size % 4 != 0)
-      return RVK_ERR_BAD_STRUCT_SIZE;
+      return fail(RVK_ERR_BAD_STRUCT_SIZE, "%s->struct_size = %u, allowed a multiple of 4 from 4 up to %u",
+                  count == 1 ? "result" : "results", size, static_cast<unsigned>(sizeof(rvk_ball_check_result)));
     setup->result_size = size;
   }
   if (camera) {  // the camera's fields are checked with the other parameters (check_camera)
     uint32_t size = 0;
     std::memcpy(&size, camera, sizeof size);
-    if (size != sizeof(rvk_camera)) return RVK_ERR_BAD_STRUCT_SIZE;
+    if (size != sizeof(rvk_camera))
+      return fail(RVK_ERR_BAD_STRUCT_SIZE, "camera->struct_size = %u, allowed exactly sizeof(rvk_camera) = %u", size,
+                  static_cast<unsigned>(sizeof(rvk_camera)));
   }
   if (!(p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0))
     return fail(RVK_ERR_BAD_PARAM, "params->brightness_bonus = %g, allowed 0 ... 1000", p.brightness_bonus);
@@ -126,13 +129,17 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
   int32_t st = check_common(gray, stride, width, height, table, cands, results, count, params,
                             camera, &setup);
   if (st != RVK_OK) return st;
-  if (camera && (st = check_camera(camera)) != RVK_OK) return st;
+  if (camera && (st = check_camera(camera)) != RVK_OK)
+    return fail(st, "camera: allowed reserved 0, finite fx, fy > 0, finite cx, cy, cam_to_upright a rotation "
+                    "(orthonormal, det > 0)");
   for (int32_t k = 0; k < count; ++k)
     if (!valid(cands[k]))
       return fail(RVK_ERR_BAD_PARAM, "candidate %d: a coordinate is not finite or the radius is not > 0", k);
   if (count == 0) return RVK_OK;
   const int64_t span = results_span(results, setup.result_size, count);
-  if (span < 0) return RVK_ERR_SIZE_OVERFLOW;
+  if (span < 0)
+    return fail(RVK_ERR_SIZE_OVERFLOW, "results: %d of %u bytes do not fit the address space", count,
+                setup.result_size);
   const PlaneRef plane{gray, stride, width, height, 1};
   const int64_t gray_span = plane_span(plane);
   if (overlaps_range(results, span, gray, gray_span) ||
@@ -140,7 +147,8 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
       overlaps_range(results, span, params, params ? static_cast<int64_t>(sizeof *params) : 0) ||
       overlaps_range(results, span, camera, camera ? static_cast<int64_t>(sizeof *camera) : 0) ||
       overlaps_range(results, span, table, static_cast<int64_t>(sizeof *table)))
-    return RVK_ERR_OVERLAP;
+    return fail(RVK_ERR_OVERLAP, "%s overlaps an input (gray, candidates, params, camera or table)",
+                count == 1 ? "result" : "results");
 
   const PatternSet& set = table->set;
   uint8_t* out = reinterpret_cast<uint8_t*>(results);

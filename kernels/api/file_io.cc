@@ -70,7 +70,7 @@ int32_t write_file_atomic(const char* path, const uint8_t* data, size_t n) {
       ::close(fd);
       ::unlink(tmp.c_str());
     }
-    return RVK_ERR_OUT_OF_MEMORY;
+    return fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate the temporary's name for \"%s\"", path);
   }
   if (fd < 0) return fail_io("create a temporary beside", path, EEXIST);
   bool ok = write_all(fd, data, n) && ::fsync(fd) == 0;
