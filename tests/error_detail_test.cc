@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rvk/rvk.h"
+#include "tests/support/isa.h"
 
 namespace {
 
@@ -340,6 +341,7 @@ TEST(ErrorDetail, EveryFunctionNamesItself) {
 }
 
 TEST(ErrorDetail, PerThread) {
+  if (rvk_test::kEmulated) GTEST_SKIP() << "no threads under emulation (qemu-aarch64 hangs in pthread_create)";
   std::vector<uint8_t> gray(16 * 4), grad(16 * 4 * 2);
   EXPECT_EQ(rvk_cns(gray.data(), 16, 16, 0, nullptr, grad.data(), 32), RVK_ERR_BAD_SIZE);
   const std::string mine = detail();
