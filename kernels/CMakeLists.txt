@@ -9,6 +9,7 @@ file(GLOB RVK_BASE_SOURCES CONFIGURE_DEPENDS
 file(GLOB RVK_SSSE3_SOURCES CONFIGURE_DEPENDS ssse3/*.cc)
 file(GLOB RVK_AVX2_SOURCES CONFIGURE_DEPENDS avx2/*.cc)
 file(GLOB RVK_NEON_SOURCES CONFIGURE_DEPENDS neon/*.cc)
+file(GLOB RVK_AVX512_SOURCES CONFIGURE_DEPENDS avx512/*.cc)
 
 set(RVK_SOURCES ${RVK_BASE_SOURCES})
 set(RVK_ISA_DEFINES)
@@ -22,6 +23,13 @@ if(RVK_HAVE_AVX2)
   # AVX2 only: no FMA, so the compiler cannot contract a*b+c and change float results.
   set_source_files_properties(${RVK_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
   list(APPEND RVK_ISA_DEFINES RVK_HAVE_AVX2=1)
+endif()
+if(RVK_HAVE_AVX512)
+  list(APPEND RVK_SOURCES ${RVK_AVX512_SOURCES})
+  # AVX-512 F/BW/VL only (no VBMI, no IFMA, ...: none behind its own CPUID check yet) and no FMA.
+  set_source_files_properties(${RVK_AVX512_SOURCES} PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-mavx512bw;-mavx512vl;-mno-fma")
+  list(APPEND RVK_ISA_DEFINES RVK_HAVE_AVX512=1)
 endif()
 if(RVK_HAVE_NEON)
   list(APPEND RVK_SOURCES ${RVK_NEON_SOURCES})

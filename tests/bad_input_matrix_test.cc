@@ -150,7 +150,7 @@ TEST(BadInputMatrix, CoreAndIsa) {
   for (int32_t s = 0; s >= RVK_ERR_CANCELLED; --s) EXPECT_STRNE(rvk_status_string(s), "unknown rvk status");
   EXPECT_STREQ(rvk_isa_name(3), "unknown");
   EXPECT_STREQ(rvk_isa_name(-1), "unknown");
-  EXPECT_STREQ(rvk_isa_name(16), "unknown");
+  EXPECT_STREQ(rvk_isa_name(32), "unknown");
   EXPECT_NE(rvk_version_string(), nullptr);
   EXPECT_EQ(rvk_abi_version(), RVK_ABI_VERSION);
   EXPECT_EQ(rvk_isas_supported() & ~rvk_isas_compiled(), 0u);
@@ -158,14 +158,16 @@ TEST(BadInputMatrix, CoreAndIsa) {
   run_cases({
       CASE("set_isa 3 (two bits)", RVK_ERR_BAD_PARAM, RUN(rvk_set_isa(3))),
       CASE("set_isa -1", RVK_ERR_BAD_PARAM, RUN(rvk_set_isa(-1))),
-      CASE("set_isa 16", RVK_ERR_BAD_PARAM, RUN(rvk_set_isa(16))),
+      CASE("set_isa 32", RVK_ERR_BAD_PARAM, RUN(rvk_set_isa(32))),
+      CASE("kernel_isas 0", RVK_ERR_BAD_PARAM, RUN(rvk_kernel_isas(0))),
+      CASE("kernel_isas 10", RVK_ERR_BAD_PARAM, RUN(rvk_kernel_isas(10))),
       CASE("set_isa INT32_MIN", RVK_ERR_BAD_PARAM, RUN(rvk_set_isa(INT32_MIN))),
       CASE("selected_isa 0", RVK_ERR_BAD_PARAM, RUN(rvk_selected_isa(0))),
       CASE("selected_isa 10", RVK_ERR_BAD_PARAM, RUN(rvk_selected_isa(10))),
       CASE("selected_isa -1", RVK_ERR_BAD_PARAM, RUN(rvk_selected_isa(-1))),
   });
   // An ISA that is not supported here: refused, restriction unchanged.
-  for (int32_t isa : {RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON}) {
+  for (int32_t isa : {RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON, RVK_ISA_AVX512}) {
     if (rvk_isas_supported() & static_cast<uint32_t>(isa)) continue;
     Env e;
     EXPECT_EQ(e.run([&] { return rvk_set_isa(isa); }), RVK_ERR_UNSUPPORTED_ISA) << rvk_isa_name(isa);

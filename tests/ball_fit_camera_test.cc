@@ -134,6 +134,6 @@ TEST_P(BallFitCamera, OnAxisStepZeroIsTheCircleContour) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitCamera);
+RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitCamera, RVK_KERNEL_BALL_FIT);
 
 }  // namespace

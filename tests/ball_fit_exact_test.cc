@@ -404,7 +404,7 @@ TEST_P(BallFitExact, OneRowPlaneHugeStride) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitExact);
+RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitExact, RVK_KERNEL_BALL_FIT);
 
 // ---- Parity on page-guarded planes ----------------------------------------------------------
 
@@ -466,6 +466,6 @@ TEST_P(BallFitParity, LargeWindowsAndRadii) {
   }
 }
 
-RVK_INSTANTIATE_FOR_SIMD_ISAS(BallFitParity);
+RVK_INSTANTIATE_FOR_SIMD_ISAS(BallFitParity, RVK_KERNEL_BALL_FIT);
 
 }  // namespace

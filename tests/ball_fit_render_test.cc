@@ -126,7 +126,7 @@ TEST_P(BallFitRender, DiscsAndBallsWithinOnePixel) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitRender);
+RVK_INSTANTIATE_FOR_ALL_ISAS(BallFitRender, RVK_KERNEL_BALL_FIT);
 
 using ball_tables::procedural_2016_table;
 

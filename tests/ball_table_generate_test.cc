@@ -249,7 +249,7 @@ TEST_P(BallTableTexture, Bhuman2016Grid9608) {
   EXPECT_EQ(ball_ref::count(rvk_set(&t, g, 0)), 9608u);
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(BallTableTexture);
+RVK_INSTANTIATE_FOR_ALL_ISAS(BallTableTexture, RVK_KERNEL_BALL_TABLE);
 
 // The full grids against the reference: ~2 CPU-minutes, run by the ctest "slow" label
 // (tests/ball_table.cmake runs them with --gtest_also_run_disabled_tests).

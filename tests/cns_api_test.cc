@@ -104,7 +104,7 @@ TEST(CnsApi, OlderStructGetsDefaultsAndNullParamsMeansDefaults) {
 }
 
 TEST(CnsApi, SelectedIsaFollowsTheRestriction) {
-  for (int32_t isa : rvk_test::supported_isas()) {
+  for (int32_t isa : rvk_test::supported_isas(RVK_KERNEL_CNS)) {
     rvk_test::ScopedIsa scoped(isa);
     EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_CNS), isa);
   }

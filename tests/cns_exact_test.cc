@@ -15,7 +15,7 @@
 namespace rvk {
 namespace {
 using GValuesFn = void (*)(const int16_t*, const int32_t*, int32_t, int8_t*);
-const IsaTable<GValuesFn> kGTable = RVK_ISA_TABLE(cns_g_values);
+const IsaTable<GValuesFn> kGTable = RVK_ISA_TABLE_NO_AVX512(cns_g_values);
 }  // namespace
 }  // namespace rvk
 
@@ -110,7 +110,7 @@ TEST_P(CnsG, ExhaustiveNearEveryBoundaryAndRandom) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(CnsG);
+RVK_INSTANTIATE_FOR_ALL_ISAS(CnsG, RVK_KERNEL_CNS);
 
 // The SPEC's two statements of g agree: the definition and round(|s| sqrt(32768/V)).
 TEST(CnsG, ExhaustiveDefinitionEqualsRoundedSqrt) {
@@ -265,6 +265,6 @@ TEST_P(CnsExact, BordersAre128) {
       }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(CnsExact);
+RVK_INSTANTIATE_FOR_ALL_ISAS(CnsExact, RVK_KERNEL_CNS);
 
 }  // namespace

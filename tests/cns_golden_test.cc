@@ -75,6 +75,6 @@ TEST_P(CnsGoldenIsa, LibraryMatchesTheFileOnEveryFrame) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(CnsGoldenIsa);
+RVK_INSTANTIATE_FOR_ALL_ISAS(CnsGoldenIsa, RVK_KERNEL_CNS);
 
 }  // namespace

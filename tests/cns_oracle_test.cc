@@ -72,7 +72,7 @@ TEST_P(CnsOpenCv, RealFrames) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(CnsOpenCv);
+RVK_INSTANTIATE_FOR_ALL_ISAS(CnsOpenCv, RVK_KERNEL_CNS);
 
 }  // namespace
 

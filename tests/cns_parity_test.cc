@@ -14,8 +14,8 @@
 
 namespace rvk {
 namespace {
-const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE(cns_row);
-const IsaTable<CnsRowsFn> kRowsTable = RVK_ISA_TABLE(cns_rows);
+const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE_NO_AVX512(cns_row);
+const IsaTable<CnsRowsFn> kRowsTable = RVK_ISA_TABLE_NO_AVX512(cns_rows);
 }  // namespace
 }  // namespace rvk
 
@@ -218,6 +218,6 @@ TEST_P(CnsParity, WidthsAndRoisAroundChunkBoundaries) {
       }
 }
 
-RVK_INSTANTIATE_FOR_SIMD_ISAS(CnsParity);
+RVK_INSTANTIATE_FOR_SIMD_ISAS(CnsParity, RVK_KERNEL_CNS);
 
 }  // namespace

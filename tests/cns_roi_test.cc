@@ -115,6 +115,6 @@ TEST_P(CnsRoi, TwentyCandidateBoxes) {
                          2 * (std::min(w, r.x + r.width) - std::max(0, r.x))));
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(CnsRoi);
+RVK_INSTANTIATE_FOR_ALL_ISAS(CnsRoi, RVK_KERNEL_CNS);
 
 }  // namespace

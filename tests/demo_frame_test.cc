@@ -140,7 +140,7 @@ TEST_P(DemoFrameSplit, ClassHistogramHasFieldWhiteAndBlack) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(DemoFrameSplit);
+RVK_INSTANTIATE_FOR_ALL_ISAS(DemoFrameSplit, RVK_KERNEL_SPLIT);
 
 // The drawn ball is the procedural ball turned by Rx(12) Ry(12) Rz(-2) degrees: at every size
 // the ball check accepts its nominal candidate against the procedural 2016-grid table, with the

@@ -197,7 +197,7 @@ TEST_P(HclApply, GoldenRealFrames) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(HclApply);
+RVK_INSTANTIATE_FOR_ALL_ISAS(HclApply, RVK_KERNEL_HCL_APPLY);
 
 }  // namespace
 }  // namespace rvk_test

@@ -219,7 +219,7 @@ TEST_P(HclBuildExhaustive, TablesEqualRestatement) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(HclBuildExhaustive);
+RVK_INSTANTIATE_FOR_ALL_ISAS(HclBuildExhaustive, RVK_KERNEL_HCL_BUILD);
 
 // The SIMD builds equal the portable one byte for byte (beside equalling the restatement).
 // The builds run one Y slab (the whole U x V plane) at a time, so tables with fewer Y bits run the
@@ -252,7 +252,7 @@ TEST_P(HclBuildParity, ExhaustiveEqualsPortable) {
     for (size_t i = n; i < got.size(); ++i) ASSERT_EQ(got[i], 0xEE) << "wrote past the table";
   }
 }
-RVK_INSTANTIATE_FOR_SIMD_ISAS(HclBuildParity);
+RVK_INSTANTIATE_FOR_SIMD_ISAS(HclBuildParity, RVK_KERNEL_HCL_BUILD);
 
 }  // namespace
 }  // namespace rvk_test

@@ -98,7 +98,7 @@ TEST_P(HistogramIsa, Rectangles) {
             count_plainly(plane.row(1) + 13, plane.stride(), 51, 2));
 }
 
-RVK_INSTANTIATE_FOR_SIMD_ISAS(HistogramIsa);
+RVK_INSTANTIATE_FOR_SIMD_ISAS(HistogramIsa, RVK_KERNEL_HISTOGRAM);
 
 TEST(HistogramApi, Errors) {
   uint8_t img[64] = {};

@@ -164,7 +164,7 @@ TEST_P(HistogramScratchIsa, RectanglesAndOtsu) {
   }
 }
 
-RVK_INSTANTIATE_FOR_SIMD_ISAS(HistogramScratchIsa);
+RVK_INSTANTIATE_FOR_SIMD_ISAS(HistogramScratchIsa, RVK_KERNEL_HISTOGRAM);
 
 TEST(HistogramScratchApi, Errors) {
   std::vector<uint8_t> img(640 * 480, 7);

@@ -208,7 +208,7 @@ TEST_P(SplitExhaustive, EveryThresholdEveryYAndRadius) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(SplitExhaustive);
+RVK_INSTANTIATE_FOR_ALL_ISAS(SplitExhaustive, RVK_KERNEL_SPLIT);
 
 }  // namespace
 }  // namespace rvk_test

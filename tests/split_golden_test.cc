@@ -86,7 +86,7 @@ TEST_P(SplitGolden, EveryOutputOfEveryFrame) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(SplitGolden);
+RVK_INSTANTIATE_FOR_ALL_ISAS(SplitGolden, RVK_KERNEL_SPLIT);
 
 }  // namespace
 }  // namespace rvk_test

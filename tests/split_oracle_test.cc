@@ -73,7 +73,7 @@ TEST_P(SplitOracle, GrayEqualsOpenCvAndLibyuvOnRandomFrames) {
   }
 }
 
-RVK_INSTANTIATE_FOR_ALL_ISAS(SplitOracle);
+RVK_INSTANTIATE_FOR_ALL_ISAS(SplitOracle, RVK_KERNEL_SPLIT);
 
 }  // namespace
 }  // namespace rvk_test

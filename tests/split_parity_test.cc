@@ -451,7 +451,7 @@ TEST_P(SplitParity, RealFrames) {
   }
 }
 
-RVK_INSTANTIATE_FOR_SIMD_ISAS(SplitParity);
+RVK_INSTANTIATE_FOR_SIMD_ISAS(SplitParity, RVK_KERNEL_SPLIT);
 
 }  // namespace
 }  // namespace rvk_test

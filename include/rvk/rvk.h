@@ -123,8 +123,10 @@ RVK_API int32_t rvk_abi_version(void);
 #define RVK_ISA_SSSE3 2      /* x86: SSSE3 (NAO V5/V6 Atom; B-Human's "SSE3") */
 #define RVK_ISA_AVX2 4       /* x86: AVX2 (no FMA) */
 #define RVK_ISA_NEON 8       /* AArch64: Advanced SIMD */
+#define RVK_ISA_AVX512 16    /* x86: AVX-512 F, BW and VL (no FMA); needs the OS to save the zmm
+                              * and opmask state (XGETBV). Off the robot only: no NAO has it. */
 
-/* Lower-case name ("portable", "ssse3", "avx2", "neon", "auto"); "unknown" otherwise. */
+/* Lower-case name ("portable", "ssse3", "avx2", "avx512", "neon", "auto"); "unknown" otherwise. */
 RVK_API const char* rvk_isa_name(int32_t isa);
 /* Mask of the ISA paths compiled into this library. */
 RVK_API uint32_t rvk_isas_compiled(void);
@@ -132,13 +134,13 @@ RVK_API uint32_t rvk_isas_compiled(void);
 RVK_API uint32_t rvk_isas_supported(void);
 
 /* Restrict every kernel to ISA paths no wider than `isa` (RVK_ISA_PORTABLE, _SSSE3, _AVX2,
- * _NEON), or lift the restriction with RVK_ISA_AUTO. A kernel uses its widest path that is
- * compiled, supported by the CPU and allowed; the rank is portable < ssse3 < avx2 and
- * portable < neon. Returns RVK_ERR_UNSUPPORTED_ISA (and changes nothing) if `isa` is not in
+ * _AVX512, _NEON), or lift the restriction with RVK_ISA_AUTO. A kernel uses its widest path that
+ * is compiled, supported by the CPU and allowed; the rank is portable < ssse3 < avx2 < avx512
+ * and portable < neon (a kernel without an AVX-512 path runs its AVX2 path under "avx512"). Returns RVK_ERR_UNSUPPORTED_ISA (and changes nothing) if `isa` is not in
  * rvk_isas_supported(), RVK_ERR_BAD_PARAM for an unknown value.
  *
  * The initial restriction comes from the environment variable RVK_ISA ("portable", "ssse3",
- * "avx2", "neon" or "auto"), read once at the first call into the library; an unknown or
+ * "avx2", "avx512", "neon" or "auto"), read once at the first call into the library; an unknown or
  * unsupported value there is ignored (no restriction).
  *
  * Thread safety: the restriction is one atomic value. A kernel call reads it once at its start,
@@ -160,6 +162,9 @@ RVK_API int32_t rvk_get_isa(void);
 
 /* The ISA path (one RVK_ISA_* bit) that `kernel` would use now, or RVK_ERR_BAD_PARAM. */
 RVK_API int32_t rvk_selected_isa(int32_t kernel);
+/* Mask of the ISA paths `kernel` has in this build (RVK_ISA_PORTABLE always; AND it with
+ * rvk_isas_supported() for the ones this CPU can run), or RVK_ERR_BAD_PARAM. */
+RVK_API int32_t rvk_kernel_isas(int32_t kernel);
 
 /* ============================================================================================
  * Common types

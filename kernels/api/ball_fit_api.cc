@@ -16,7 +16,7 @@
 namespace rvk {
 
 const IsaTable<FitRowsFn>& fit_table() {
-  static const IsaTable<FitRowsFn> table = RVK_ISA_TABLE(fit_rows);
+  static const IsaTable<FitRowsFn> table = RVK_ISA_TABLE_NO_AVX512(fit_rows);
   return table;
 }
 

@@ -40,6 +40,7 @@ RVK_API const char* rvk_isa_name(int32_t isa) {
     case RVK_ISA_SSSE3: return "ssse3";
     case RVK_ISA_AVX2: return "avx2";
     case RVK_ISA_NEON: return "neon";
+    case RVK_ISA_AVX512: return "avx512";
     default: return "unknown";
   }
 }

@@ -36,10 +36,16 @@ uint32_t detect_cpu() {
   if (sse2 && ssse3) mask |= RVK_ISA_SSSE3;
   if (max_leaf >= 7 && osxsave && avx && (mask & RVK_ISA_SSSE3)) {
     // The OS must save XMM and YMM state (XCR0 bits 1 and 2) for AVX to be usable.
-    const bool ymm_state = (read_xcr0() & 0x6) == 0x6;
+    const uint64_t xcr0 = read_xcr0();
+    const bool ymm_state = (xcr0 & 0x6) == 0x6;
     __cpuid_count(7, 0, eax, ebx, ecx, edx);
     const bool avx2 = (ebx >> 5) & 1;
     if (ymm_state && avx2) mask |= RVK_ISA_AVX2;
+    // AVX-512 F (ebx bit 16), BW (30) and VL (31), and the OS saving the opmask registers and
+    // both halves of the zmm state (XCR0 bits 5, 6 and 7) besides XMM and YMM.
+    const bool zmm_state = (xcr0 & 0xE6) == 0xE6;
+    const bool avx512 = ((ebx >> 16) & 1) && ((ebx >> 30) & 1) && ((ebx >> 31) & 1);
+    if ((mask & RVK_ISA_AVX2) && zmm_state && avx512) mask |= RVK_ISA_AVX512;
   }
   return mask;
 }
@@ -71,6 +77,7 @@ int32_t parse_isa_name(const char* s) {
   if (!std::strcmp(s, "ssse3")) return RVK_ISA_SSSE3;
   if (!std::strcmp(s, "avx2")) return RVK_ISA_AVX2;
   if (!std::strcmp(s, "neon")) return RVK_ISA_NEON;
+  if (!std::strcmp(s, "avx512")) return RVK_ISA_AVX512;
   return RVK_ISA_AUTO;  // "auto", empty or unknown: no restriction
 }
 
@@ -105,6 +112,9 @@ uint32_t compiled_isas() {
 #if defined(RVK_HAVE_NEON)
   m |= RVK_ISA_NEON;
 #endif
+#if defined(RVK_HAVE_AVX512)
+  m |= RVK_ISA_AVX512;
+#endif
   return m;
 }
 
@@ -120,13 +130,14 @@ int isa_rank(int32_t isa) {
     case RVK_ISA_SSSE3: return 1;
     case RVK_ISA_NEON: return 1;
     case RVK_ISA_AVX2: return 2;
+    case RVK_ISA_AVX512: return 3;
     default: return 1000;  // AUTO: no limit
   }
 }
 
 int32_t set_isa_limit(int32_t isa) {
   if (isa != RVK_ISA_AUTO && isa != RVK_ISA_PORTABLE && isa != RVK_ISA_SSSE3 &&
-      isa != RVK_ISA_AVX2 && isa != RVK_ISA_NEON)
+      isa != RVK_ISA_AVX2 && isa != RVK_ISA_NEON && isa != RVK_ISA_AVX512)
     return RVK_ERR_BAD_PARAM;
   State& s = state();
   if (isa != RVK_ISA_AUTO && !(s.supported & static_cast<uint32_t>(isa)))
@@ -140,7 +151,7 @@ int32_t pick_isa(uint32_t kernel_paths) {
   const int limit_rank = isa_rank(s.limit.load(std::memory_order_relaxed));
   const uint32_t usable = kernel_paths & s.supported;
   int32_t best = RVK_ISA_PORTABLE;
-  for (int32_t isa : {RVK_ISA_SSSE3, RVK_ISA_NEON, RVK_ISA_AVX2}) {
+  for (int32_t isa : {RVK_ISA_SSSE3, RVK_ISA_NEON, RVK_ISA_AVX2, RVK_ISA_AVX512}) {
     if ((usable & static_cast<uint32_t>(isa)) && isa_rank(isa) <= limit_rank &&
         isa_rank(isa) > isa_rank(best))
       best = isa;

@@ -46,7 +46,7 @@ inline uintptr_t untagged_address(const void* p) {
 #endif
 }
 
-// Rank used for "no wider than": portable 0, ssse3 1, avx2 2, neon 1.
+// Rank used for "no wider than": portable 0, ssse3 1, avx2 2, avx512 3, neon 1.
 int isa_rank(int32_t isa);
 
 // The widest ISA bit in `kernel_paths` (the paths a kernel implements) that is compiled,
@@ -60,16 +60,18 @@ struct IsaTable {
   Fn ssse3;
   Fn avx2;
   Fn neon;
+  Fn avx512;
 
   uint32_t paths() const {
     return RVK_ISA_PORTABLE | (ssse3 ? RVK_ISA_SSSE3 : 0u) | (avx2 ? RVK_ISA_AVX2 : 0u) |
-           (neon ? RVK_ISA_NEON : 0u);
+           (neon ? RVK_ISA_NEON : 0u) | (avx512 ? RVK_ISA_AVX512 : 0u);
   }
   Fn get(int32_t isa) const {
     switch (isa) {
       case RVK_ISA_SSSE3: return ssse3;
       case RVK_ISA_AVX2: return avx2;
       case RVK_ISA_NEON: return neon;
+      case RVK_ISA_AVX512: return avx512;
       default: return portable;
     }
   }
@@ -114,6 +116,9 @@ class ScopedDefaultFloatEnv {
   }                                \
   namespace neon {                 \
   decl;                            \
+  }                                \
+  namespace avx512 {               \
+  decl;                            \
   }
 
 // Builds an IsaTable entry list {portable::f, ssse3::f or nullptr, ...} from compile options.
@@ -132,10 +137,19 @@ class ScopedDefaultFloatEnv {
 #else
 #define RVK_IF_NEON(x) nullptr
 #endif
-#define RVK_ISA_TABLE(fn) \
-  { portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), RVK_IF_NEON(neon::fn) }
-// For a family that has no NEON path yet: AArch64 builds use portable for it.
-#define RVK_ISA_TABLE_X86(fn) \
-  { portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), nullptr }
+#if defined(RVK_HAVE_AVX512)
+#define RVK_IF_AVX512(x) x
+#else
+#define RVK_IF_AVX512(x) nullptr
+#endif
+// Every path of a kernel family: portable, SSSE3, AVX2, NEON and AVX-512.
+#define RVK_ISA_TABLE(fn)                                                                   \
+  {                                                                                         \
+    portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), RVK_IF_NEON(neon::fn),   \
+        RVK_IF_AVX512(avx512::fn)                                                           \
+  }
+// A family without an AVX-512 path (yet): AVX-512 machines run its AVX2 path.
+#define RVK_ISA_TABLE_NO_AVX512(fn) \
+  { portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), RVK_IF_NEON(neon::fn), nullptr }
 
 #endif  // RVK_KERNELS_DISPATCH_DISPATCH_H

@@ -18,6 +18,10 @@ namespace rvk_test {
 std::vector<int32_t> supported_isas();
 // Supported ISAs other than portable (the ones compared against the reference).
 std::vector<int32_t> simd_isas();
+// The same, only those that `kernel` (RVK_KERNEL_*) has a path for: a per-ISA test of a kernel
+// runs once per path of that kernel, never twice on one path under two names.
+std::vector<int32_t> supported_isas(int32_t kernel);
+std::vector<int32_t> simd_isas(int32_t kernel);
 std::string isa_param_name(const ::testing::TestParamInfo<int32_t>& info);
 
 // Restricts the library to one ISA for the lifetime of the object.
@@ -48,14 +52,15 @@ class IsaTest : public ::testing::TestWithParam<int32_t> {
 
 }  // namespace rvk_test
 
-// Instantiates a parameterised suite over every supported SIMD ISA (none: the suite is
-// reported as not instantiated, which GoogleTest allows by the macro below).
-#define RVK_INSTANTIATE_FOR_SIMD_ISAS(suite)                                              \
-  GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(suite);                                   \
-  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::simd_isas()),      \
+// Instantiates a parameterised suite over every supported SIMD path of `kernel` (none: the suite
+// is reported as not instantiated, which GoogleTest allows by the macro below).
+#define RVK_INSTANTIATE_FOR_SIMD_ISAS(suite, kernel)                                            \
+  GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(suite);                                         \
+  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::simd_isas(kernel)),      \
                            ::rvk_test::isa_param_name)
-#define RVK_INSTANTIATE_FOR_ALL_ISAS(suite)                                               \
-  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::supported_isas()), \
+// ... over every supported path of `kernel`, portable included.
+#define RVK_INSTANTIATE_FOR_ALL_ISAS(suite, kernel)                                             \
+  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::supported_isas(kernel)), \
                            ::rvk_test::isa_param_name)
 
 #endif

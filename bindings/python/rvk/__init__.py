@@ -21,7 +21,8 @@ rvk.ERR_ODD_WIDTH, ...). numpy is optional: bytes-like frames work without it.
 from . import _capi
 from ._capi import ABI_VERSION, CnsParams, Error, LibraryError, Rect, SplitParams, UnavailableError
 from ._capi import HclClass, HclClasses
-from ._core import (abi_version, compiled_isas, get_isa, isa_name, library_path, selected_isa,
+from ._core import (abi_version, compiled_isas, get_isa, isa_name, kernel_isas, library_path,
+                    selected_isa,
                     set_isa, status_string, supported_isas, version)
 from .cns import cns, cns_signed
 from .hcl import HclTable, hcl_planes
@@ -47,7 +48,7 @@ __all__ = ["ABI_VERSION", "CnsParams", "Error", "LibraryError", "Rect", "SplitPa
            "cns", "cns_signed",
            "HclClass", "HclClasses", "HclTable", "hcl_planes",
            "abi_version", "compiled_isas", "get_isa", "isa_name", "library_path",
-           "render_demo_frame", "selected_isa", "set_isa", "split", "status_string",
+           "kernel_isas", "render_demo_frame", "selected_isa", "set_isa", "split", "status_string",
            "supported_isas", "version",
            "HistogramScratch", "OtsuResult", "histogram", "otsu", "otsu_histogram", "otsu_plane",
            "otsu_samples",

@@ -68,7 +68,7 @@ def main(argv=None):
     d.add_argument("size", nargs="*", type=int, metavar="WIDTH HEIGHT", help="frame size")
     d.add_argument("--out", default="rvk-demo-out", help="output folder (default ./rvk-demo-out)")
     d.add_argument("--format", default="yuyv", choices=sorted(FORMATS))
-    d.add_argument("--isa", help="restrict the library to this ISA (portable, ssse3, avx2, neon)")
+    d.add_argument("--isa", help="restrict the library to this ISA (portable, ssse3, avx2, avx512, neon)")
     d.add_argument("--repeat", type=int, default=20, help="timing repetitions (default 20)")
     args = ap.parse_args(argv)
     try:

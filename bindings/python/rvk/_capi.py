@@ -48,6 +48,7 @@ RVK_ISA_PORTABLE = 1
 RVK_ISA_SSSE3 = 2
 RVK_ISA_AVX2 = 4
 RVK_ISA_NEON = 8
+RVK_ISA_AVX512 = 16
 
 RVK_KERNEL_SPLIT = 1
 RVK_KERNEL_HCL_BUILD = 2
@@ -500,6 +501,7 @@ FUNCTIONS = (
     ("rvk_set_isa", i32, (i32,)),
     ("rvk_get_isa", i32, ()),
     ("rvk_selected_isa", i32, (i32,)),
+    ("rvk_kernel_isas", i32, (i32,)),
     # §1 split
     ("rvk_split_params_default", i32, (_SPLIT_P,)),
     ("rvk_yuv422_split", i32, (u8p, i64, i32, i32, i32, _SPLIT_P,

@@ -6,7 +6,8 @@ from ._capi import Error, lib
 
 # ISA bits in rank order, with their names.
 ISAS = (("portable", _capi.RVK_ISA_PORTABLE), ("ssse3", _capi.RVK_ISA_SSSE3),
-        ("avx2", _capi.RVK_ISA_AVX2), ("neon", _capi.RVK_ISA_NEON))
+        ("avx2", _capi.RVK_ISA_AVX2), ("avx512", _capi.RVK_ISA_AVX512),
+        ("neon", _capi.RVK_ISA_NEON))
 _ISA_BITS = dict(ISAS, auto=_capi.RVK_ISA_AUTO)
 # Kernel ids for selected_isa: "split", "hcl_build", ... from the RVK_KERNEL_* constants.
 KERNELS = {k[len("RVK_KERNEL_"):].lower(): v for k, v in _capi.constants().items()
@@ -29,7 +30,7 @@ def library_path():
 
 
 def isa_name(isa):
-    """'portable', 'ssse3', 'avx2', 'neon', 'auto' or 'unknown' for an RVK_ISA_* value."""
+    """'portable', 'ssse3', 'avx2', 'avx512', 'neon', 'auto' or 'unknown' for an RVK_ISA_* value."""
     return lib.rvk_isa_name(int32(isa, "isa")).decode()
 
 
@@ -60,7 +61,8 @@ def _isa_code(isa):
 
 
 def set_isa(isa):
-    """Restricts every kernel to paths no wider than `isa` ('portable', 'ssse3', 'avx2', 'neon');
+    """Restricts every kernel to paths no wider than `isa` ('portable', 'ssse3', 'avx2', 'avx512',
+    'neon');
     None or 'auto' lifts the restriction. Process-wide (all threads). rvk.Error
     RVK_ERR_UNSUPPORTED_ISA if this CPU or build cannot run it."""
     _capi.check(lib.rvk_set_isa(_isa_code(isa)), "rvk_set_isa")
@@ -71,20 +73,32 @@ def get_isa():
     return isa_name(lib.rvk_get_isa())
 
 
-def selected_isa(kernel):
-    """The ISA path `kernel` ('split', 'cns', ... or an RVK_KERNEL_* int) would use now."""
+def _kernel_code(kernel):
     if isinstance(kernel, str):
         try:
             code = KERNELS[kernel.lower()]
         except KeyError:
             raise ValueError("kernel: unknown kernel %r (expected one of %s)"
                              % (kernel, ", ".join(KERNELS))) from None
-    else:
-        code = int32(kernel, "kernel")
-    r = lib.rvk_selected_isa(code)
+        return code
+    return int32(kernel, "kernel")
+
+
+def selected_isa(kernel):
+    """The ISA path `kernel` ('split', 'cns', ... or an RVK_KERNEL_* int) would use now."""
+    r = lib.rvk_selected_isa(_kernel_code(kernel))
     if r < 0:
         raise Error(r, "rvk_selected_isa")
     return isa_name(r)
+
+
+def kernel_isas(kernel):
+    """Names of the ISA paths `kernel` ('split', 'cns', ... or an RVK_KERNEL_* int) has in this
+    build, e.g. ('portable', 'ssse3', 'avx2', 'avx512') (rvk_kernel_isas)."""
+    r = lib.rvk_kernel_isas(_kernel_code(kernel))
+    if r < 0:
+        raise Error(r, "rvk_kernel_isas")
+    return _names(r)
 
 
 def status_string(status):

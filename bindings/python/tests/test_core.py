@@ -21,11 +21,19 @@ def test_version_and_abi():
 def test_isa_sets():
     compiled, supported = rvk.compiled_isas(), rvk.supported_isas()
     assert "portable" in compiled and "portable" in supported
-    assert set(supported) <= set(compiled) <= {"portable", "ssse3", "avx2", "neon"}
+    assert set(supported) <= set(compiled) <= {"portable", "ssse3", "avx2", "avx512", "neon"}
     assert rvk.selected_isa("split") in supported
     assert rvk.selected_isa(rvk.KERNEL_SPLIT) == rvk.selected_isa("SPLIT")
-    for bit, name in ((1, "portable"), (2, "ssse3"), (4, "avx2"), (8, "neon"), (0, "auto"), (3, "unknown")):
+    for bit, name in ((1, "portable"), (2, "ssse3"), (4, "avx2"), (8, "neon"), (16, "avx512"), (0, "auto"),
+                      (3, "unknown")):
         assert rvk.isa_name(bit) == name
+    for kernel in ("split", "cns", "hcl_build", "ball_fit", rvk.KERNEL_HISTOGRAM):
+        paths = rvk.kernel_isas(kernel)
+        assert "portable" in paths and set(paths) <= set(compiled)
+        assert rvk.selected_isa(kernel) in paths
+    assert rvk.kernel_isas("ball_check") == ("portable",)
+    with pytest.raises(rvk.Error):
+        rvk.kernel_isas(0)
 
 
 def test_set_isa_and_back():
@@ -43,7 +51,7 @@ def test_set_isa_and_back():
 
 
 def _rank(isa):
-    return {"portable": 0, "ssse3": 1, "avx2": 2, "neon": 1}[isa]
+    return {"portable": 0, "ssse3": 1, "avx2": 2, "avx512": 3, "neon": 1}[isa]
 
 
 def test_isa_errors():

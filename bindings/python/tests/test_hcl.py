@@ -233,7 +233,7 @@ def test_builds_agree_across_threads_and_isas(default_table):
         assert rvk.HclTable.build(threads=threads).cells.tobytes() == ref, threads
     for isa in rvk.supported_isas():
         rvk.set_isa(isa)
-        assert rvk.selected_isa("hcl_build") == isa or isa == "neon"
+        assert rvk.selected_isa("hcl_build") == isa or isa not in rvk.kernel_isas("hcl_build")
         assert rvk.HclTable.build(bits=(8, 8, 8)).cells.tobytes() == ref, isa
     # The 8/8/8 default table against the restatement on random colours.
     rng = random.Random(3)
