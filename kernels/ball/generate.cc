@@ -62,10 +62,12 @@ void rx_ry(double a_deg, double b_deg, double out[9]) {
 
 namespace {
 
+// One generate() call as its steps share it: the job, the row kernel and its context, and the
+// cancel flag and progress state that parallel_for's workers and caller update.
 struct Run {
   const GenerateJob* job;
   RowContext ctx;
-  BallRowFn row;
+  BallRowFn row;                // job.row or the dispatched path
   size_t ncp;                   // padded c count
   std::atomic<bool> cancel{false};
   double reported = -1;         // last fraction passed to the callback (calling thread only)
@@ -121,7 +123,7 @@ double blur_cache_bytes(size_t na, size_t nb, size_t nblur, size_t ncp) {
   // Per (grid item, offset) slot, at most one distinct row each: its index in ref (4 bytes),
   // its (a', b') in uniq (16 bytes, 32 while the vector grows), its node in the std::map index
   // (a 56-byte red-black node, 64 with malloc's header), and the row itself (ncp patterns).
-  const double slots = static_cast<double>(na) * static_cast<double>(nb) * (1.0 + nblur);
+  const double slots = static_cast<double>(na) * static_cast<double>(nb) * (1.0 + static_cast<double>(nblur));
   return slots * (4.0 + 32.0 + 64.0 + 4.0 * static_cast<double>(ncp));
 }
 
@@ -195,59 +197,32 @@ bool make_twins(const GenerateJob& job, Twins* tw) {
 
 }  // namespace
 
-int32_t generate(const GenerateJob& job, PatternSet* out) {
-  ScopedDefaultFloatEnv fenv;  // the sin/cos tables below, like the workers
-  Run run;
-  run.job = &job;
-  run.row = job.row ? job.row : ball_row_table().select();
-  const size_t na = job.a.size(), nb = job.b.size(), nc = job.c.size(), nblur = job.blur_da.size();
-  run.ncp = (nc + kLanes - 1) / kLanes * kLanes;
-  const size_t ncp = run.ncp;
-  std::vector<double> cosc, sinc;
-  std::unique_ptr<PatternSet[]> extra;
-  std::vector<PatternSet*> sets;
-  const int32_t threads = job.threads < 1 ? 1 : job.threads;
-  // Blur: the rows of distinct (a', b') angle pairs are computed once and kept when they fit
-  // (B-Human's 2016 grid: 8 thousand rows instead of 97 thousand).
-  // Every structure of the cache counts against the budget (blur_cache_bytes), not only the rows.
-  const bool cache = job.reuse_rows && nblur > 0 &&
-                     blur_cache_bytes(na, nb, nblur, ncp) <= job.row_cache_budget;
-  std::vector<std::pair<double, double>> uniq;   // distinct (a', b') of the cache
-  std::vector<uint32_t> ref;                      // per grid item: 1 + nblur row indices
-  std::vector<uint32_t> rows;                     // uniq.size() x ncp patterns
-  try {
-    cosc.resize(ncp);
-    sinc.resize(ncp);
-    if (threads > 1) extra.reset(new PatternSet[static_cast<size_t>(threads - 1)]);
-    sets.push_back(out);
-    for (int32_t t = 1; t < threads; ++t) sets.push_back(&extra[static_cast<size_t>(t - 1)]);
-    if (cache) {
-      std::map<std::pair<uint64_t, uint64_t>, uint32_t> index;
-      ref.resize(na * nb * (1 + nblur));
-      for (size_t ia = 0; ia < na; ++ia)
-        for (size_t ib = 0; ib < nb; ++ib)
-          for (size_t k = 0; k <= nblur; ++k) {
-            const double a = k == 0 ? job.a[ia] : job.a[ia] + job.blur_da[k - 1];
-            const double b = k == 0 ? job.b[ib] : job.b[ib] + job.blur_db[k - 1];
-            auto ins = index.emplace(std::make_pair(bits_of(a), bits_of(b)),
-                                     static_cast<uint32_t>(uniq.size()));
-            if (ins.second) uniq.emplace_back(a, b);
-            ref[(ia * nb + ib) * (1 + nblur) + k] = ins.first->second;
-          }
-      rows.resize(uniq.size() * ncp);
-    }
-  } catch (const std::bad_alloc&) {
-    return RVK_ERR_OUT_OF_MEMORY;
-  }
+namespace {
+
+// The c axis as the row kernels read it: cos and sin of every c value, padded to a multiple of
+// kLanes with copies of the last value (a padding lane computes a real rotation, never garbage;
+// its patterns are simply not inserted). Allocates: may throw std::bad_alloc.
+void fill_c_axis(const GenerateJob& job, size_t ncp, std::vector<double>* cosc,
+                 std::vector<double>* sinc) {
+  const size_t nc = job.c.size();
+  cosc->resize(ncp);
+  sinc->resize(ncp);
   for (size_t k = 0; k < ncp; ++k) {
     const double c = radians(job.c[k < nc ? k : nc - 1]);
-    cosc[k] = std::cos(c);
-    sinc[k] = std::sin(c);
+    (*cosc)[k] = std::cos(c);
+    (*sinc)[k] = std::sin(c);
   }
-  RowContext& ctx = run.ctx;
+}
+
+// What every row kernel call shares: the c axis, the surface, and for a texture the scales and
+// the margins that decide when a sample takes the exact path (cell coordinates closer than the
+// margin to a cell edge). near_edge stays null: only the twin fan-out asks for it, per call.
+RowContext make_row_context(const GenerateJob& job, const std::vector<double>& cosc,
+                            const std::vector<double>& sinc) {
+  RowContext ctx;
   ctx.cos_c = cosc.data();
   ctx.sin_c = sinc.data();
-  ctx.nc_padded = static_cast<int32_t>(ncp);
+  ctx.nc_padded = static_cast<int32_t>(cosc.size());
   ctx.texture = job.texture;
   ctx.procedural = &procedural_surface();
   ctx.exact_only = job.exact_only;
@@ -263,86 +238,183 @@ int32_t generate(const GenerateJob& job, PatternSet* out) {
     ctx.row_margin = 1e-6 + 100.0 * (kAtanApproxError + 1e-14) * ctx.row_scale;
   }
   ctx.near_edge = nullptr;
+  return ctx;
+}
+
+// One pattern set per thread, so the workers never share a set (no locks, no atomics on the
+// hot insert): sets[0] is the caller's output, the others are merged into it at the end.
+struct ThreadSets {
+  std::unique_ptr<PatternSet[]> extra;  // threads - 1 sets of 128 KiB
+  std::vector<PatternSet*> sets;
+};
+
+// Allocates: may throw std::bad_alloc.
+void make_thread_sets(int32_t threads, PatternSet* out, ThreadSets* ts) {
+  if (threads > 1) ts->extra.reset(new PatternSet[static_cast<size_t>(threads - 1)]);
+  ts->sets.push_back(out);
+  for (int32_t t = 1; t < threads; ++t) ts->sets.push_back(&ts->extra[static_cast<size_t>(t - 1)]);
+}
+
+// The blur row cache. With blur offsets, neighbouring grid items share blurred angles (a', b')
+// = (a + da, b + db), so each distinct pair's row is computed once and the blur combinations
+// are made from the stored rows (B-Human's 2016 grid: 8 thousand rows instead of 97 thousand).
+struct BlurCache {
+  std::vector<std::pair<double, double>> uniq;  // the distinct (a', b'), in first-seen order
+  std::vector<uint32_t> ref;                    // per grid item: 1 + nblur indices into uniq
+  std::vector<uint32_t> rows;                   // uniq.size() x ncp patterns
+};
+
+// Used only when asked for and when every structure of the cache (blur_cache_bytes, not only
+// the rows) fits the budget; otherwise each item recomputes its blurred rows.
+bool use_blur_cache(const GenerateJob& job, size_t ncp) {
+  return job.reuse_rows && !job.blur_da.empty() &&
+         blur_cache_bytes(job.a.size(), job.b.size(), job.blur_da.size(), ncp) <= job.row_cache_budget;
+}
+
+// The cache lookup: maps every (item, offset) to its distinct row. Angles are keyed by their
+// exact bit patterns, so a row is reused only for bit-identical angles and the result cannot
+// differ from computing every row. Allocates: may throw std::bad_alloc.
+void build_blur_cache(const GenerateJob& job, size_t ncp, BlurCache* cache) {
+  const size_t na = job.a.size(), nb = job.b.size(), nblur = job.blur_da.size();
+  std::map<std::pair<uint64_t, uint64_t>, uint32_t> index;
+  cache->ref.resize(na * nb * (1 + nblur));
+  for (size_t ia = 0; ia < na; ++ia)
+    for (size_t ib = 0; ib < nb; ++ib)
+      for (size_t k = 0; k <= nblur; ++k) {
+        const double a = k == 0 ? job.a[ia] : job.a[ia] + job.blur_da[k - 1];
+        const double b = k == 0 ? job.b[ib] : job.b[ib] + job.blur_db[k - 1];
+        auto ins = index.emplace(std::make_pair(bits_of(a), bits_of(b)),
+                                 static_cast<uint32_t>(cache->uniq.size()));
+        if (ins.second) cache->uniq.emplace_back(a, b);
+        cache->ref[(ia * nb + ib) * (1 + nblur) + k] = ins.first->second;
+      }
+  cache->rows.resize(cache->uniq.size() * ncp);
+}
+
+// Blur patterns of one rotation pair: P & N and P | N for every c (SPEC §5).
+void insert_blurred(const uint32_t* P, const uint32_t* N, size_t nc, PatternSet* set) {
+  for (size_t k = 0; k < nc; ++k) {
+    set->insert(P[k] & N[k]);
+    set->insert(P[k] | N[k]);
+  }
+}
+
+// Fan-out with the blur cache, in two phases because phase 2 reads rows that any thread may
+// have written in phase 1 (parallel_for joins its threads in between): 1. every distinct row
+// (90% of the progress), 2. the blur combinations of each grid item from the stored rows.
+bool fan_out_cached_blur(Run* run, BlurCache* cache, const std::vector<PatternSet*>& sets) {
+  const size_t ncp = run->ncp, nc = run->job->c.size(), nblur = run->job->blur_da.size();
+  const int64_t items = static_cast<int64_t>(run->job->a.size() * run->job->b.size());
+  return parallel_for(run, static_cast<int64_t>(cache->uniq.size()), sets, 0.0, 0.9,
+                      [&](int64_t u, PatternSet*, uint32_t*) {
+                        const std::pair<double, double>& ab = cache->uniq[static_cast<size_t>(u)];
+                        double RxRy[9];
+                        rx_ry(ab.first, ab.second, RxRy);
+                        run->row(run->ctx, RxRy, &cache->rows[static_cast<size_t>(u) * ncp]);
+                      }) &&
+         parallel_for(run, items, sets, 0.9, 1.0, [&](int64_t item, PatternSet* set, uint32_t*) {
+           const uint32_t* r = &cache->ref[static_cast<size_t>(item) * (1 + nblur)];
+           const uint32_t* P = &cache->rows[static_cast<size_t>(r[0]) * ncp];
+           for (size_t d = 1; d <= nblur; ++d)
+             insert_blurred(P, &cache->rows[static_cast<size_t>(r[d]) * ncp], nc, set);
+         });
+}
+
+// Fan-out over the |b| <= 90° half of a full-circle texture grid (see Twins): each row also
+// inserts its twins' patterns, computed exactly only for the rotations the row kernel flagged
+// near an edge or a pole, and otherwise equal to the row's own pattern.
+bool fan_out_twins(Run* run, const Twins& tw, const std::vector<PatternSet*>& sets) {
+  const GenerateJob& job = *run->job;
+  const size_t ncp = run->ncp, nc = job.c.size(), nr = tw.b_run.size();
+  return parallel_for(run, static_cast<int64_t>(job.a.size() * nr), sets, 0.0, 1.0,
+                      [&](int64_t item, PatternSet* set, uint32_t* scratch) {
+    const size_t ia = static_cast<size_t>(item) / nr, ib = tw.b_run[static_cast<size_t>(item) % nr];
+    uint32_t* P = scratch;
+    uint8_t* near = reinterpret_cast<uint8_t*>(scratch + ncp);
+    RowContext local = run->ctx;
+    local.near_edge = near;
+    double RxRy[9];
+    rx_ry(job.a[ia], job.b[ib], RxRy);
+    run->row(local, RxRy, P);
+    double Rt[9];
+    bool have_rt = false;
+    for (size_t k = 0; k < nc; ++k) {
+      set->insert(P[k]);
+      if (!near[k]) continue;
+      if (!have_rt) {
+        rx_ry(job.a[tw.a[ia]], job.b[tw.b[ib]], Rt);
+        have_rt = true;
+      }
+      const size_t kt = tw.c[k];
+      set->insert(exact_texture_pattern(*job.texture, Rt, run->ctx.cos_c[kt], run->ctx.sin_c[kt]));
+    }
+  });
+}
+
+// Fan-out without shortcuts: one item per (a, b), its row and (blur) the row of each offset.
+bool fan_out_direct(Run* run, const std::vector<PatternSet*>& sets) {
+  const GenerateJob& job = *run->job;
+  const size_t ncp = run->ncp, nb = job.b.size(), nc = job.c.size(), nblur = job.blur_da.size();
+  return parallel_for(run, static_cast<int64_t>(job.a.size() * nb), sets, 0.0, 1.0,
+                      [&](int64_t item, PatternSet* set, uint32_t* scratch) {
+    const size_t ia = static_cast<size_t>(item) / nb, ib = static_cast<size_t>(item) % nb;
+    uint32_t* P = scratch;
+    uint32_t* N = scratch + ncp;
+    double RxRy[9];
+    rx_ry(job.a[ia], job.b[ib], RxRy);
+    run->row(run->ctx, RxRy, P);
+    if (nblur == 0) {
+      for (size_t k = 0; k < nc; ++k) set->insert(P[k]);
+      return;
+    }
+    for (size_t d = 0; d < nblur; ++d) {
+      rx_ry(job.a[ia] + job.blur_da[d], job.b[ib] + job.blur_db[d], RxRy);
+      run->row(run->ctx, RxRy, N);
+      insert_blurred(P, N, nc, set);
+    }
+  });
+}
+
+// The merge: a union, so neither the thread count nor the order the items were handed out in
+// can change the result.
+void merge_sets(const std::vector<PatternSet*>& sets) {
+  for (size_t t = 1; t < sets.size(); ++t) sets[0]->unite(*sets[t]);
+}
+
+}  // namespace
+
+// Allocate everything first (so an out-of-memory ends the call before any progress report or
+// work), then report 0, fan out with the cheapest strategy the job allows, merge, report 1.
+int32_t generate(const GenerateJob& job, PatternSet* out) {
+  ScopedDefaultFloatEnv fenv;  // the sin/cos tables, like the workers
+  Run run;
+  run.job = &job;
+  run.row = job.row ? job.row : ball_row_table().select();
+  run.ncp = (job.c.size() + kLanes - 1) / kLanes * kLanes;
+  const int32_t threads = job.threads < 1 ? 1 : job.threads;
+  const bool cache = use_blur_cache(job, run.ncp);
+  std::vector<double> cosc, sinc;
+  ThreadSets ts;
+  BlurCache blur;
   Twins tw;
   bool twins = false;
   try {
+    fill_c_axis(job, run.ncp, &cosc, &sinc);
+    make_thread_sets(threads, out, &ts);
+    if (cache) build_blur_cache(job, run.ncp, &blur);
     twins = make_twins(job, &tw);
   } catch (const std::bad_alloc&) {
     return RVK_ERR_OUT_OF_MEMORY;
   }
-  for (PatternSet* set : sets) set->clear();
+  run.ctx = make_row_context(job, cosc, sinc);
+  for (PatternSet* set : ts.sets) set->clear();
   if (job.progress && job.progress(job.user, 0.0) != 0) return RVK_ERR_CANCELLED;
   run.reported = 0;
-  const int64_t items = static_cast<int64_t>(na * nb);
-  bool ok;
-  if (cache) {
-    // Phase 1: every distinct row; phase 2: the blur combinations from the stored rows.
-    ok = parallel_for(&run, static_cast<int64_t>(uniq.size()), sets, 0.0, 0.9,
-                      [&](int64_t u, PatternSet*, uint32_t*) {
-                        double RxRy[9];
-                        rx_ry(uniq[u].first, uniq[u].second, RxRy);
-                        run.row(run.ctx, RxRy, &rows[static_cast<size_t>(u) * ncp]);
-                      }) &&
-         parallel_for(&run, items, sets, 0.9, 1.0, [&](int64_t item, PatternSet* set, uint32_t*) {
-           const uint32_t* r = &ref[static_cast<size_t>(item) * (1 + nblur)];
-           const uint32_t* P = &rows[static_cast<size_t>(r[0]) * ncp];
-           for (size_t d = 1; d <= nblur; ++d) {
-             const uint32_t* N = &rows[static_cast<size_t>(r[d]) * ncp];
-             for (size_t k = 0; k < nc; ++k) {
-               set->insert(P[k] & N[k]);
-               set->insert(P[k] | N[k]);
-             }
-           }
-         });
-  } else if (twins) {
-    const size_t nr = tw.b_run.size();
-    ok = parallel_for(&run, static_cast<int64_t>(na * nr), sets, 0.0, 1.0,
-                      [&](int64_t item, PatternSet* set, uint32_t* scratch) {
-      const size_t ia = static_cast<size_t>(item) / nr, ib = tw.b_run[static_cast<size_t>(item) % nr];
-      uint32_t* P = scratch;
-      uint8_t* near = reinterpret_cast<uint8_t*>(scratch + ncp);
-      RowContext local = run.ctx;
-      local.near_edge = near;
-      double RxRy[9];
-      rx_ry(job.a[ia], job.b[ib], RxRy);
-      run.row(local, RxRy, P);
-      double Rt[9];
-      bool have_rt = false;
-      for (size_t k = 0; k < nc; ++k) {
-        set->insert(P[k]);
-        if (!near[k]) continue;
-        if (!have_rt) {
-          rx_ry(job.a[tw.a[ia]], job.b[tw.b[ib]], Rt);
-          have_rt = true;
-        }
-        const size_t kt = tw.c[k];
-        set->insert(exact_texture_pattern(*job.texture, Rt, cosc[kt], sinc[kt]));
-      }
-    });
-  } else {
-    ok = parallel_for(&run, items, sets, 0.0, 1.0, [&](int64_t item, PatternSet* set, uint32_t* scratch) {
-      const size_t ia = static_cast<size_t>(item) / nb, ib = static_cast<size_t>(item) % nb;
-      uint32_t* P = scratch;
-      uint32_t* N = scratch + ncp;
-      double RxRy[9];
-      rx_ry(job.a[ia], job.b[ib], RxRy);
-      run.row(run.ctx, RxRy, P);
-      if (nblur == 0) {
-        for (size_t k = 0; k < nc; ++k) set->insert(P[k]);
-        return;
-      }
-      for (size_t d = 0; d < nblur; ++d) {
-        rx_ry(job.a[ia] + job.blur_da[d], job.b[ib] + job.blur_db[d], RxRy);
-        run.row(run.ctx, RxRy, N);
-        for (size_t k = 0; k < nc; ++k) {
-          set->insert(P[k] & N[k]);
-          set->insert(P[k] | N[k]);
-        }
-      }
-    });
-  }
+  const bool ok = cache   ? fan_out_cached_blur(&run, &blur, ts.sets)
+                  : twins ? fan_out_twins(&run, tw, ts.sets)
+                          : fan_out_direct(&run, ts.sets);
   if (!ok) return RVK_ERR_CANCELLED;
-  for (size_t t = 1; t < sets.size(); ++t) out->unite(*sets[t]);
+  merge_sets(ts.sets);
   if (job.progress && job.progress(job.user, 1.0) != 0) return RVK_ERR_CANCELLED;
   return RVK_OK;
 }

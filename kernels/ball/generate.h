@@ -59,7 +59,7 @@ std::vector<double> grid_axis(double min_deg, double max_deg, double step_deg);
 // call it in the default floating-point environment.
 bool grid_valid(const rvk_ball_grid& g);
 // Radians as the reference computes them: (deg · π) / 180.
-inline double radians(double deg) { return deg * M_PI / 180.0; }
+constexpr double radians(double deg) { return deg * M_PI / 180.0; }
 // (Rx(a)·Ry(b)) row-major with full 3x3 sums in index order.
 void rx_ry(double a_deg, double b_deg, double out[9]);
 
