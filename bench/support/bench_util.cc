@@ -26,7 +26,8 @@ namespace {
 
 constexpr const char* kBaseFrame = "htwk_benchmark_image_640x480.yuyv";
 constexpr int32_t kBaseWidth = 640, kBaseHeight = 480;
-constexpr int32_t kIsaOrder[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON};
+constexpr int32_t kIsaOrder[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_AVX512,
+                                  RVK_ISA_NEON};
 
 bool read_whole(const std::string& path, std::vector<uint8_t>* out) {
   std::ifstream f(path, std::ios::binary);
@@ -170,9 +171,6 @@ std::string isa_list(uint32_t mask) {
   return s.empty() ? "none" : s;
 }
 
-ScopedIsa::ScopedIsa(int32_t isa) : saved_(rvk_get_isa()), ok_(rvk_set_isa(isa) == RVK_OK) {}
-ScopedIsa::~ScopedIsa() { rvk_set_isa(saved_); }
-
 void add_context(const std::string& key, const std::string& value) {
   benchmark::AddCustomContext(key, value);
 }
@@ -207,6 +205,9 @@ void add_banner(const std::string& family, int32_t kernel) {
 #endif
 #if defined(RVK_HAVE_AVX2)
   lib += "; avx2/: -mavx2 -mno-fma";
+#endif
+#if defined(RVK_HAVE_AVX512)
+  lib += "; avx512/: -mavx512f -mavx512bw -mavx512vl -mno-fma";
 #endif
 #if defined(RVK_HAVE_NEON)
   lib += "; neon/: -ffp-contract=off";

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/scoped_isa.h"
+
 namespace rvk_bench {
 
 // A 64-byte aligned, zero-filled byte buffer (so no benchmark wins by an accident of alignment).
@@ -91,17 +93,10 @@ std::vector<int32_t> kernel_isas(int32_t kernel);
 // "portable ssse3 avx2" of an ISA mask.
 std::string isa_list(uint32_t mask);
 
-// Restricts the library to one ISA for a scope (restores the previous restriction).
-class ScopedIsa {
- public:
-  explicit ScopedIsa(int32_t isa);
-  ~ScopedIsa();
-  bool ok() const { return ok_; }
-
- private:
-  int32_t saved_;
-  bool ok_;
-};
+// Restricts the library to one ISA for a scope (restores the previous restriction); ok() says
+// whether the restriction was accepted. The class shared with the tests:
+// tests/support/scoped_isa.h (no GoogleTest in it).
+using ScopedIsa = ::rvk_support::ScopedIsa<>;
 
 // Adds the banner to the benchmark context: CPU model, rvk version, ISAs compiled and
 // supported, the paths `kernel` has, compiler and flags, the library's per-ISA flags, and the

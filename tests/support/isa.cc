@@ -54,12 +54,8 @@ std::string isa_param_name(const ::testing::TestParamInfo<int32_t>& info) {
   return rvk_isa_name(info.param);
 }
 
-ScopedIsa::ScopedIsa(int32_t isa) : saved_(rvk_get_isa()) {
-  if (rvk_set_isa(isa) != RVK_OK) {
-    ADD_FAILURE() << "cannot select ISA " << rvk_isa_name(isa);
-  }
+void ReportIsaFailure::report(int32_t isa, int32_t status) {
+  ADD_FAILURE() << "cannot select ISA " << rvk_isa_name(isa) << ": " << rvk_status_string(status);
 }
-
-ScopedIsa::~ScopedIsa() { rvk_set_isa(saved_); }
 
 }  // namespace rvk_test

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rvk/rvk.h"
+#include "tests/support/scoped_isa.h"
 
 namespace rvk_test {
 
@@ -24,15 +25,13 @@ std::vector<int32_t> supported_isas(int32_t kernel);
 std::vector<int32_t> simd_isas(int32_t kernel);
 std::string isa_param_name(const ::testing::TestParamInfo<int32_t>& info);
 
-// Restricts the library to one ISA for the lifetime of the object.
-class ScopedIsa {
- public:
-  explicit ScopedIsa(int32_t isa);
-  ~ScopedIsa();
-
- private:
-  int32_t saved_;
+// What a refused ISA restriction means in a test: a failure of the current test.
+struct ReportIsaFailure {
+  static void report(int32_t isa, int32_t status);
 };
+// Restricts the library to one ISA for the lifetime of the object (the class shared with the
+// benchmarks: tests/support/scoped_isa.h); a refusal fails the test.
+using ScopedIsa = ::rvk_support::ScopedIsa<ReportIsaFailure>;
 
 // The thread count a test asks the library for: `wanted`, except 1 (the calling thread) under
 // emulation, where qemu-aarch64 7.2 (Debian 12) hangs in pthread_create on this kind of host.
