@@ -210,7 +210,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
 };
 
-const int32_t kIsas[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2};
+const int32_t kIsas[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_AVX512};
 const int kWidths[] = {320, 640, 1280};
 
 }  // namespace

@@ -15,7 +15,7 @@
 namespace rvk {
 namespace {
 using GValuesFn = void (*)(const int16_t*, const int32_t*, int32_t, int8_t*);
-const IsaTable<GValuesFn> kGTable = RVK_ISA_TABLE_NO_AVX512(cns_g_values);
+const IsaTable<GValuesFn> kGTable = RVK_ISA_TABLE(cns_g_values);
 }  // namespace
 }  // namespace rvk
 

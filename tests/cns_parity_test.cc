@@ -1,6 +1,7 @@
-// CNS: every SIMD ISA equals the portable reference byte for byte: every width 1 ... 3 AVX2
-// vectors + 2, heights 1 ... 5, frame sizes, padded strides, misaligned pointers, rows that end
-// at / start after an inaccessible page, random and structured content, several min_contrast.
+// CNS: every SIMD ISA equals the portable reference byte for byte: every width 1 ... 3 AVX-512
+// blocks (32 pixels) + 2, heights 1 ... 5, frame sizes, padded strides, misaligned pointers,
+// rows that end at / start after an inaccessible page, random and structured content, several
+// min_contrast.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -14,8 +15,8 @@
 
 namespace rvk {
 namespace {
-const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE_NO_AVX512(cns_row);
-const IsaTable<CnsRowsFn> kRowsTable = RVK_ISA_TABLE_NO_AVX512(cns_rows);
+const IsaTable<CnsRowFn> kRowTable = RVK_ISA_TABLE(cns_row);
+const IsaTable<CnsRowsFn> kRowsTable = RVK_ISA_TABLE(cns_rows);
 }  // namespace
 }  // namespace rvk
 
@@ -38,8 +39,9 @@ void run_cns(int32_t isa, const uint8_t* src, int64_t ss, int w, int h, int sigm
 class CnsParity : public rvk_test::IsaTest {};
 
 TEST_P(CnsParity, EveryWidthHeightPatternStrideAndOffset) {
-  const int max_w = 3 * 16 + 2;
-  std::vector<uint8_t> src(70 * 8 + 64), a(140 * 8 + 64), b(140 * 8 + 64);
+  const int max_w = 3 * 32 + 2;  // 3 blocks of the widest path (AVX-512) + 2
+  std::vector<uint8_t> src((max_w + 14) * 5 + 64), a((2 * max_w + 5) * 5 + 64),
+      b((2 * max_w + 5) * 5 + 64);
   for (int w = 1; w <= max_w; ++w)
     for (int h = 1; h <= 5; ++h)
       for (int pat = 0; pat < kPatternCount; ++pat) {
@@ -79,7 +81,7 @@ TEST_P(CnsParity, FrameSizesAllSigmas) {
 TEST_P(CnsParity, PageGuardedRows) {
   using rvk_test::GuardedPlane;
   for (auto mode : {GuardedPlane::kEndAtPage, GuardedPlane::kStartAtPage})
-    for (int w = 1; w <= 3 * 16 + 2; ++w)
+    for (int w = 1; w <= 3 * 32 + 2; ++w)
       for (int h : {1, 3, 4}) {
         GuardedPlane src(static_cast<size_t>(w), h, mode), dst(2 * static_cast<size_t>(w), h, mode);
         for (int y = 0; y < h; ++y) fill(src.row(y), 0, w, 1, kRandom, 3 * w + y);

@@ -10,7 +10,7 @@
 namespace rvk {
 
 const IsaTable<CnsRowsFn>& cns_table() {
-  static const IsaTable<CnsRowsFn> table = RVK_ISA_TABLE_NO_AVX512(cns_rows);
+  static const IsaTable<CnsRowsFn> table = RVK_ISA_TABLE(cns_rows);
   return table;
 }
 

@@ -62,6 +62,113 @@ struct Simd {
   // (end hcl)
 
   // ---- cns (kernels/common/cns_kernel.h) ----
+  // The CNS primitives (struct Cns, so its generic names stay inside the family until they are
+  // hoisted into core). V: 16 pixels of 16 bits in order, or 8 lanes of 32 bits; a block's
+  // 32-bit halves come in the in-lane order unpacklo/unpackhi give (lo: pixels 0-3 and 8-11,
+  // hi: 4-7 and 12-15), which packs restores. The exact-rounding scheme is J = 11
+  // (kernels/common/cns.h): m_x | m_y << 16 per lane, the fractions apart (Cand).
+  struct Cns {
+    using V = __m256i;
+    using F = __m256;
+    static constexpr int kPixels = 16;  // pixels per block (one V of 16-bit lanes)
+    static constexpr int kJ = 11;       // fraction bits of the g scheme (cns_math::G<11>)
+    struct Cand {  // one half block: m_x | m_y << 16; low halves frac_x, frac_y << 5
+      V m, fx, fy;
+    };
+
+    // 16 bytes at p, zero-extended to 16 bits.
+    static V load_u8(const uint8_t* p) {
+      return _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+    }
+    static V loadu(const void* p) { return _mm256_loadu_si256(static_cast<const V*>(p)); }
+    static void storeu(void* p, V v) { _mm256_storeu_si256(static_cast<V*>(p), v); }
+    static V loada(const void* p) { return _mm256_load_si256(static_cast<const V*>(p)); }
+    static void storea(void* p, V v) { _mm256_store_si256(static_cast<V*>(p), v); }
+    static V add16(V a, V b) { return _mm256_add_epi16(a, b); }
+    static V sub16(V a, V b) { return _mm256_sub_epi16(a, b); }
+    static V add32(V a, V b) { return _mm256_add_epi32(a, b); }
+    static V sub32(V a, V b) { return _mm256_sub_epi32(a, b); }
+    static V set32(int32_t k) { return _mm256_set1_epi32(k); }
+    static V shl4_32(V a) { return _mm256_slli_epi32(a, 4); }
+    static V unpacklo16(V a, V b) { return _mm256_unpacklo_epi16(a, b); }
+    static V unpackhi16(V a, V b) { return _mm256_unpackhi_epi16(a, b); }
+    static V madd16(V a, V b) { return _mm256_madd_epi16(a, b); }
+    static V mullo16(V a, V b) { return _mm256_mullo_epi16(a, b); }
+    static V mulhi_u16(V a, V b) { return _mm256_mulhi_epu16(a, b); }
+    static V abs16(V a) { return _mm256_abs_epi16(a); }
+
+    // kScale / sqrt(max(v, 1) if kZero else v) approximately: vrsqrtps (relative error <= 1.5 *
+    // 2^-12), one Newton step without its 1/2 (folded into kScale), in the operation order of
+    // the proof in cns.h: y0 * scale * (3 - x * y0 * y0). No FMA (-mno-fma).
+    template <bool kZero>
+    static F rsqrt_scaled(V v, float scale) {
+      F x = _mm256_cvtepi32_ps(v);
+      if (kZero) x = _mm256_max_ps(x, _mm256_set1_ps(1.0f));
+      const F y0 = _mm256_rsqrt_ps(x);
+      const F e = _mm256_sub_ps(_mm256_set1_ps(3.0f), _mm256_mul_ps(_mm256_mul_ps(x, y0), y0));
+      return _mm256_mul_ps(_mm256_mul_ps(y0, _mm256_set1_ps(scale)), e);
+    }
+    // The lane (|sx| | |sy| << 16) of a pixel times f, rounded by the magic adds of cns.h
+    // (G = cns_math::G<11>; no conversion back, no pack): m_x | m_y << 16, the low half frac_x,
+    // the low half frac_y << 5 (the high halves of fx, fy are not fractions).
+    template <class G>
+    static Cand candidates(V a, F f) {
+      const F x = _mm256_cvtepi32_ps(_mm256_and_si256(a, _mm256_set1_epi32(0xFFFF)));
+      const F y = _mm256_cvtepi32_ps(_mm256_andnot_si256(_mm256_set1_epi32(0xFFFF), a));
+      const V ux =
+          _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(x, f), _mm256_set1_ps(G::kMagic)));
+      const V uy =
+          _mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(y, f), _mm256_set1_ps(G::kMagicY)));
+      Cand c;
+      c.fy = _mm256_slli_epi32(uy, 16 - G::kJ);
+      c.fx = _mm256_and_si256(ux, _mm256_set1_epi32(G::kFracMask));
+      c.m = _mm256_blend_epi16(_mm256_srli_epi32(ux, G::kJ), c.fy, 0xAA);
+      return c;
+    }
+    // Non-zero iff some fraction of the block (low halves of fx, fy) is 0.
+    static int any_frac_zero(const Cand& lo, const Cand& hi) {
+      const V mn = _mm256_min_epu16(_mm256_min_epu16(lo.fx, lo.fy), _mm256_min_epu16(hi.fx, hi.fy));
+      return _mm256_movemask_epi8(_mm256_cmpeq_epi16(mn, _mm256_setzero_si256())) & 0x33333333;
+    }
+    // m of one half block minus 1 where the fraction is 0 and (2m-1)^2 V > 131072 s^2 (exact;
+    // see cns.h). q: the (sx, sy) lanes, v: V, same layout. Rare.
+    static Cand correct(const Cand& c, V q, V v) {
+      const V lo16 = _mm256_set1_epi32(0xFFFF);
+      const V d = _mm256_sub_epi16(_mm256_add_epi16(c.m, c.m), _mm256_set1_epi16(1));
+      const V d2 = _mm256_mullo_epi16(d, d);  // (2m-1)^2 <= 255^2 < 2^16: exact as unsigned
+      // 131072 s^2 mod 2^32 = ((2 s^2) mod 2^16) * 2^16; vpmulld keeps the low 32 bits of
+      // (2m-1)^2 V
+      const V s2 = _mm256_slli_epi16(_mm256_mullo_epi16(q, q), 1);
+      const V rx = _mm256_sub_epi32(_mm256_slli_epi32(s2, 16),
+                                    _mm256_mullo_epi32(v, _mm256_and_si256(d2, lo16)));
+      const V ry = _mm256_sub_epi32(_mm256_andnot_si256(lo16, s2),
+                                    _mm256_mullo_epi32(v, _mm256_srli_epi32(d2, 16)));
+      // R < 0 as 1 in the half of its m, where the fraction is 0
+      const V below =
+          _mm256_blend_epi16(_mm256_srli_epi32(rx, 31), _mm256_srli_epi32(ry, 15), 0xAA);
+      const V zero = _mm256_setzero_si256();
+      const V amb = _mm256_blend_epi16(_mm256_cmpeq_epi16(c.fx, zero),
+                                       _mm256_slli_epi32(_mm256_cmpeq_epi16(c.fy, zero), 16), 0xAA);
+      return {_mm256_sub_epi16(c.m, _mm256_and_si256(below, amb)), c.fx, c.fy};
+    }
+    // m = 0 where V = 0 (g = 0 there).
+    static Cand zero_where_v0(const Cand& c, V v) {
+      return {_mm256_andnot_si256(_mm256_cmpeq_epi32(v, _mm256_setzero_si256()), c.m), c.fx, c.fy};
+    }
+    // 32 output bytes (gx + 128, gy + 128) in pixel order from m and the (sx, sy) lanes q of the
+    // same layout: the in-lane packs of the lo and hi halves restore pixel order, their signed
+    // saturation is min(m, 127), vpsignb gives the signs of s.
+    static void store_pairs(uint8_t* out, const Cand& lo, const Cand& hi, V qlo, V qhi) {
+      const V g = _mm256_sign_epi8(_mm256_packs_epi16(lo.m, hi.m), _mm256_packs_epi16(qlo, qhi));
+      _mm256_storeu_si256(reinterpret_cast<V*>(out), _mm256_xor_si256(g, _mm256_set1_epi8(-128)));
+    }
+    // 16 int32 in pixel order at p as the (lo, hi) halves of a block (lo: 0-3 and 8-11).
+    static void load_v32(const int32_t* p, V* lo, V* hi) {
+      const V v0 = loadu(p), v1 = loadu(p + 8);
+      *lo = _mm256_permute2x128_si256(v0, v1, 0x20);
+      *hi = _mm256_permute2x128_si256(v0, v1, 0x31);
+    }
+  };
   // (end cns)
 
   // ---- histogram (kernels/common/histogram_kernel.h) ----

@@ -30,6 +30,115 @@ struct Simd {
   // (end hcl)
 
   // ---- cns (kernels/common/cns_kernel.h) ----
+  // The CNS primitives (struct Cns, so its generic names stay inside the family until they are
+  // hoisted into core). V: 32 pixels of 16 bits in order, or 16 lanes of 32 bits; a block's
+  // 32-bit halves come in the in-lane order unpacklo/unpackhi give (lo: pixels 0-3, 8-11,
+  // 16-19, 24-27; hi: the others), which packs restores. The exact-rounding scheme is J = 11
+  // (kernels/common/cns.h), as on AVX2: m_x | m_y << 16 per lane; the fraction tests are opmasks
+  // (Cand). F/BW/VL only (no DQ, no VBMI).
+  struct Cns {
+    using V = __m512i;
+    using F = __m512;
+    static constexpr int kPixels = 32;  // pixels per block (one V of 16-bit lanes)
+    static constexpr int kJ = 11;       // fraction bits of the g scheme (cns_math::G<11>)
+    struct Cand {  // one half block: m_x | m_y << 16; lanes whose frac_x, frac_y is 0
+      V m;
+      __mmask16 ax, ay;
+    };
+
+    // 32 bytes at p, zero-extended to 16 bits.
+    static V load_u8(const uint8_t* p) {
+      return _mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+    }
+    static V loadu(const void* p) { return _mm512_loadu_si512(p); }
+    static void storeu(void* p, V v) { _mm512_storeu_si512(p, v); }
+    static V loada(const void* p) { return _mm512_load_si512(p); }
+    static void storea(void* p, V v) { _mm512_store_si512(p, v); }
+    static V add16(V a, V b) { return _mm512_add_epi16(a, b); }
+    static V sub16(V a, V b) { return _mm512_sub_epi16(a, b); }
+    static V add32(V a, V b) { return _mm512_add_epi32(a, b); }
+    static V sub32(V a, V b) { return _mm512_sub_epi32(a, b); }
+    static V set32(int32_t k) { return _mm512_set1_epi32(k); }
+    static V shl4_32(V a) { return _mm512_slli_epi32(a, 4); }
+    static V unpacklo16(V a, V b) { return _mm512_unpacklo_epi16(a, b); }
+    static V unpackhi16(V a, V b) { return _mm512_unpackhi_epi16(a, b); }
+    static V madd16(V a, V b) { return _mm512_madd_epi16(a, b); }
+    static V mullo16(V a, V b) { return _mm512_mullo_epi16(a, b); }
+    static V mulhi_u16(V a, V b) { return _mm512_mulhi_epu16(a, b); }
+    static V abs16(V a) { return _mm512_abs_epi16(a); }
+
+    // kScale / sqrt(max(v, 1) if kZero else v) approximately: vrsqrt14ps (relative error <
+    // 2^-14, inside the 1.5 * 2^-12 the proof in cns.h allows), one Newton step without its 1/2
+    // (folded into kScale), in the proof's operation order: y0 * scale * (3 - x * y0 * y0).
+    template <bool kZero>
+    static F rsqrt_scaled(V v, float scale) {
+      F x = _mm512_cvtepi32_ps(v);
+      if (kZero) x = _mm512_max_ps(x, _mm512_set1_ps(1.0f));
+      const F y0 = _mm512_rsqrt14_ps(x);
+      const F e = _mm512_sub_ps(_mm512_set1_ps(3.0f), _mm512_mul_ps(_mm512_mul_ps(x, y0), y0));
+      return _mm512_mul_ps(_mm512_mul_ps(y0, _mm512_set1_ps(scale)), e);
+    }
+    // The lane (|sx| | |sy| << 16) of a pixel times f, rounded by the magic adds of cns.h
+    // (G = cns_math::G<11>): m_x | m_y << 16 (x bits >> 11 below, y bits << 5 above), and the
+    // lanes whose fractions (the low J bits of each float's bits) are 0.
+    template <class G>
+    static Cand candidates(V a, F f) {
+      const V lo16 = _mm512_set1_epi32(0xFFFF), frac = _mm512_set1_epi32(G::kFracMask);
+      const F x = _mm512_cvtepi32_ps(_mm512_and_si512(a, lo16));
+      const F y = _mm512_cvtepi32_ps(_mm512_andnot_si512(lo16, a));
+      const V ux =
+          _mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(x, f), _mm512_set1_ps(G::kMagic)));
+      const V uy =
+          _mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(y, f), _mm512_set1_ps(G::kMagicY)));
+      const V m = _mm512_mask_blend_epi16(0xAAAAAAAAu, _mm512_srli_epi32(ux, G::kJ),
+                                          _mm512_slli_epi32(uy, 16 - G::kJ));
+      return {m, _mm512_testn_epi32_mask(ux, frac), _mm512_testn_epi32_mask(uy, frac)};
+    }
+    // Non-zero iff some fraction of the block is 0.
+    static int any_frac_zero(const Cand& lo, const Cand& hi) {
+      return (lo.ax | lo.ay | hi.ax | hi.ay) != 0;
+    }
+    // m of one half block minus 1 where the fraction is 0 and (2m-1)^2 V > 131072 s^2 (exact;
+    // see cns.h; m >= 1 there, so no borrow crosses the halves). q: the (sx, sy) lanes, v: V,
+    // same layout. Rare.
+    static Cand correct(const Cand& c, V q, V v) {
+      const V lo16 = _mm512_set1_epi32(0xFFFF), zero = _mm512_setzero_si512();
+      const V d = _mm512_sub_epi16(_mm512_add_epi16(c.m, c.m), _mm512_set1_epi16(1));
+      const V d2 = _mm512_mullo_epi16(d, d);  // (2m-1)^2 <= 255^2 < 2^16: exact as unsigned
+      // 131072 s^2 mod 2^32 = ((2 s^2) mod 2^16) * 2^16; vpmulld keeps the low 32 bits of
+      // (2m-1)^2 V
+      const V s2 = _mm512_slli_epi16(_mm512_mullo_epi16(q, q), 1);
+      const V rx = _mm512_sub_epi32(_mm512_slli_epi32(s2, 16),
+                                    _mm512_mullo_epi32(v, _mm512_and_si512(d2, lo16)));
+      const V ry = _mm512_sub_epi32(_mm512_andnot_si512(lo16, s2),
+                                    _mm512_mullo_epi32(v, _mm512_srli_epi32(d2, 16)));
+      const __mmask16 bx = _mm512_mask_cmplt_epi32_mask(c.ax, rx, zero);
+      const __mmask16 by = _mm512_mask_cmplt_epi32_mask(c.ay, ry, zero);
+      V m = _mm512_mask_sub_epi32(c.m, bx, c.m, _mm512_set1_epi32(1));
+      m = _mm512_mask_sub_epi32(m, by, m, _mm512_set1_epi32(0x10000));
+      return {m, c.ax, c.ay};
+    }
+    // m = 0 where V = 0 (g = 0 there).
+    static Cand zero_where_v0(const Cand& c, V v) {
+      return {_mm512_maskz_mov_epi32(_mm512_test_epi32_mask(v, v), c.m), c.ax, c.ay};
+    }
+    // 64 output bytes (gx + 128, gy + 128) in pixel order from m and the (sx, sy) lanes q of the
+    // same layout: the in-lane packs of the lo and hi halves restore pixel order, their signed
+    // saturation is min(m, 127); where s < 0 the byte is 128 - m, else m ^ 128 (= m + 128).
+    // (No vpsignb in AVX-512; s = 0 has m = 0 either way.)
+    static void store_pairs(uint8_t* out, const Cand& lo, const Cand& hi, V qlo, V qhi) {
+      const V m = _mm512_packs_epi16(lo.m, hi.m);
+      const __mmask64 neg = _mm512_movepi8_mask(_mm512_packs_epi16(qlo, qhi));
+      const V bias = _mm512_set1_epi8(-128);
+      _mm512_storeu_si512(out, _mm512_mask_sub_epi8(_mm512_xor_si512(m, bias), neg, bias, m));
+    }
+    // 32 int32 in pixel order at p as the (lo, hi) halves of a block (lo: 0-3, 8-11, ...).
+    static void load_v32(const int32_t* p, V* lo, V* hi) {
+      const V v0 = loadu(p), v1 = loadu(p + 16);
+      *lo = _mm512_shuffle_i32x4(v0, v1, 0x88);  // 128-bit lanes 0, 2 of v0, then of v1
+      *hi = _mm512_shuffle_i32x4(v0, v1, 0xDD);  // lanes 1, 3
+    }
+  };
   // (end cns)
 
   // ---- histogram (kernels/common/histogram_kernel.h) ----

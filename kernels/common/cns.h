@@ -36,7 +36,7 @@ RVK_DECLARE_ALL_ISAS(void cns_row(const uint8_t* r0, const uint8_t* r1, const ui
 // frame whose input row y starts at src + y * src_stride and output row y at dst + y *
 // dst_stride (pixel 0 of each). Reads bytes [x0-1, max(x1+1, p.read_end)) of input rows y0-1
 // ... y1 and writes exactly bytes [2*x0, 2*x1) of output rows y0 ... y1-1. The SIMD paths keep
-// per-row intermediate sums across rows (cns_row_loop.inc); the result is cns_row's, row by row.
+// per-row intermediate sums across rows (cns_kernel.h); the result is cns_row's, row by row.
 using CnsRowsFn = void (*)(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1,
                            int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst,
                            int64_t dst_stride);
@@ -45,7 +45,9 @@ RVK_DECLARE_ALL_ISAS(void cns_rows(const uint8_t* src, int64_t src_stride, int32
                                    int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst,
                                    int64_t dst_stride))
 
-// cns_rows from a one-row kernel (the paths whose rows are independent).
+// cns_rows from a one-row kernel (the paths whose rows are independent). In an unnamed
+// namespace, as cns_math::g: each object compiled with its own ISA flags keeps its own copy.
+namespace {
 inline void cns_rows_by_row(CnsRowFn row, const uint8_t* src, int64_t src_stride, int32_t y0,
                             int32_t y1, int32_t x0, int32_t x1, const CnsRowParams& p,
                             uint8_t* dst, int64_t dst_stride) {
@@ -54,9 +56,10 @@ inline void cns_rows_by_row(CnsRowFn row, const uint8_t* src, int64_t src_stride
     row(r1 - src_stride, r1, r1 + src_stride, x0, x1, p, dst + y * dst_stride);
   }
 }
+}  // namespace
 
-// Test hook: g(s[i], v[i]) for i < n, n a multiple of 16 (whole vectors of every ISA, so no
-// tail), |s| <= 1020, 2 s^2 <= v <= kMaxV (every pair the sums give: V - bias >= 2 sx^2 and
+// Test hook: g(s[i], v[i]) for i < n, n a multiple of 16 (the x86 paths stage a partial block
+// of their own width, AVX-512's 32), |s| <= 1020, 2 s^2 <= v <= kMaxV (every pair the sums give: V - bias >= 2 sx^2 and
 // 2 sy^2 by the Parseval form below). The SIMD paths run exactly the code the row kernel runs
 // on (sx or sy, V), so the (s, V) domain can be swept directly.
 RVK_DECLARE_ALL_ISAS(void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g))
@@ -70,6 +73,7 @@ constexpr int32_t kMaxV = 4161600 + 256 * 255 * 255;
 
 // SPEC §3 g(s), exactly: 0 if v == 0, else sign(s) * min(127, k), k the largest integer >= 0
 // with k == 0 or (2k-1)^2 * v <= 131072 * s^2. Every product fits int64 ((2k+1)^2 <= 257^2).
+namespace {
 inline int g(int s, int32_t v) {
   if (v == 0) return 0;
   const int64_t a = s < 0 ? -s : s;
@@ -81,9 +85,11 @@ inline int g(int s, int32_t v) {
   if (k > 127) k = 127;
   return static_cast<int>(s < 0 ? -k : k);
 }
+}  // namespace
 
-// The SIMD paths (ssse3, avx2) compute the sums separably and g in float, then correct g
-// exactly where the float could be on the wrong side of a rounding boundary.
+// The x86 SIMD paths (ssse3, avx2, avx512; kernels/common/cns_kernel.h) compute the sums
+// separably and g in float, then correct g exactly where the float could be on the wrong side
+// of a rounding boundary.
 //
 // Sums. Column transforms of the three input rows u, m, d (per column, 16 bits):
 //   v0 = u + 2m + d,  v1 = d - u,  v2 = u - 2m + d,
@@ -95,7 +101,7 @@ inline int g(int s, int32_t v) {
 //   V - bias = 2 (sx^2 + p21^2 + sy^2 + p12^2) + p20^2 + p22^2 + p02^2 + (2 p11)^2,
 // every p within +-2040 (16 bits), four pmaddwd per 32-bit vector, no cancellation.
 //
-// g, with J fraction bits (G<J> below: J = 8 on SSSE3, J = 11 on AVX2), per pixel for both
+// g, with J fraction bits (G<J> below: J = 8 on SSSE3, J = 11 on AVX2 and AVX-512), per pixel for both
 // s = sx and s = sy (one 32-bit lane per pixel):
 //   vf = float(max(v, 1));  y0 = rsqrt_approx(vf);  y1 = y0 * (3 - vf * y0 * y0)  (one
 //   Newton step without its 1/2, folded into kRScale);  f = y1 * kRScale (~ 2^(J-22) sqrt(32768/v))
@@ -112,13 +118,15 @@ inline int g(int s, int32_t v) {
 //  * J = 8 (SSSE3): u_x and u_y share the pixel's lane as u_x + u_y * 2^16 (m in bytes 1 and 3):
 //    kMagicY has 0xC000 more steps, and the y bits shifted up by 16 add (0xC000 + u_y) * 2^16
 //    to the x bits' high half 0x4000: 0x4000 + 0xC000 = 2^16 wraps away, leaving u_y;
-//  * J = 11 (AVX2): x bits >> 11 is m_x in the low half (bit 30 lands on bit 19), y bits << 5
-//    has m_y alone in the high half and frac_y << 5 alone in the low half.
+//  * J = 11 (AVX2, AVX-512): x bits >> 11 is m_x in the low half (bit 30 lands on bit 19), y bits
+//    << 5 has m_y alone in the high half and frac_y << 5 alone in the low half (AVX-512 tests
+//    the fractions, the low J bits of each float's bits, into opmasks instead).
 //
 // Why this is exact. Let t = |s| sqrt(32768/v), k = floor(t + 1/2) (the SPEC's k before the
 // clamp) and t' = 2^(22-J) P the value the float arithmetic represents. rsqrtps has |relative
-// error| <= 1.5 * 2^-12 on every x86 CPU (Intel SDM; AMD meets the same bound), so after the
-// Newton step the relative error is <= 1.5 * (1.5 * 2^-12)^2 ~ 2.0e-7; float(v) (v < 2^25) and
+// error| <= 1.5 * 2^-12 on every x86 CPU (Intel SDM; AMD meets the same bound; AVX-512's
+// vrsqrt14ps, used on that path, is within 2^-14), so after the Newton step the relative
+// error is <= 1.5 * (1.5 * 2^-12)^2 ~ 2.0e-7; float(v) (v < 2^25) and
 // the five float multiplies and subtraction < 6e-7 (P included). t <= 128 (V - bias >= 2 s^2 by
 // the Parseval form above), so |t' - t| = e < 1e-4. The magic add is exact but for its
 // rounding to the grid: P + kMagic is in [2, 4) (2^22 P <= 2^(J+7) + 1), so u = round(X),

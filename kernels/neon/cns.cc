@@ -2,6 +2,10 @@
 // the Sobel and [1 2 1] sums, exact 32-bit V, float candidate + exact 64-bit correction of g
 // (kernels/neon/simd_cns.h explains why the result equals the portable one bit for bit).
 // vst2q interleaves (gx + 128, gy + 128) on the way out.
+// Not the x86 template (kernels/common/cns_kernel.h): this block keeps its 32-bit values in four
+// q registers rather than the (lo, hi) unpack halves that the x86 packs put back in pixel order,
+// rounds g by a truncating conversion (not the magic add) and corrects in 64 bits, so it would
+// share no primitive of that block shape; it stays a per-row kernel (cns_rows_by_row).
 #include "kernels/common/cns.h"
 
 #include <cstring>

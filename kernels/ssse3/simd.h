@@ -57,6 +57,113 @@ struct Simd {
   // (end hcl)
 
   // ---- cns (kernels/common/cns_kernel.h) ----
+  // The CNS primitives (struct Cns, so its generic names stay inside the family until they are
+  // hoisted into core). V: 8 pixels of 16 bits, or 4 lanes of 32 bits; F: 4 floats. The
+  // exact-rounding scheme is J = 8 (kernels/common/cns.h): u_x and u_y share one 32-bit lane as
+  // u_x + u_y * 2^16, the candidate m in bytes 1 and 3 (Cand); no SSE4.1 (no pmulld, no blend).
+  struct Cns {
+    using V = __m128i;
+    using F = __m128;
+    static constexpr int kPixels = 8;  // pixels per block (one V of 16-bit lanes)
+    static constexpr int kJ = 8;       // fraction bits of the g scheme (cns_math::G<8>)
+    struct Cand {                      // u_x + u_y * 2^16 per pixel of one half block
+      V z;
+    };
+
+    // 8 bytes at p, zero-extended to 16 bits.
+    static V load_u8(const uint8_t* p) {
+      return _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const V*>(p)), _mm_setzero_si128());
+    }
+    static V loadu(const void* p) { return _mm_loadu_si128(static_cast<const V*>(p)); }
+    static void storeu(void* p, V v) { _mm_storeu_si128(static_cast<V*>(p), v); }
+    // 16-byte aligned (the row ring's 32-bit sums; movdqa: no split-load risk on the Atom)
+    static V loada(const void* p) { return _mm_load_si128(static_cast<const V*>(p)); }
+    static void storea(void* p, V v) { _mm_store_si128(static_cast<V*>(p), v); }
+    static V add16(V a, V b) { return _mm_add_epi16(a, b); }
+    static V sub16(V a, V b) { return _mm_sub_epi16(a, b); }
+    static V add32(V a, V b) { return _mm_add_epi32(a, b); }
+    static V sub32(V a, V b) { return _mm_sub_epi32(a, b); }
+    static V set32(int32_t k) { return _mm_set1_epi32(k); }
+    static V shl4_32(V a) { return _mm_slli_epi32(a, 4); }
+    static V unpacklo16(V a, V b) { return _mm_unpacklo_epi16(a, b); }
+    static V unpackhi16(V a, V b) { return _mm_unpackhi_epi16(a, b); }
+    static V madd16(V a, V b) { return _mm_madd_epi16(a, b); }  // pmaddwd
+    static V mullo16(V a, V b) { return _mm_mullo_epi16(a, b); }
+    static V mulhi_u16(V a, V b) { return _mm_mulhi_epu16(a, b); }
+    static V abs16(V a) { return _mm_abs_epi16(a); }
+
+    // kScale / sqrt(max(v, 1) if kZero else v) approximately: rsqrtps (relative error <= 1.5 *
+    // 2^-12 on every x86 CPU), one Newton step without its 1/2 (folded into kScale), in the
+    // operation order of the proof in cns.h: y0 * scale * (3 - x * y0 * y0).
+    template <bool kZero>
+    static F rsqrt_scaled(V v, float scale) {
+      F x = _mm_cvtepi32_ps(v);
+      if (kZero) x = _mm_max_ps(x, _mm_set1_ps(1.0f));
+      const F y0 = _mm_rsqrt_ps(x);
+      const F e = _mm_sub_ps(_mm_set1_ps(3.0f), _mm_mul_ps(_mm_mul_ps(x, y0), y0));
+      return _mm_mul_ps(_mm_mul_ps(y0, _mm_set1_ps(scale)), e);
+    }
+    // The lane (|sx| | |sy| << 16) of a pixel, times f, rounded by the magic adds of cns.h
+    // (G = cns_math::G<8>) to u_x + u_y * 2^16 (u = round(2^22 |s| f) + 128 in 16 bits each, no
+    // conversion, no pack).
+    template <class G>
+    static Cand candidates(V a, F f) {
+      const F x = _mm_cvtepi32_ps(_mm_and_si128(a, _mm_set1_epi32(0xFFFF)));
+      const F y = _mm_cvtepi32_ps(_mm_andnot_si128(_mm_set1_epi32(0xFFFF), a));  // |sy| 2^16
+      const V ux = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(x, f), _mm_set1_ps(G::kMagic)));
+      const V uy = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(y, f), _mm_set1_ps(G::kMagicY)));
+      return {_mm_add_epi32(ux, _mm_slli_epi32(uy, 16))};
+    }
+    // Non-zero iff the fraction byte (bytes 0 and 2 of each lane) of some u of the block is 0.
+    static int any_frac_zero(const Cand& lo, const Cand& hi) {
+      const V z = _mm_cmpeq_epi8(_mm_min_epu8(lo.z, hi.z), _mm_setzero_si128());
+      return _mm_movemask_epi8(z) & 0x5555;
+    }
+    // (a * b) mod 2^32 for 32-bit lanes a (any) and b < 2^16 given as b16 = b in both 16-bit
+    // halves of each lane: a = ah*2^16 + al, a*b = al*b + (ah*b mod 2^16)*2^16 (mod 2^32);
+    // pmullw gives lo(al*b) and lo(ah*b) in place, pmulhuw gives hi(al*b), 16 bits up.
+    static V mul_lo32_u16(V a, V b16) {
+      return _mm_add_epi32(_mm_mullo_epi16(a, b16), _mm_slli_epi32(_mm_mulhi_epu16(a, b16), 16));
+    }
+    // The candidates of one half block with m - 1 where u's fraction is 0 and (2m-1)^2 V >
+    // 131072 s^2 (exact; see cns.h). q: the (sx, sy) lanes, v: V, same layout. Rare.
+    static Cand correct(const Cand& c, V q, V v) {
+      const V zero = _mm_setzero_si128(), lo16 = _mm_set1_epi32(0xFFFF);
+      const V m = _mm_srli_epi16(c.z, 8);  // m_x, m_y in the 16-bit halves
+      const V d = _mm_sub_epi16(_mm_add_epi16(m, m), _mm_set1_epi16(1));
+      const V d2 = _mm_mullo_epi16(d, d);  // (2m-1)^2 <= 255^2 < 2^16: exact as unsigned
+      // (2m-1)^2 of x, of y, in both halves of the lane (what mul_lo32_u16 takes)
+      const V d2x = _mm_shufflehi_epi16(_mm_shufflelo_epi16(d2, 0xA0), 0xA0);
+      const V d2y = _mm_shufflehi_epi16(_mm_shufflelo_epi16(d2, 0xF5), 0xF5);
+      // 131072 s^2 mod 2^32 = ((2 s^2) mod 2^16) * 2^16
+      const V s2 = _mm_slli_epi16(_mm_mullo_epi16(q, q), 1);
+      const V rx = _mm_sub_epi32(_mm_slli_epi32(s2, 16), mul_lo32_u16(v, d2x));
+      const V ry = _mm_sub_epi32(_mm_andnot_si128(lo16, s2), mul_lo32_u16(v, d2y));
+      const V ax = _mm_cmpeq_epi32(_mm_slli_epi32(c.z, 24), zero);  // fraction bytes 0
+      const V ay = _mm_cmpeq_epi32(_mm_and_si128(c.z, _mm_set1_epi32(0xFF0000)), zero);
+      const V dx = _mm_and_si128(_mm_and_si128(_mm_srai_epi32(rx, 31), ax), _mm_set1_epi32(0x100));
+      const V dy =
+          _mm_and_si128(_mm_and_si128(_mm_srai_epi32(ry, 31), ay), _mm_set1_epi32(0x1000000));
+      return {_mm_sub_epi32(c.z, _mm_or_si128(dx, dy))};
+    }
+    // m = 0 where V = 0 (g = 0 there).
+    static Cand zero_where_v0(const Cand& c, V v) {
+      return {_mm_andnot_si128(_mm_cmpeq_epi32(v, _mm_setzero_si128()), c.z)};
+    }
+    // 16 output bytes (gx + 128, gy + 128) in pixel order from the candidates (m in bytes 1 and
+    // 3) and the (sx, sy) lanes q of the same layout: packs restores pixel order, its signed
+    // saturation is min(m, 127), psignb gives the signs of s.
+    static void store_pairs(uint8_t* out, const Cand& lo, const Cand& hi, V qlo, V qhi) {
+      const V m = _mm_packs_epi16(_mm_srli_epi16(lo.z, 8), _mm_srli_epi16(hi.z, 8));
+      const V g = _mm_sign_epi8(m, _mm_packs_epi16(qlo, qhi));
+      _mm_storeu_si128(reinterpret_cast<V*>(out), _mm_xor_si128(g, _mm_set1_epi8(-128)));
+    }
+    // 8 int32 in pixel order at p as the (lo, hi) halves of a block.
+    static void load_v32(const int32_t* p, V* lo, V* hi) {
+      *lo = loadu(p);
+      *hi = loadu(p + 4);
+    }
+  };
   // (end cns)
 
   // ---- histogram (kernels/common/histogram_kernel.h) ----
