@@ -165,7 +165,7 @@ TEST_P(CnsParity, RowsKernelRangesGuarded) {
         rvk_test::GuardedPlane out(2 * static_cast<size_t>(w), h, mode);
         for (int y = 0; y < h; ++y)
           for (int32_t x = 0; x < w; ++x) {
-            const uint32_t r = rng();
+            const uint32_t r = static_cast<uint32_t>(rng());
             src.row(y)[x] = static_cast<uint8_t>(trial % 2 ? r : (x * 5 + y * 3 + r % 7) & 255);
           }
         const int32_t y0 = 1 + static_cast<int32_t>(rng() % static_cast<uint32_t>(h - 2));

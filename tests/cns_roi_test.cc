@@ -3,6 +3,7 @@
 // rectangles; several rectangles in one call; every ISA.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -35,8 +36,10 @@ TEST_P(CnsRoi, RandomTilingsReproduceTheFullImage) {
     ASSERT_EQ(ref, spec_cns(img.data(), w, w, h, 10));
     for (int rep = 0; rep < 6; ++rep) {
       std::vector<int> xs = {0, w}, ys = {0, h};
-      for (int i = 0; i < 1 + static_cast<int>(rng() % 12); ++i) xs.push_back(rng() % w);
-      for (int i = 0; i < 1 + static_cast<int>(rng() % 9); ++i) ys.push_back(rng() % h);
+      for (int i = 0; i < 1 + static_cast<int>(rng() % 12); ++i)
+        xs.push_back(static_cast<int>(rng() % static_cast<uint64_t>(w)));
+      for (int i = 0; i < 1 + static_cast<int>(rng() % 9); ++i)
+        ys.push_back(static_cast<int>(rng() % static_cast<uint64_t>(h)));
       std::sort(xs.begin(), xs.end());
       std::sort(ys.begin(), ys.end());
       std::vector<rvk_rect> tiles;
