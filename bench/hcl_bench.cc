@@ -169,7 +169,8 @@ void bm_memcpy(benchmark::State& st, const Frame* f) {
 
 int main(int argc, char** argv) {
   const std::pair<int32_t, const char*> isas[] = {
-      {RVK_ISA_PORTABLE, "portable"}, {RVK_ISA_SSSE3, "ssse3"}, {RVK_ISA_AVX2, "avx2"}};
+      {RVK_ISA_PORTABLE, "portable"}, {RVK_ISA_SSSE3, "ssse3"}, {RVK_ISA_AVX2, "avx2"},
+      {RVK_ISA_AVX512, "avx512"}};
   for (int bits : {8, 6}) {
     const std::string b = std::to_string(bits) + "-" + std::to_string(bits) + "-" + std::to_string(bits);
     for (const auto& isa : isas)

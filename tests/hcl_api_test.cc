@@ -158,9 +158,14 @@ TEST(HclApi, SelectedIsa) {
     EXPECT_TRUE(supported & static_cast<uint32_t>(isa));
   }
   EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_HCL_PLANES), RVK_ISA_PORTABLE);
-  if ((supported & RVK_ISA_AVX2) && rvk_get_isa() == RVK_ISA_AUTO) {
-    EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_HCL_BUILD), RVK_ISA_AVX2);
-    EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_HCL_APPLY), RVK_ISA_AVX2);
+  if (rvk_get_isa() == RVK_ISA_AUTO) {  // the widest x86 path the CPU has
+    const int32_t widest = (supported & RVK_ISA_AVX512) ? RVK_ISA_AVX512
+                           : (supported & RVK_ISA_AVX2) ? RVK_ISA_AVX2
+                                                         : 0;
+    if (widest != 0) {
+      EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_HCL_BUILD), widest);
+      EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_HCL_APPLY), widest);
+    }
   }
 }
 

@@ -75,7 +75,7 @@ TEST_P(HclApply, SizesStridesAlignment) {
   for (const Bits& b : kBits) {
     const std::vector<uint8_t> table = random_table(b, 7 + n);
     for (int format : {RVK_FORMAT_YUYV, RVK_FORMAT_UYVY}) {
-      for (int w = 2; w <= 3 * 32 + 2; w += 2) {
+      for (int w = 2; w <= 3 * 64 + 2; w += 2) {  // 3 AVX-512 blocks + 2
         for (int h = 1; h <= 5; h += (w % 6 == 0 ? 1 : 4)) {
           const int pad = (n++ % 3) * 5, off = n % 64, doff = (n * 7) % 64;
           const int64_t ss = 2 * w + pad, ds = w + pad;
@@ -104,7 +104,7 @@ TEST_P(HclApply, PageEndBuffers) {
     for (bool table_at_end : {true, false}) {
       GuardedRow table(t.size(), table_at_end);
       std::memcpy(table.data(), t.data(), t.size());
-      for (int w : {2, 14, 16, 18, 30, 32, 34, 62, 64, 66, 98, 640}) {
+      for (int w : {2, 14, 16, 18, 30, 32, 34, 62, 64, 66, 98, 126, 128, 130, 194, 640}) {
         for (auto mode : {GuardedPlane::kEndAtPage, GuardedPlane::kStartAtPage}) {
           const int h = 3;
           GuardedPlane src(2 * w, h, mode), dst(w, h, mode);

@@ -200,7 +200,7 @@ TEST_P(HclBuildExhaustive, TablesEqualRestatement) {
   }
   const int bits[][3] = {{1, 1, 1}, {2, 1, 3}, {3, 3, 3}, {4, 4, 4}, {1, 8, 8}, {8, 1, 1},
                          {8, 8, 1}, {8, 1, 8}, {4, 7, 5}, {6, 6, 6}, {5, 6, 7}, {7, 7, 7},
-                         {2, 2, 1}, {3, 1, 1}, {8, 2, 2}, {6, 8, 8}};
+                         {2, 2, 1}, {3, 1, 1}, {8, 2, 2}, {6, 8, 8}, {3, 2, 3}, {2, 3, 3}};
   for (const auto& b : bits) {
     for (size_t s = 0; s < 3; ++s) {
       const std::vector<uint8_t> want = hcl_ref::table(sets[s], b[0], b[1], b[2]);

@@ -366,8 +366,9 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
  * and each cell holds the class of its centre, channel value (i << (8 - b)) + ((1 << (8 - b)) >> 1).
  * With 8/8/8 bits every colour is its own cell (16 MiB).
  *
- * Every path (portable, SSSE3, AVX2) gives the same bytes; the SIMD paths use float square
- * root and division only where the result is provably exact (checked on all 2^24 colours).
+ * Every path (portable, SSSE3, AVX2, AVX-512, NEON) gives the same bytes; the SIMD paths use
+ * float square root and division only where the result is provably exact (checked on all 2^24
+ * colours).
  */
 
 #define RVK_HCL_MAX_CLASSES 15

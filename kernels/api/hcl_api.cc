@@ -14,11 +14,11 @@
 namespace rvk {
 
 const IsaTable<HclBuildSlabFn>& hcl_build_table() {
-  static const IsaTable<HclBuildSlabFn> table = RVK_ISA_TABLE_NO_AVX512(hcl_build_slab);
+  static const IsaTable<HclBuildSlabFn> table = RVK_ISA_TABLE(hcl_build_slab);
   return table;
 }
 const IsaTable<HclApplyRowFn>& hcl_apply_table() {
-  static const IsaTable<HclApplyRowFn> table = RVK_ISA_TABLE_NO_AVX512(hcl_apply_row);
+  static const IsaTable<HclApplyRowFn> table = RVK_ISA_TABLE(hcl_apply_row);
   return table;
 }
 const IsaTable<HclPlanesRowFn>& hcl_planes_table() {

@@ -59,12 +59,98 @@ struct Simd {
   // (end split)
 
   // ---- hcl (kernels/common/hcl_kernel.h) ----
+  // Used by kernels/common/hcl_kernel.h. 16-bit lanes unless the name says otherwise (no FMA:
+  // the file is built with -mavx2 -mno-fma). Float is used for exactly two things, each proven
+  // exact below and checked on all 2^24 colours.
+  using V = __m256i;      // integer lanes
+  using M16 = __m256i;    // a 16-bit-lane mask (all ones / zero per lane)
+  using Count = __m128i;  // a shift count (low 64 bits)
+  static constexpr int kBytes = 32;
+  static inline V zero() { return _mm256_setzero_si256(); }
+  static inline V set1_8(uint8_t x) { return _mm256_set1_epi8(static_cast<char>(x)); }
+  static inline V set1_16(int16_t x) { return _mm256_set1_epi16(x); }
+  static inline V set1_32(int32_t x) { return _mm256_set1_epi32(x); }
+  static inline V loadu(const void* p) { return _mm256_loadu_si256(static_cast<const V*>(p)); }
+  static inline void storeu(void* p, V x) { _mm256_storeu_si256(static_cast<V*>(p), x); }
+  static inline V and_(V a, V b) { return _mm256_and_si256(a, b); }
+  static inline V or_(V a, V b) { return _mm256_or_si256(a, b); }
+  static inline V add16(V a, V b) { return _mm256_add_epi16(a, b); }
+  static inline V sub16(V a, V b) { return _mm256_sub_epi16(a, b); }
+  static inline V sub8(V a, V b) { return _mm256_sub_epi8(a, b); }
+  static inline V subs_u8(V a, V b) { return _mm256_subs_epu8(a, b); }  // unsigned saturating
+  static inline V max16(V a, V b) { return _mm256_max_epi16(a, b); }  // signed
+  static inline V min16(V a, V b) { return _mm256_min_epi16(a, b); }  // signed
+  static inline V avg_u16(V a, V b) { return _mm256_avg_epu16(a, b); }  // (a + b + 1) >> 1
+  static inline V mullo16(V a, V b) { return _mm256_mullo_epi16(a, b); }
+  static inline V madd16(V a, V b) { return _mm256_madd_epi16(a, b); }  // vpmaddwd
+  static inline V unpacklo16(V a, V b) { return _mm256_unpacklo_epi16(a, b); }  // in-lane
+  static inline V unpackhi16(V a, V b) { return _mm256_unpackhi_epi16(a, b); }  // in-lane
+  static inline V zext_lo16(V x) { return _mm256_unpacklo_epi16(x, _mm256_setzero_si256()); }
+  static inline V zext_hi16(V x) { return _mm256_unpackhi_epi16(x, _mm256_setzero_si256()); }
+  static inline V packs32(V a, V b) { return _mm256_packs_epi32(a, b); }  // undoes zext_lo/hi16
+  static inline V packus16(V a, V b) { return _mm256_packus_epi16(a, b); }  // in-lane
+  static inline V shuffle8(V x, V s) { return _mm256_shuffle_epi8(x, s); }  // vpshufb, in-lane
+  static inline Count count(int32_t n) { return _mm_cvtsi32_si128(n); }
+  static inline V srl16(V x, Count n) { return _mm256_srl_epi16(x, n); }
+  static inline V sll16(V x, Count n) { return _mm256_sll_epi16(x, n); }
+  static inline V srl32(V x, Count n) { return _mm256_srl_epi32(x, n); }
+  static inline M16 eq16(V a, V b) { return _mm256_cmpeq_epi16(a, b); }
+  static inline M16 lt0_16(V x) { return _mm256_cmpgt_epi16(_mm256_setzero_si256(), x); }
+  static inline M16 andnot_m16(M16 a, M16 b) { return _mm256_andnot_si256(a, b); }  // ~a & b
+  static inline V select16(M16 m, V yes, V no) { return _mm256_blendv_epi8(no, yes, m); }
+  static inline V add16_where(M16 m, V a, V b) {
+    return _mm256_add_epi16(a, _mm256_and_si256(m, b));
+  }
+  // Per byte: miss == 0 ? yes : no.
+  static inline V select8_where_zero(V miss, V yes, V no) {
+    return _mm256_blendv_epi8(no, yes, _mm256_cmpeq_epi8(miss, _mm256_setzero_si256()));
+  }
+  // round(sqrt(a)) for 32-bit a in [0, 65025]: the float root is correctly rounded and a root
+  // of an integer is >= 1/2048 away from a half-integer, far more than float's error below 256.
+  static inline V round_sqrt32(V a) {
+    const __m256 s = _mm256_sqrt_ps(_mm256_cvtepi32_ps(a));
+    return _mm256_cvttps_epi32(_mm256_add_ps(s, _mm256_set1_ps(0.5f)));
+  }
+  // floor(n / m) for 32-bit 0 <= n < 2^19, 1 <= m <= 1530: the float quotient is correctly
+  // rounded (error < 2^-15, the quotient is at most 256) and a non-integer quotient is >= 1/m
+  // below the next integer, so truncation is exact.
+  static inline V floor_div32(V n, V m) {
+    return _mm256_cvttps_epi32(_mm256_div_ps(_mm256_cvtepi32_ps(n), _mm256_cvtepi32_ps(m)));
+  }
+  // packus16(h0, h1) of the build's halves leaves the 8-byte groups as [0, 2 | 1, 3]: one
+  // permute of the class bytes restores cell order.
+  static inline V cell_order(V x) { return _mm256_permute4x64_epi64(x, 0xD8); }
+  // A 16-byte pattern into every 128-bit lane.
+  static inline V broadcast_lane(const uint8_t* p) {
+    return _mm256_broadcastsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+  }
+  // The 16 indices of hcl_indices (i0: pixels 0-3 | 8-11, i1: 4-7 | 12-15) to idx in pixel
+  // order, as 128-bit halves (measured faster than 256-bit stores read back 32 bits at a time).
+  static inline void store_indices(uint32_t* idx, V i0, V i1) {
+    __m128i* q = reinterpret_cast<__m128i*>(idx);
+    _mm_storeu_si128(q + 0, _mm256_castsi256_si128(i0));
+    _mm_storeu_si128(q + 1, _mm256_castsi256_si128(i1));
+    _mm_storeu_si128(q + 2, _mm256_extracti128_si256(i0, 1));
+    _mm_storeu_si128(q + 3, _mm256_extracti128_si256(i1, 1));
+  }
   // (end hcl)
 
   // ---- cns (kernels/common/cns_kernel.h) ----
   // (end cns)
 
   // ---- histogram (kernels/common/histogram_kernel.h) ----
+  // Used by kernels/common/histogram_kernel.h.
+  // The 32 bytes at p as four 64-bit words in memory order: one 32-byte load, its quarters
+  // moved out (the compiler picks vmovq / vpextrq; either is off the critical path, which is
+  // the scalar increments).
+  static inline void words32(const uint8_t* p, uint64_t q[4]) {
+    const __m256i x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    const __m128i lo = _mm256_castsi256_si128(x), hi = _mm256_extracti128_si256(x, 1);
+    q[0] = static_cast<uint64_t>(_mm_cvtsi128_si64(lo));
+    q[1] = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(lo, lo)));
+    q[2] = static_cast<uint64_t>(_mm_cvtsi128_si64(hi));
+    q[3] = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(hi, hi)));
+  }
   // (end histogram)
 
   // ---- ball table (kernels/ball/row_kernel.h) ----

@@ -13,7 +13,7 @@ namespace rvk {
 
 // Cells of the UV plane (one Y value) are computed in vectors of at most this many cells; the
 // per-(U, V) arrays of HclBuildCtx are padded to a multiple of it so vector loads stay inside.
-constexpr int32_t kHclBuildBlock = 32;
+constexpr int32_t kHclBuildBlock = 64;
 
 // A validated class set in the form the kernels test it: for class k (in evaluation order),
 // cell (h, c, l) matches iff ((h - h_min) mod 256) <= h_width and c_min <= c <= c_max and

@@ -2,6 +2,9 @@
 // step (RGB, max, min, L, sector and class tests in byte lanes; see simd_hcl.h); apply
 // de-interleaves 32 pixels with vld4q, computes their 32 table indices in SIMD and loads the
 // cells with scalar loads (NEON has no gather; its table look-ups reach 64 bytes at most).
+// Not the x86 templates of kernels/common/hcl_kernel.h: their block shape is 16-bit lanes for
+// the HCL math and pshufb + in-lane unpacks for the apply indices; NEON's saturating narrows,
+// byte-lane sector tests and vld4q de-interleave give it a different (cheaper) block shape.
 #include <cstring>
 
 #include "kernels/common/hcl.h"
@@ -41,7 +44,7 @@ void hcl_build_slab(const HclBuildCtx& ctx, int32_t y, uint8_t* out) {
     cv.id[k] = vdupq_n_u8(s.id[k]);
   }
   const int16x8_t vy = vdupq_n_s16(static_cast<int16_t>(y));
-  // Blocks of 16 cells; the offset arrays hold at least 32 entries (kHclBuildBlock).
+  // Blocks of 16 cells; the offset arrays hold at least 64 entries (kHclBuildBlock).
   for (int32_t k = 0; k < ctx.uv_cells; k += 16) {
     const Hcl16 v = hcl16(channel(vy, ctx.dr + k), channel(vy, ctx.dg + k), channel(vy, ctx.db + k));
     // Last class first, so that the first matching class is the one left standing.

@@ -1,31 +1,33 @@
-// NEON histogram row kernel. A histogram is a scatter of increments and NEON has neither
-// gather nor scatter (and its table look-ups reach 64 bytes), so there is no vector form worth
-// having: the vector unit only feeds the scalar increments, as in the x86 paths. Two 16-byte
-// loads per 32-pixel block, split into 64-bit words (UMOV from lane 0 / 1), byte j of each word
-// counted in bank j. Not timed (no Arm hardware here); only the sum over banks is defined.
-// Row loop and tail: count_row_in_blocks (kernels/common/histogram.h).
+// NEON histogram row kernel, the template of kernels/common/histogram_kernel.h over a NEON
+// block split. A histogram is a scatter of increments and NEON has neither gather nor scatter
+// (and its table look-ups reach 64 bytes), so the vector unit only feeds the scalar increments,
+// as in the x86 paths: two 16-byte loads per 32-pixel block, split into 64-bit words (UMOV from
+// lane 0 / 1). Not timed (no Arm hardware here); only the sum over banks is defined.
 #include <arm_neon.h>
 
-#include "kernels/common/histogram.h"
+#include "kernels/common/histogram_kernel.h"
 
 namespace rvk {
 namespace neon {
 namespace {
 
-inline void count_block(const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
-  const uint64x2_t v0 = vreinterpretq_u64_u8(vld1q_u8(p)), v1 = vreinterpretq_u64_u8(vld1q_u8(p + 16));
-  count_word(vgetq_lane_u64(v0, 0), b);
-  count_word(vgetq_lane_u64(v0, 1), b);
-  count_word(vgetq_lane_u64(v1, 0), b);
-  count_word(vgetq_lane_u64(v1, 1), b);
-}
+// The histogram primitives of this ISA (kernels/neon has no Simd struct yet).
+struct HistogramSimd {
+  // The 32 bytes at p as four 64-bit words in memory order.
+  static inline void words32(const uint8_t* p, uint64_t q[4]) {
+    const uint64x2_t v0 = vreinterpretq_u64_u8(vld1q_u8(p));
+    const uint64x2_t v1 = vreinterpretq_u64_u8(vld1q_u8(p + 16));
+    q[0] = vgetq_lane_u64(v0, 0);
+    q[1] = vgetq_lane_u64(v0, 1);
+    q[2] = vgetq_lane_u64(v1, 0);
+    q[3] = vgetq_lane_u64(v1, 1);
+  }
+};
 
 }  // namespace
 
 void histogram_row(const uint8_t* src, int32_t width, HistogramBanks* banks) {
-  // A lambda, not the function pointer, so the block step is inlined into the loop.
-  count_row_in_blocks(src, width, banks->bin,
-                      [](const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) { count_block(p, b); });
+  histogram_row_t<HistogramSimd>(src, width, banks);
 }
 
 }  // namespace neon
