@@ -192,8 +192,7 @@ void register_all() {
   const int sizes[][2] = {{320, 240}, {640, 480}, {1280, 960}};
   for (const auto& sz : sizes) planes().push_back(load_plane(sz[0], sz[1]));
   const std::pair<int32_t, const char*> isas[] = {
-      {RVK_ISA_PORTABLE, "portable"}, {RVK_ISA_SSSE3, "ssse3"}, {RVK_ISA_AVX2, "avx2"},
-      {RVK_ISA_AVX512, "avx512"}};
+      {RVK_ISA_PORTABLE, "portable"}, {RVK_ISA_SSSE3, "ssse3"}, {RVK_ISA_AVX2, "avx2"}};
   for (const Plane& p : planes()) {
     const std::string dims = std::to_string(p.width) + "x" + std::to_string(p.height);
     for (const auto& isa : isas) {

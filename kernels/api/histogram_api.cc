@@ -10,7 +10,7 @@
 namespace rvk {
 
 const IsaTable<HistogramRowFn>& histogram_table() {
-  static const IsaTable<HistogramRowFn> table = RVK_ISA_TABLE(histogram_row);
+  static const IsaTable<HistogramRowFn> table = RVK_ISA_TABLE_NO_AVX512(histogram_row);
   return table;
 }
 

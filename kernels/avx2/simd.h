@@ -124,6 +124,9 @@ struct Simd {
   static inline V broadcast_lane(const uint8_t* p) {
     return _mm256_broadcastsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
   }
+  // Apply stores its indices and reads the cells with scalar loads (no gathers: measured
+  // slower, see hcl.cc).
+  static constexpr bool kGatherCells = false;
   // The 16 indices of hcl_indices (i0: pixels 0-3 | 8-11, i1: 4-7 | 12-15) to idx in pixel
   // order, as 128-bit halves (measured faster than 256-bit stores read back 32 bits at a time).
   static inline void store_indices(uint32_t* idx, V i0, V i1) {
@@ -140,16 +143,15 @@ struct Simd {
 
   // ---- histogram (kernels/common/histogram_kernel.h) ----
   // Used by kernels/common/histogram_kernel.h.
-  // The 32 bytes at p as four 64-bit words in memory order: one 32-byte load, its quarters
-  // moved out (the compiler picks vmovq / vpextrq; either is off the critical path, which is
-  // the scalar increments).
+  // The 32 bytes at p as four 64-bit words in memory order: two 16-byte loads, vmovq /
+  // vpextrq of each (one 32-byte load split with vextracti128 measured ~8 % slower here).
   static inline void words32(const uint8_t* p, uint64_t q[4]) {
-    const __m256i x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-    const __m128i lo = _mm256_castsi256_si128(x), hi = _mm256_extracti128_si256(x, 1);
-    q[0] = static_cast<uint64_t>(_mm_cvtsi128_si64(lo));
-    q[1] = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(lo, lo)));
-    q[2] = static_cast<uint64_t>(_mm_cvtsi128_si64(hi));
-    q[3] = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(hi, hi)));
+    const __m128i v0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i v1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16));
+    q[0] = static_cast<uint64_t>(_mm_cvtsi128_si64(v0));
+    q[1] = static_cast<uint64_t>(_mm_extract_epi64(v0, 1));
+    q[2] = static_cast<uint64_t>(_mm_cvtsi128_si64(v1));
+    q[3] = static_cast<uint64_t>(_mm_extract_epi64(v1, 1));
   }
   // (end histogram)
 

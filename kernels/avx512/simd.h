@@ -99,13 +99,31 @@ struct Simd {
     const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
     return _mm512_maskz_broadcast_i32x4(kAll32, x);
   }
-  // The 32 indices of hcl_indices (per 128-bit lane L: i0 has pixels 8L + 0-3, i1 8L + 4-7)
-  // to idx in pixel order: two two-source permutes and two 64-byte stores.
-  static inline void store_indices(uint32_t* idx, V i0, V i1) {
-    const V lo = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
-    const V hi = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
-    _mm512_storeu_si512(idx, _mm512_permutex2var_epi64(i0, lo, i1));
-    _mm512_storeu_si512(idx + 16, _mm512_permutex2var_epi64(i0, hi, i1));
+  // Apply looks its cells up with gathers (gather_cells), not with stored indices and scalar
+  // loads as SSSE3 / AVX2 do: on this project's Sapphire Rapids class Xeon, 640x480 real frame,
+  // best of 100: 79 vs 119 us (6/6/6 table; AVX2 94 us), and 64 indices stored as 128-bit
+  // quarters and read back by scalar loads were slower than AVX2.
+  static constexpr bool kGatherCells = true;
+  // The 32 cells table[i] of hcl_indices' i0, i1 (per 128-bit lane L: i0 has pixels 8L + 0-3,
+  // i1 8L + 4-7) to dst[0 ... 31] in pixel order. Each cell is read as the aligned 4-byte word
+  // that holds it (vpgatherdd, scale 4) and shifted down: a word never crosses a page, so the
+  // gather can touch bytes next to the table but never a page the table does not lie in.
+  static inline void gather_cells(const uint8_t* table, V i0, V i1, uint8_t* dst) {
+    const uintptr_t t = reinterpret_cast<uintptr_t>(table);
+    const void* base = reinterpret_cast<const void*>(t & ~uintptr_t{3});
+    const V mis = _mm512_set1_epi32(static_cast<int32_t>(t & 3));
+    const V order[2] = {_mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0),
+                        _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4)};
+    for (int h = 0; h < 2; ++h) {  // pixels 0-15, 16-31
+      const V off = _mm512_add_epi32(_mm512_permutex2var_epi64(i0, order[h], i1), mis);
+      const V word = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), kAll32,
+                                                 _mm512_maskz_srli_epi32(kAll32, off, 2), base, 4);
+      const V low2 = _mm512_and_si512(off, _mm512_set1_epi32(3));
+      const V bits = _mm512_maskz_slli_epi32(kAll32, low2, 3);  // 8 (off mod 4)
+      const V cell = _mm512_maskz_srlv_epi32(kAll32, word, bits);  // the cell in the low byte
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + 16 * h),
+                       _mm512_maskz_cvtepi32_epi8(kAll32, cell));
+    }
   }
   // (end hcl)
 
@@ -113,17 +131,6 @@ struct Simd {
   // (end cns)
 
   // ---- histogram (kernels/common/histogram_kernel.h) ----
-  // Used by kernels/common/histogram_kernel.h.
-  // The 32 bytes at p as four 64-bit words in memory order: one 32-byte load (VL), its
-  // quarters moved out. (AVX-512 F/BW/VL has no conflict detection: the increments stay scalar.)
-  static inline void words32(const uint8_t* p, uint64_t q[4]) {
-    const __m256i x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-    const __m128i lo = _mm256_castsi256_si128(x), hi = _mm256_extracti32x4_epi32(x, 1);
-    q[0] = static_cast<uint64_t>(_mm_cvtsi128_si64(lo));
-    q[1] = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(lo, lo)));
-    q[2] = static_cast<uint64_t>(_mm_cvtsi128_si64(hi));
-    q[3] = static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(hi, hi)));
-  }
   // (end histogram)
 
   // ---- ball table (kernels/ball/row_kernel.h) ----

@@ -183,14 +183,22 @@ template <class S>
 inline void hcl_apply_block(const uint8_t* src, const HclApplyConsts<S>& c, const uint8_t* table,
                             uint8_t* dst) {
   constexpr int kPixels = S::kBytes;
-  alignas(64) uint32_t idx[kPixels];
-  for (int h = 0; h < 2; ++h) {
-    typename S::V i0, i1;
-    hcl_indices<S>(src + S::kBytes * h, c, &i0, &i1);
-    S::store_indices(idx + kPixels / 2 * h, i0, i1);  // pixel order
-  }
+  if constexpr (S::kGatherCells) {  // AVX-512: gathers
+    for (int h = 0; h < 2; ++h) {
+      typename S::V i0, i1;
+      hcl_indices<S>(src + S::kBytes * h, c, &i0, &i1);
+      S::gather_cells(table, i0, i1, dst + kPixels / 2 * h);
+    }
+  } else {  // indices stored, cells read with scalar loads
+    alignas(64) uint32_t idx[kPixels];
+    for (int h = 0; h < 2; ++h) {
+      typename S::V i0, i1;
+      hcl_indices<S>(src + S::kBytes * h, c, &i0, &i1);
+      S::store_indices(idx + kPixels / 2 * h, i0, i1);  // pixel order
+    }
 #pragma GCC unroll 64
-  for (int i = 0; i < kPixels; ++i) dst[i] = table[idx[i]];
+    for (int i = 0; i < kPixels; ++i) dst[i] = table[idx[i]];
+  }
 }
 
 template <class S>

@@ -116,6 +116,9 @@ struct Simd {
   static inline V cell_order(V x) { return x; }
   // A 16-byte pattern into every 128-bit lane.
   static inline V broadcast_lane(const uint8_t* p) { return loadu(p); }
+  // Apply stores its indices and reads the cells with scalar loads (no gathers: SSSE3 has
+  // none).
+  static constexpr bool kGatherCells = false;
   // The 8 indices of hcl_indices (i0: pixels 0-3, i1: 4-7) to idx in pixel order.
   static inline void store_indices(uint32_t* idx, V i0, V i1) {
     storeu(idx, i0);
