@@ -4,7 +4,7 @@
 // cells with scalar loads (NEON has no gather; its table look-ups reach 64 bytes at most).
 // Not the x86 templates of kernels/common/hcl_kernel.h: their block shape is 16-bit lanes for
 // the HCL math and pshufb + in-lane unpacks for the apply indices; NEON's saturating narrows,
-// byte-lane sector tests and vld4q de-interleave give it a different (cheaper) block shape.
+// byte-lane sector tests and vld4q de-interleave give it a different block shape.
 #include <cstring>
 
 #include "kernels/common/hcl.h"
