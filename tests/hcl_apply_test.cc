@@ -126,6 +126,33 @@ TEST_P(HclApply, PageEndBuffers) {
   }
 }
 
+// A table at every address mod 4 (the AVX-512 path gathers aligned words only from a 4-byte
+// aligned table and reads a misaligned one with scalar loads), ending at an inaccessible page.
+TEST_P(HclApply, MisalignedTable) {
+  ScopedIsa scope(isa());
+  std::mt19937 rng(4);
+  for (const Bits& b : {Bits{1, 1, 1}, Bits{4, 4, 4}, Bits{2, 3, 4}}) {
+    const std::vector<uint8_t> t = random_table(b, 11);
+    for (int mis = 0; mis < 4; ++mis) {
+      GuardedRow buf(t.size() + 3, true);
+      uint8_t* table = buf.data() + (3 - mis);  // ends exactly at the page; start mod 4 varies
+      std::memcpy(table, t.data(), t.size());
+      for (int w : {2, 62, 64, 66, 130, 640}) {
+        std::vector<uint8_t> src(2 * w), dst(w), want(w);
+        for (uint8_t& v : src) v = static_cast<uint8_t>(rng());
+        for (int format : {RVK_FORMAT_YUYV, RVK_FORMAT_UYVY}) {
+          ASSERT_EQ(rvk_hcl_apply(src.data(), 2 * w, w, 1, format, table, static_cast<int64_t>(t.size()),
+                                  b.y, b.u, b.v, dst.data(), w),
+                    RVK_OK);
+          expected_row(src.data(), w, format, t.data(), b, want.data());
+          ASSERT_TRUE(dst == want) << "w " << w << " table address mod 4 "
+                                   << (reinterpret_cast<uintptr_t>(table) & 3);
+        }
+      }
+    }
+  }
+}
+
 TEST_P(HclApply, RealFrames) {
   RVK_REQUIRE_SHARED_DATA();
   ScopedIsa scope(isa());

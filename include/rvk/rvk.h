@@ -423,7 +423,7 @@ RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_
  * threads: 1 ... 64 worker threads, or 0 = one per online core (std::thread::
  * hardware_concurrency, at most 64); never more than 2^bits_y (one Y slab per task). This is the
  * only rvk function that starts threads (joined before it returns) and allocates: three int16
- * arrays of max(2^(bits_u+bits_v), 32) entries. If a thread cannot be started its share runs on
+ * arrays of max(2^(bits_u+bits_v), 64) entries. If a thread cannot be started its share runs on
  * the calling thread (same bytes). The result does not depend on threads or on the ISA.
  * Errors, in this order: RVK_ERR_NULL_POINTER (table), RVK_ERR_BAD_PARAM (bit widths),
  * RVK_ERR_BUFFER_TOO_SMALL (table_bytes < the table size), RVK_ERR_BAD_STRUCT_SIZE (not a

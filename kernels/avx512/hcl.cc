@@ -1,6 +1,6 @@
 // AVX-512 (F/BW/VL) HCL table (SPEC §2): 64 cells / 64 pixels per step, opmask selects in
-// the build; apply loads the cells with scalar loads, like AVX2 (the loads bound apply, and
-// gathers are microcoded on recent Intel cores).
+// the build; apply gathers the cells (faster than AVX2's scalar loads here, see simd.h) when the
+// table is 4-byte aligned, else it loads them with scalar loads like AVX2.
 // Block math and row loops: kernels/common/hcl_kernel.h, over this ISA's Simd (simd.h, hcl).
 #include "kernels/avx512/simd.h"
 #include "kernels/common/hcl_kernel.h"

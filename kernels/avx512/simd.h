@@ -107,7 +107,16 @@ struct Simd {
   // The 32 cells table[i] of hcl_indices' i0, i1 (per 128-bit lane L: i0 has pixels 8L + 0-3,
   // i1 8L + 4-7) to dst[0 ... 31] in pixel order. Each cell is read as the aligned 4-byte word
   // that holds it (vpgatherdd, scale 4) and shifted down: a word never crosses a page, so the
-  // gather can touch bytes next to the table but never a page the table does not lie in.
+  // gather can touch bytes next to the table but never a page the table does not lie in; the
+  // row kernel calls it only for a 4-byte aligned table, where no word reaches outside it.
+  // The same indices to idx[0 ... 31] in pixel order (for a table that is not 4-byte aligned,
+  // whose cells are read with scalar loads instead).
+  static inline void store_indices(uint32_t* idx, V i0, V i1) {
+    const V order[2] = {_mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0),
+                        _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4)};
+    for (int h = 0; h < 2; ++h)
+      _mm512_storeu_si512(idx + 16 * h, _mm512_permutex2var_epi64(i0, order[h], i1));
+  }
   static inline void gather_cells(const uint8_t* table, V i0, V i1, uint8_t* dst) {
     const uintptr_t t = reinterpret_cast<uintptr_t>(table);
     const void* base = reinterpret_cast<const void*>(t & ~uintptr_t{3});

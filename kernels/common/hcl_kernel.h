@@ -179,11 +179,15 @@ inline void hcl_indices(const uint8_t* src, const HclApplyConsts<S>& c, typename
 }
 
 // kBytes pixels (2 kBytes source bytes) -> kBytes class bytes.
-template <class S>
+// kGather (AVX-512, S::kGatherCells): the cells come from gathers of the aligned 4-byte words
+// that hold them, which stay inside [table, table + table_bytes) only when the table is 4-byte
+// aligned (its size, 2^(bits_y+bits_u+bits_v) >= 8, is a multiple of 4); hcl_apply_row_t uses
+// them only then, so no byte outside the caller's table is ever read.
+template <class S, bool kGather>
 inline void hcl_apply_block(const uint8_t* src, const HclApplyConsts<S>& c, const uint8_t* table,
                             uint8_t* dst) {
   constexpr int kPixels = S::kBytes;
-  if constexpr (S::kGatherCells) {  // AVX-512: gathers
+  if constexpr (kGather) {  // AVX-512: gathers
     for (int h = 0; h < 2; ++h) {
       typename S::V i0, i1;
       hcl_indices<S>(src + S::kBytes * h, c, &i0, &i1);
@@ -201,20 +205,29 @@ inline void hcl_apply_block(const uint8_t* src, const HclApplyConsts<S>& c, cons
   }
 }
 
-template <class S>
-void hcl_apply_row_t(const uint8_t* src, int32_t width, const HclApplyParams& p, uint8_t* dst) {
+template <class S, bool kGather>
+void hcl_apply_row_g(const uint8_t* src, int32_t width, const HclApplyParams& p, uint8_t* dst) {
   constexpr int32_t kPixels = S::kBytes;
   const HclApplyConsts<S> c = hcl_apply_consts<S>(p);
   int32_t x = 0;
-  for (; x + kPixels <= width; x += kPixels) hcl_apply_block<S>(src + 2 * x, c, p.table, dst + x);
+  for (; x + kPixels <= width; x += kPixels)
+    hcl_apply_block<S, kGather>(src + 2 * x, c, p.table, dst + x);
   if (x < width) {  // stage the last partial block (zero pixels index cell 0: harmless)
     alignas(64) uint8_t in[2 * kPixels] = {0};
     alignas(64) uint8_t outb[kPixels];
     const int32_t n = width - x;
     std::memcpy(in, src + 2 * x, static_cast<size_t>(2 * n));
-    hcl_apply_block<S>(in, c, p.table, outb);
+    hcl_apply_block<S, kGather>(in, c, p.table, outb);
     std::memcpy(dst + x, outb, static_cast<size_t>(n));
   }
+}
+
+template <class S>
+void hcl_apply_row_t(const uint8_t* src, int32_t width, const HclApplyParams& p, uint8_t* dst) {
+  if constexpr (S::kGatherCells) {
+    if ((reinterpret_cast<uintptr_t>(p.table) & 3) == 0) return hcl_apply_row_g<S, true>(src, width, p, dst);
+  }
+  hcl_apply_row_g<S, false>(src, width, p, dst);
 }
 
 }  // namespace
