@@ -41,6 +41,16 @@ foreach(v RVK_BUILD_TESTS RVK_BUILD_BENCHMARKS RVK_BUILD_TOOLS RVK_WITH_ORACLES)
   set_property(CACHE ${v} PROPERTY STRINGS AUTO ON OFF)
 endforeach()
 option(RVK_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; instruments the library)" OFF)
+# Warnings are errors in the library's own sources (kernels/CMakeLists.txt: -Wall -Wextra -Wshadow
+# -Wconversion) when rvk is the top-level project and the compiler is GCC or Clang; embedded with
+# add_subdirectory (or built by another compiler) they stay warnings, so a newer compiler's new
+# warning never breaks a user's build.
+if(PROJECT_IS_TOP_LEVEL AND CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang)$")
+  set(RVK_WERROR_DEFAULT ON)
+else()
+  set(RVK_WERROR_DEFAULT OFF)
+endif()
+option(RVK_WERROR "Treat compiler warnings in the library sources as errors" ${RVK_WERROR_DEFAULT})
 
 # Which ISA folders apply to this target processor.
 set(RVK_X86 OFF)

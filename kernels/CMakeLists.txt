@@ -48,7 +48,30 @@ target_include_directories(rvk_objects
   PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(rvk_objects PRIVATE RVK_BUILDING=1 ${RVK_ISA_DEFINES})
 # Exact float arithmetic everywhere: no contraction, no fast-math.
-target_compile_options(rvk_objects PRIVATE -Wall -Wextra -ffp-contract=off -fno-math-errno)
+target_compile_options(rvk_objects PRIVATE -ffp-contract=off -fno-math-errno)
+
+# Warnings (GCC and Clang): -Wconversion catches silent narrowing in the fixed-point kernel math,
+# -Wshadow a block variable hiding a loop one. Clang's -Wconversion also means -Wsign-conversion,
+# which GCC's does not for C++: switched off so that both compilers check the same thing.
+set(RVK_WARNING_FLAGS -Wall -Wextra -Wshadow -Wconversion)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  list(APPEND RVK_WARNING_FLAGS -Wno-sign-conversion)
+endif()
+target_compile_options(rvk_objects PRIVATE ${RVK_WARNING_FLAGS})
+if(RVK_WERROR)
+  target_compile_options(rvk_objects PRIVATE -Werror)
+  # The one list of library sources (relative to kernels/) that still warn and so are compiled
+  # without -Werror: empty it as they are fixed. Their warnings still show in the build log.
+  set(RVK_WERROR_EXEMPT
+    ball/generate.cc  # GCC 12 -Wconversion, Clang 14 -Wimplicit-int-float-conversion: line 124
+  )
+  list(TRANSFORM RVK_WERROR_EXEMPT PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+  if(RVK_WERROR_EXEMPT)
+    # APPEND: the ISA folders' own COMPILE_OPTIONS (-mavx2 ...) stay; source options come after
+    # the target's on the command line, so -Wno-error wins over -Werror.
+    set_property(SOURCE ${RVK_WERROR_EXEMPT} APPEND PROPERTY COMPILE_OPTIONS -Wno-error)
+  endif()
+endif()
 
 # A hardened binary (RVK_HARDEN, default ON): stack canaries in functions with arrays or
 # address-taken locals, stack-clash probes, CET (IBT + shadow stack) landing pads on x86,
