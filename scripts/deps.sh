@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages a stage needs (as root; with sudo otherwise), only if missing.
 #   scripts/deps.sh demo   build tools + libpng (enough for the library and the demo)
 #   scripts/deps.sh test   + GoogleTest, Google Benchmark, OpenCV, libyuv, Eigen, qemu-user,
-#                            python3-numpy, python3-pytest
+#                            python3-numpy, python3-pytest, clang-format (the format check)
+#   scripts/deps.sh clang  clang (the clang build stage; the test packages come from `test`)
 #   scripts/deps.sh fuzz   clang + its sanitizer/libFuzzer runtime
 #   scripts/deps.sh abi    libabigail (abidw, abidiff)
 #   scripts/deps.sh aarch64  the arm64 cross toolchain, arm64 GoogleTest/Benchmark/libpng, qemu-user
@@ -16,7 +17,8 @@ pkgs=(build-essential cmake pkg-config libpng-dev libeigen3-dev)
 case "$stage" in
   demo) ;;
   test) pkgs+=(libgtest-dev libbenchmark-dev libopencv-dev libyuv-dev qemu-user python3-numpy python3-pytest
-               python3-venv python3-pip python3-wheel binutils) ;;
+               python3-venv python3-pip python3-wheel binutils clang-format) ;;
+  clang) pkgs=(clang) ;;
   fuzz) pkgs=(clang libclang-rt-14-dev) ;;
   abi) pkgs=(abigail-tools) ;;
   aarch64)

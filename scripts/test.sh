@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Builds rvk and runs every test. Stages (all by default; pick with RVK_TEST_STAGES="..."):
 #   release  Release build in build/, the whole ctest suite: GoogleTest for every ISA this CPU
-#            has, emulated robot CPUs (qemu), Python package, install + consumers, ABI checks
+#            has, emulated robot CPUs (qemu), Python package, install + consumers, ABI checks,
+#            the ISA-object symbol check (isa_symbols) and the clang-format check (format)
+#   clang    the library (-Werror) and the GoogleTest suite built with Clang in build-clang/,
+#            run without the exhaustive sweeps (those run in release)
+#   portable the x86 build without SIMD paths (preset portable-only: SSSE3/AVX2/AVX-512 off) in
+#            build-portable/, the GoogleTest suite without the exhaustive sweeps
 #   asan     the GoogleTest suite under ASan + UBSan (-fno-sanitize-recover)
 #   tsan     the thread-safety stress program under TSan
 #   abi      libabigail: the ABI of librvk.so against the committed baseline
@@ -10,11 +15,16 @@
 #            library build without NEON and the suite restricted to portable (RVK_ISA=portable)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-stages=${RVK_TEST_STAGES:-"release asan tsan abi fuzz aarch64"}
+stages=${RVK_TEST_STAGES:-"release clang portable asan tsan abi fuzz aarch64"}
 jobs=$(nproc)
 scripts/deps.sh test
 has() { [[ " $stages " == *" $1 "* ]]; }
 banner() { printf '\n==== %s ====\n' "$*"; }
+# ccache for the extra builds (clang, portable) when it is installed; harmless without.
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 
 if has release; then
   banner "release: build and ctest"
@@ -23,6 +33,25 @@ if has release; then
     -DRVK_BUILD_TOOLS=ON -DRVK_WITH_ORACLES=ON >/dev/null
   cmake --build build -j"$jobs"
   (cd build && ctest -j"$jobs" -LE slow --output-on-failure --no-tests=error --timeout 1800)
+fi
+
+if has clang; then
+  banner "clang: library (-Werror) and GoogleTest suite built with Clang"
+  scripts/deps.sh clang
+  SECONDS=0
+  cmake --preset clang "${launcher[@]}" -DRVK_BUILD_TESTS=ON -DRVK_WERROR=ON >/dev/null
+  cmake --build build-clang -j"$jobs" --target rvk rvk_tests
+  build-clang/tests/rvk_tests --gtest_filter='-*Exhaustive*' --gtest_brief=1
+  echo "clang stage: ${SECONDS}s"
+fi
+
+if has portable; then
+  banner "portable: x86 build without SIMD paths, GoogleTest suite"
+  SECONDS=0
+  cmake --preset portable-only "${launcher[@]}" -DRVK_BUILD_TESTS=ON >/dev/null
+  cmake --build build-portable -j"$jobs" --target rvk rvk_tests
+  build-portable/tests/rvk_tests --gtest_filter='-*Exhaustive*' --gtest_brief=1
+  echo "portable stage: ${SECONDS}s"
 fi
 
 if has asan; then
