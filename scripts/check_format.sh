@@ -12,7 +12,7 @@
 # constructs differently, so with another version (or none) the check is skipped: exit 77,
 # which ctest reports as "Skipped". RVK_FORMAT_ANY_VERSION=1 runs it with any version.
 set -euo pipefail
-fix=0 diff=0 cf=${CLANG_FORMAT:-} exclude= dir=
+fix=0 diff=0 cf=${CLANG_FORMAT:-} exclude='' dir=''
 while [ $# -gt 0 ]; do
   case "$1" in
     --fix) fix=1; shift ;;

@@ -21,8 +21,8 @@
 #              integrator's to-do list; a name in it that no longer collides is reported stale.
 # Exit 0 clean, 1 on a collision, 2 on usage error.
 set -euo pipefail
-nm=nm
-readelf=readelf
+nm="nm"
+readelf="readelf"
 known=
 objs=()
 while [ $# -gt 0 ]; do
