@@ -21,8 +21,8 @@ TEST(HclApi, TableSize) {
   EXPECT_EQ(rvk_hcl_table_size(3, 7, 2, &n), RVK_OK);
   EXPECT_EQ(n, 4096);
   n = -1;
-  for (const int* b : {(const int[]){0, 8, 8}, (const int[]){9, 1, 1}, (const int[]){8, -1, 8},
-                       (const int[]){8, 8, 9}})
+  static const int kBad[][3] = {{0, 8, 8}, {9, 1, 1}, {8, -1, 8}, {8, 8, 9}};
+  for (const int* b : kBad)
     EXPECT_EQ(rvk_hcl_table_size(b[0], b[1], b[2], &n), RVK_ERR_BAD_PARAM);
   EXPECT_EQ(n, -1);
   EXPECT_EQ(rvk_hcl_table_size(8, 8, 8, nullptr), RVK_ERR_NULL_POINTER);

@@ -81,8 +81,8 @@ TEST(HclFormat, LayoutAsDocumented) {
 }
 
 TEST(HclFormat, RoundTrip) {
-  for (const int* bits : {(const int[]){6, 6, 6}, (const int[]){1, 1, 1}, (const int[]){8, 8, 8},
-                          (const int[]){2, 8, 7}}) {
+  static const int kBits[][3] = {{6, 6, 6}, {1, 1, 1}, {8, 8, 8}, {2, 8, 7}};
+  for (const int* bits : kBits) {
     const Saved s = make_saved(bits[0], bits[1], bits[2]);
     int32_t by = 0, bu = 0, bv = 0;
     rvk_hcl_classes cs;

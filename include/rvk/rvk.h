@@ -123,8 +123,7 @@ RVK_API int32_t rvk_abi_version(void);
 #define RVK_ISA_SSSE3 2      /* x86: SSSE3 (NAO V5/V6 Atom; B-Human's "SSE3") */
 #define RVK_ISA_AVX2 4       /* x86: AVX2 (no FMA) */
 #define RVK_ISA_NEON 8       /* AArch64: Advanced SIMD */
-#define RVK_ISA_AVX512 16    /* x86: AVX-512 F, BW and VL (no FMA); needs the OS to save the zmm
-                              * and opmask state (XGETBV). Off the robot only: no NAO has it. */
+#define RVK_ISA_AVX512 16    /* x86: AVX-512 F/BW/VL (no FMA), OS zmm state; off-robot only */
 
 /* Lower-case name ("portable", "ssse3", "avx2", "avx512", "neon", "auto"); "unknown" otherwise. */
 RVK_API const char* rvk_isa_name(int32_t isa);
