@@ -41,10 +41,7 @@ if has clang; then
   SECONDS=0
   cmake --preset clang "${launcher[@]}" -DRVK_BUILD_TESTS=ON -DRVK_WERROR=ON >/dev/null
   cmake --build build-clang -j"$jobs" --target rvk rvk_tests
-  # HclFormat.RoundTrip is left out here until its test is fixed: it loops over C99 compound
-  # literals, `for (const int* b : {(const int[]){6, 6, 6}, ...})`, which are dead by the first
-  # iteration (clang -Wdangling; GCC happens to keep them). Same pattern in hcl_api_test.cc:24.
-  build-clang/tests/rvk_tests --gtest_filter='-*Exhaustive*:HclFormat.RoundTrip' --gtest_brief=1
+  build-clang/tests/rvk_tests --gtest_filter='-*Exhaustive*' --gtest_brief=1
   echo "clang stage: ${SECONDS}s"
 fi
 
