@@ -6,7 +6,7 @@
 namespace rvk {
 
 const IsaTable<SplitRowFn>& split_table() {
-  static const IsaTable<SplitRowFn> table = RVK_ISA_TABLE_NO_AVX512(split_row);
+  static const IsaTable<SplitRowFn> table = RVK_ISA_TABLE(split_row);
   return table;
 }
 uint32_t split_isa_paths() { return split_table().paths(); }

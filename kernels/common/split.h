@@ -130,7 +130,7 @@ struct PairTable {
 };
 extern const PairTable kPairTable;
 
-// Class without the saturation plane (SSSE3, AVX2): for 1 <= T <= 255 and D = 2T - 1, the
+// Class without the saturation plane (SSSE3, AVX2, AVX-512): for 1 <= T <= 255 and D = 2T - 1, the
 // float c in [1 / (128 D), (1 + 2^-23) / (128 D)], so that trunc(fl(128 Q * c)) is
 // floor(Q / D) below 256 (the proof is in kernels/ssse3/split.cc); 0 for T = 256 (nothing is
 // coloured) and T = 0 (unused: everything is coloured). The float nearest 1 / (128 D), one
