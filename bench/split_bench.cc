@@ -11,6 +11,7 @@
 //
 // Run:  rvk_split_bench --benchmark_out=split.json --benchmark_out_format=json
 //       /usr/bin/python3 bench/report.py split.json
+#include <algorithm>
 #include <benchmark/benchmark.h>
 
 #include <cstring>
@@ -168,7 +169,13 @@ int main(int argc, char** argv) {
   rvk_bench::add_context("peers", "built without RVK_WITH_ORACLES: no libyuv/OpenCV");
 #endif
 
-  const std::vector<int32_t> isas = rvk_bench::kernel_isas(RVK_KERNEL_SPLIT);
+  std::vector<int32_t> isas = rvk_bench::kernel_isas(RVK_KERNEL_SPLIT);
+  // AVX-512 rows beside the AVX2 ones (rvk_bench::kernel_isas does not list AVX-512 yet).
+  if (std::find(isas.begin(), isas.end(), RVK_ISA_AVX512) == isas.end() &&
+      (rvk_isas_supported() & static_cast<uint32_t>(RVK_ISA_AVX512))) {
+    rvk_bench::ScopedIsa scoped(RVK_ISA_AVX512);
+    if (scoped.ok() && rvk_selected_isa(RVK_KERNEL_SPLIT) == RVK_ISA_AVX512) isas.push_back(RVK_ISA_AVX512);
+  }
   for (const Frame& f : fr) {
     const std::string size = rvk_bench::size_name(f.width, f.height);
     const Frame* fp = &f;

@@ -135,11 +135,12 @@ constexpr int32_t kFormats[] = {RVK_FORMAT_YUYV, RVK_FORMAT_UYVY};
 
 class SplitParity : public IsaTest {};
 
-// Every even width up to three AVX2 blocks + 2 (and beyond), heights 1-5, every output subset.
+// Every even width up to three AVX-512 blocks (64 pixels) + 2 (and beyond), heights 1-5, every
+// output subset.
 TEST_P(SplitParity, EveryWidthHeightAndSubset) {
   const rvk_split_params p = param_sets()[0];
   for (int32_t f : kFormats)
-    for (int w = 2; w <= 3 * 32 + 8; w += 2)
+    for (int w = 2; w <= 3 * 64 + 8; w += 2)
       for (int h = 1; h <= 5; ++h) {
         const int64_t ss = 2 * w + (h & 1) * 5;  // odd heights: padded, odd src stride
         const auto src = random_bytes(static_cast<size_t>((h - 1) * ss + 2 * w), w * 7 + h);
@@ -165,7 +166,7 @@ TEST_P(SplitParity, FrameSizes) {
 // Padded and odd strides, and src / output pointers at every offset 1 ... 63.
 TEST_P(SplitParity, StridesAndMisalignment) {
   const rvk_split_params p = param_sets()[0];
-  for (int w : {34, 70, 130}) {
+  for (int w : {34, 70, 130, 198}) {
     const int h = 3;
     for (int off = 0; off < 64; ++off) {
       const int64_t ss = 2 * w + 1 + off;  // odd and even strides
@@ -185,7 +186,7 @@ TEST_P(SplitParity, StridesAndMisalignment) {
 TEST_P(SplitParity, RowsAtGuardPages) {
   const rvk_split_params p = param_sets()[0];
   std::vector<int> widths;
-  for (int w = 2; w <= 140; w += 2) widths.push_back(w);
+  for (int w = 2; w <= 3 * 64 + 8; w += 2) widths.push_back(w);
   for (int w : {254, 256, 258, 638, 640, 1000, 2046, 2048}) widths.push_back(w);
   const int h = 2;
   for (auto mode : {GuardedPlane::kEndAtPage, GuardedPlane::kStartAtPage})

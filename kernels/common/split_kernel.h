@@ -28,6 +28,14 @@
 
 #include "kernels/common/split.h"
 
+// The block is forced inline into the row loop (the row's constants then stay in registers):
+// GCC otherwise keeps the largest instantiations as calls, which costs up to ~10 %.
+#if defined(__GNUC__)
+#define RVK_SPLIT_INLINE inline __attribute__((always_inline))
+#else
+#define RVK_SPLIT_INLINE inline
+#endif
+
 namespace rvk {
 namespace split_kernel {
 namespace {
@@ -140,14 +148,14 @@ Consts<S> make_consts(const SplitRowParams& p) {
 // y256 = 256 Y (int32 lanes); Y = 0 gives INT32_MIN (rcp_nr(0) * Q is NaN or 0 * inf), which
 // the saturating packs turn into 0.
 template <class S>
-inline typename S::V saturation(typename S::F q128, typename S::V y256) {
+RVK_SPLIT_INLINE typename S::V saturation(typename S::F q128, typename S::V y256) {
   const typename S::F x = S::mul_f32(q128, S::rcp_nr(S::cvt_i32_f32(y256)));
   return S::cvtt_f32_i32(S::add_f32(x, S::set1_f32(0.5f + 0x1p-10f)));
 }
 
 // m = min(255, floor(Q / (2T - 1))) per pair from q128 = 128 Q.
 template <class S>
-inline typename S::V colour_m(typename S::F q128, const Consts<S>& c) {
+RVK_SPLIT_INLINE typename S::V colour_m(typename S::F q128, const Consts<S>& c) {
   return S::cvtt_f32_i32(S::min_f32(S::mul_f32(q128, c.m_factor), S::set1_f32(255.0f)));
 }
 
@@ -162,7 +170,7 @@ struct Out {
 // hue and class planes are wanted (their pointers are then non-null). With none of them this is
 // the gray-only shuffle-and-store.
 template <class S, bool kSat, bool kHue, bool kCls>
-inline void block(const uint8_t* in, const Consts<S>& c, const Out& o) {
+RVK_SPLIT_INLINE void block(const uint8_t* in, const Consts<S>& c, const Out& o) {
   using V = typename S::V;
   using F = typename S::F;
   constexpr int L = S::kLanes;
@@ -264,5 +272,7 @@ void split_row_impl(const uint8_t* src, int32_t width, const SplitRowParams& p, 
 }  // namespace
 }  // namespace split_kernel
 }  // namespace rvk
+
+#undef RVK_SPLIT_INLINE
 
 #endif  // RVK_KERNELS_COMMON_SPLIT_KERNEL_H

@@ -2,13 +2,27 @@
 // bytes = 32 pixels = 16 pairs: vld4q de-interleaves Y0, U, Y1, V (YUYV) or U, Y0, V, Y1 (UYVY)
 // into four registers at once, and vst2q interleaves the two pixels of each pair on the way out.
 // Per pair, hue and Q come from split_math::kPairTable (as in kernels/ssse3/split.cc; sixteen
-// scalar loads per block, NEON has no gather):
+// scalar loads per block, NEON has no gather). No path evaluates a polynomial any more (older
+// versions approximated atan with 8 terms here and 6 on x86): every SIMD path reads the exact
+// hue and Q from that table.
 //  * hue: the entries' top bytes (one vqtbl4q);
 //  * saturation = min(255, trunc(fl(fl(Q/2 / Y) + 1/2))), Q/2 = 128 Q / 256 exact, with the
-//    correctly rounded vdivq (the proof of kernels/avx2/split.cc), Y = 0 masked to 0 (NEON's
-//    conversion saturates instead of giving INT32_MIN);
+//    correctly rounded vdivq: for x = (Q + Y) / 2Y <= 257 the quotient is within 2^-24 * 256.5
+//    of Q/2Y and the sum (< 512) rounds by at most 2^-16, together < 3.1e-5; an integer x is
+//    computed exactly (x - 1/2 and x are floats), and a non-integer x is at least 1/510 from
+//    both neighbouring integers, so the truncation is floor(x); x > 257 gives more than 256,
+//    saturated to 255 by the pack. Y = 0 is masked to 0 (NEON's conversion saturates instead of
+//    giving INT32_MIN).
 //  * class: byte compares of the saturation and hue.
 // The last partial block goes through stack buffers (never a byte outside the row).
+//
+// Why not the x86 template (kernels/common/split_kernel.h): its block shape is the x86 one, two
+// registers of 128-bit lanes whose pairs are picked by per-lane pshufb masks, a table index in
+// 32-bit lanes for a gather, rcp + Newton and the x86 conversion's INT32_MIN for Y = 0. NEON's
+// natural block is vld4q's four de-interleaved planes of 16 pairs with vst2q on the way out,
+// scalar lane loads instead of a gather, the correctly rounded vdivq and a saturating
+// conversion: forcing it through the x86 primitives would add shuffles and lose the exactness
+// argument above.
 #include <cstring>
 
 #include "kernels/common/split.h"
