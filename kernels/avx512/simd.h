@@ -45,6 +45,14 @@ struct Simd {
     a = _mm512_shuffle_i64x2(x, y, _MM_SHUFFLE(2, 0, 2, 0));
     b = _mm512_shuffle_i64x2(x, y, _MM_SHUFFLE(3, 1, 3, 1));
   }
+  // The Y bytes of a block of the split in pixel order (shuf_y: the format's per-lane mask that
+  // puts a lane's 8 Y bytes into its bytes 0-7). Here without load_block's lane reordering: the
+  // two plain 64-byte loads are shuffled, then one vpermt2q gathers the low qwords in order.
+  static inline V gray_of_block(const uint8_t* in, V shuf_y) {
+    const V x = _mm512_shuffle_epi8(_mm512_loadu_si512(in), shuf_y);
+    const V y = _mm512_shuffle_epi8(_mm512_loadu_si512(in + 64), shuf_y);
+    return _mm512_permutex2var_epi64(x, _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), y);
+  }
   static inline V set1_u8(uint8_t x) { return _mm512_set1_epi8(static_cast<char>(x)); }
   static inline V set1_u32(uint32_t x) { return _mm512_set1_epi32(static_cast<int>(x)); }
   static inline F set1_f32(float x) { return _mm512_set1_ps(x); }

@@ -42,6 +42,13 @@ struct Simd {
     a = _mm_loadu_si128(reinterpret_cast<const V*>(in));
     b = _mm_loadu_si128(reinterpret_cast<const V*>(in + 16));
   }
+  // The Y bytes of a block of the split in pixel order (shuf_y: the format's per-lane mask that
+  // puts a lane's 8 Y bytes into its bytes 0-7): load_block, shuffle, unpack.
+  static inline V gray_of_block(const uint8_t* in, V shuf_y) {
+    V a, b;
+    load_block(in, a, b);
+    return unpacklo_u64(shuffle_u8(a, shuf_y), shuffle_u8(b, shuf_y));
+  }
   static inline V set1_u8(uint8_t x) { return _mm_set1_epi8(static_cast<char>(x)); }
   static inline V set1_u32(uint32_t x) { return _mm_set1_epi32(static_cast<int>(x)); }
   static inline F set1_f32(float x) { return _mm_set1_ps(x); }
