@@ -175,14 +175,14 @@ RVK_SPLIT_INLINE void block(const uint8_t* in, const Consts<S>& c, const Out& o)
   using F = typename S::F;
   constexpr int L = S::kLanes;
   const Masks<L>& m = *c.m;
-  const V shuf_y = S::load_table(m.y);
   // Gray only: gray is non-null (split_row), no test; the ISA's cheapest way to the Y bytes.
   if constexpr (!kSat && !kHue && !kCls) {
-    S::store(o.gray, S::gray_of_block(in, shuf_y));
+    S::store(o.gray, S::gray_of_block(in, S::load_table(m.y)));
     return;
   }
   V a, b;
   S::load_block(in, a, b);
+  const V shuf_y = S::load_table(m.y);
   const V y = S::unpacklo_u64(S::shuffle_u8(a, shuf_y), S::shuffle_u8(b, shuf_y));
   if (o.gray) S::store(o.gray, y);
   // Table entries: a's pairs and b's pairs.
