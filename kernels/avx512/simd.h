@@ -14,27 +14,68 @@
 namespace rvk {
 namespace avx512 {
 
-// The primitive layer of this ISA: every kernel's block math and row loop is written once in
-// kernels/common/ as templates over a primitive struct (template <class S>), and each ISA file
-// instantiates it with its own Simd. All x86 Simd structs have the same members with the same
-// semantics (64-byte vectors); what only one ISA can do is a documented primitive whose operation
-// order the exactness proofs rely on. Members are static and inline; the struct's name is
-// per ISA namespace, so no inline symbol is shared between objects compiled with different
-// flags.
-struct Simd {
-  // ---- core: loads, stores, lane arithmetic shared by several kernels ----
-  // (end core)
+// The primitive layer of this ISA (64-byte vectors): every kernel's block math and row loop is
+// written once in kernels/common/ (kernels/ball/ for the ball table) as templates over a
+// primitive struct (template <class S>), and each ISA file instantiates them with its Simd.
+//   Core   the generic part: loads, stores, set1, bitwise, 8/16/32-bit lane arithmetic, packs,
+//          shuffles, float arithmetic. The same names and semantics on every x86 ISA.
+//   Simd   Core plus one section per kernel family: the steps only that family uses, and the
+//          ones only one ISA can do (gathers vs scalar loads, opmask vs byte-mask selects, the
+//          rounding schemes of CNS): documented primitives whose operation order the exactness
+//          proofs rely on. A family with many same-named helpers nests them (Simd::Cns : Core).
+// Members are static and inline; the structs are per ISA namespace, so no inline symbol is
+// shared between objects compiled with different flags (tests/isa_symbols.cmake checks that).
+struct Core {
+  using V = __m512i;
+  using F = __m512;
+  static constexpr int kLanes = 4;
+  static constexpr int kBytes = 64;
+  static inline F set1_f32(float x) { return _mm512_set1_ps(x); }
+  static inline V unpacklo_u64(V a, V b) { return _mm512_unpacklo_epi64(a, b); }  // per lane
+  static inline F cvt_i32_f32(V x) { return _mm512_cvtepi32_ps(x); }
+  static inline V cvtt_f32_i32(F x) { return _mm512_cvttps_epi32(x); }  // NaN, out of range: INT32_MIN
+  static inline F mul_f32(F a, F b) { return _mm512_mul_ps(a, b); }
+  static inline F add_f32(F a, F b) { return _mm512_add_ps(a, b); }
+  static inline F min_f32(F a, F b) { return _mm512_min_ps(a, b); }
+  static inline V zero() { return _mm512_setzero_si512(); }
+  static inline V set1_8(uint8_t x) { return _mm512_set1_epi8(static_cast<char>(x)); }
+  static inline V set1_16(int16_t x) { return _mm512_set1_epi16(x); }
+  static inline V set1_32(int32_t x) { return _mm512_set1_epi32(x); }
+  static inline V loadu(const void* p) { return _mm512_loadu_si512(p); }
+  static inline void storeu(void* p, V x) { _mm512_storeu_si512(p, x); }
+  static inline V and_(V a, V b) { return _mm512_and_si512(a, b); }
+  static inline V or_(V a, V b) { return _mm512_or_si512(a, b); }
+  static inline V add16(V a, V b) { return _mm512_add_epi16(a, b); }
+  static inline V sub16(V a, V b) { return _mm512_sub_epi16(a, b); }
+  static inline V sub8(V a, V b) { return _mm512_sub_epi8(a, b); }
+  static inline V subs_u8(V a, V b) { return _mm512_subs_epu8(a, b); }  // unsigned saturating
+  static inline V max16(V a, V b) { return _mm512_max_epi16(a, b); }  // signed
+  static inline V min16(V a, V b) { return _mm512_min_epi16(a, b); }  // signed
+  static inline V avg_u16(V a, V b) { return _mm512_avg_epu16(a, b); }  // (a + b + 1) >> 1
+  static inline V mullo16(V a, V b) { return _mm512_mullo_epi16(a, b); }
+  static inline V madd16(V a, V b) { return _mm512_madd_epi16(a, b); }  // vpmaddwd
+  static inline V unpacklo16(V a, V b) { return _mm512_unpacklo_epi16(a, b); }  // in-lane
+  static inline V unpackhi16(V a, V b) { return _mm512_unpackhi_epi16(a, b); }  // in-lane
+  static inline V packs32(V a, V b) { return _mm512_packs_epi32(a, b); }  // undoes zext_lo/hi16
+  static inline V packus16(V a, V b) { return _mm512_packus_epi16(a, b); }  // in-lane
+  static inline V shuffle8(V x, V s) { return _mm512_shuffle_epi8(x, s); }  // vpshufb, in-lane
+  static inline V loada(const void* p) { return _mm512_load_si512(p); }
+  static inline void storea(void* p, V v) { _mm512_store_si512(p, v); }
+  static inline V add32(V a, V b) { return _mm512_add_epi32(a, b); }
+  static inline V sub32(V a, V b) { return _mm512_sub_epi32(a, b); }
+  static inline V mulhi_u16(V a, V b) { return _mm512_mulhi_epu16(a, b); }
+  static inline V abs16(V a) { return _mm512_abs_epi16(a); }
+};
+
+struct Simd : Core {
+  // (core: struct Core above)
 
   // ---- split (kernels/common/split_kernel.h) ----
   // Generic names (core candidates): V = 64 integer bytes, F = 16 floats, M = a byte mask, here
   // an opmask register (bit i for byte i). Four 128-bit lanes. F, BW and VL only (no VBMI:
   // dispatch has no CPUID check for it).
-  using V = __m512i;
-  using F = __m512;
   using M = __mmask64;
-  static constexpr int kLanes = 4;
 
-  static inline void store(uint8_t* p, V x) { _mm512_storeu_si512(p, x); }
   // A 64-byte table that the caller keeps 64-byte aligned (per-lane shuffle masks, all four
   // lanes stored).
   static inline V load_table(const int8_t* p) { return _mm512_load_si512(p); }
@@ -53,21 +94,6 @@ struct Simd {
     const V y = _mm512_shuffle_epi8(_mm512_loadu_si512(in + 64), shuf_y);
     return _mm512_permutex2var_epi64(x, _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), y);
   }
-  static inline V set1_u8(uint8_t x) { return _mm512_set1_epi8(static_cast<char>(x)); }
-  static inline V set1_u32(uint32_t x) { return _mm512_set1_epi32(static_cast<int>(x)); }
-  static inline F set1_f32(float x) { return _mm512_set1_ps(x); }
-  static inline V shuffle_u8(V x, V m) { return _mm512_shuffle_epi8(x, m); }  // per lane
-  static inline V unpacklo_u64(V a, V b) { return _mm512_unpacklo_epi64(a, b); }  // per lane
-  static inline V or_bits(V a, V b) { return _mm512_or_si512(a, b); }
-  static inline V and_bits(V a, V b) { return _mm512_and_si512(a, b); }
-  static inline V sub_u8(V a, V b) { return _mm512_sub_epi8(a, b); }  // mod 256
-  static inline F cvt_i32_f32(V x) { return _mm512_cvtepi32_ps(x); }
-  static inline V cvtt_f32_i32(F x) { return _mm512_cvttps_epi32(x); }  // NaN, out of range: INT32_MIN
-  static inline F mul_f32(F a, F b) { return _mm512_mul_ps(a, b); }
-  static inline F add_f32(F a, F b) { return _mm512_add_ps(a, b); }
-  static inline F min_f32(F a, F b) { return _mm512_min_ps(a, b); }
-  static inline V packs_i32_i16(V a, V b) { return _mm512_packs_epi32(a, b); }   // per lane
-  static inline V packus_i16_u8(V a, V b) { return _mm512_packus_epi16(a, b); }  // per lane
 
   // Unsigned bytes a <= b, as an opmask.
   static inline M le_u8(V a, V b) { return _mm512_cmple_epu8_mask(a, b); }
@@ -100,38 +126,14 @@ struct Simd {
   // Used by kernels/common/hcl_kernel.h. 16-bit lanes unless the name says otherwise; F/BW/VL
   // only. Compares give opmasks (M16), so selects are masked moves and masked adds. Float is
   // used for exactly two things, each proven exact below and checked on all 2^24 colours.
-  using V = __m512i;      // integer lanes
   using M16 = __mmask32;  // a 16-bit-lane mask (one bit per lane)
   using Count = __m128i;  // a shift count (low 64 bits)
-  static constexpr int kBytes = 64;
   // All-lanes masks for the maskz_ forms of intrinsics whose plain GCC 12 forms read an
   // "undefined" source and warn (-Wuninitialized, GCC PR 105593); the code is the same.
   static constexpr __mmask16 kAll32 = 0xFFFF;
   static constexpr __mmask8 kAll64 = 0xFF;
-  static inline V zero() { return _mm512_setzero_si512(); }
-  static inline V set1_8(uint8_t x) { return _mm512_set1_epi8(static_cast<char>(x)); }
-  static inline V set1_16(int16_t x) { return _mm512_set1_epi16(x); }
-  static inline V set1_32(int32_t x) { return _mm512_set1_epi32(x); }
-  static inline V loadu(const void* p) { return _mm512_loadu_si512(p); }
-  static inline void storeu(void* p, V x) { _mm512_storeu_si512(p, x); }
-  static inline V and_(V a, V b) { return _mm512_and_si512(a, b); }
-  static inline V or_(V a, V b) { return _mm512_or_si512(a, b); }
-  static inline V add16(V a, V b) { return _mm512_add_epi16(a, b); }
-  static inline V sub16(V a, V b) { return _mm512_sub_epi16(a, b); }
-  static inline V sub8(V a, V b) { return _mm512_sub_epi8(a, b); }
-  static inline V subs_u8(V a, V b) { return _mm512_subs_epu8(a, b); }  // unsigned saturating
-  static inline V max16(V a, V b) { return _mm512_max_epi16(a, b); }  // signed
-  static inline V min16(V a, V b) { return _mm512_min_epi16(a, b); }  // signed
-  static inline V avg_u16(V a, V b) { return _mm512_avg_epu16(a, b); }  // (a + b + 1) >> 1
-  static inline V mullo16(V a, V b) { return _mm512_mullo_epi16(a, b); }
-  static inline V madd16(V a, V b) { return _mm512_madd_epi16(a, b); }  // vpmaddwd
-  static inline V unpacklo16(V a, V b) { return _mm512_unpacklo_epi16(a, b); }  // in-lane
-  static inline V unpackhi16(V a, V b) { return _mm512_unpackhi_epi16(a, b); }  // in-lane
   static inline V zext_lo16(V x) { return _mm512_unpacklo_epi16(x, _mm512_setzero_si512()); }
   static inline V zext_hi16(V x) { return _mm512_unpackhi_epi16(x, _mm512_setzero_si512()); }
-  static inline V packs32(V a, V b) { return _mm512_packs_epi32(a, b); }  // undoes zext_lo/hi16
-  static inline V packus16(V a, V b) { return _mm512_packus_epi16(a, b); }  // in-lane
-  static inline V shuffle8(V x, V s) { return _mm512_shuffle_epi8(x, s); }  // vpshufb, in-lane
   static inline Count count(int32_t n) { return _mm_cvtsi32_si128(n); }
   static inline V srl16(V x, Count n) { return _mm512_srl_epi16(x, n); }
   static inline V sll16(V x, Count n) { return _mm512_sll_epi16(x, n); }
@@ -213,9 +215,7 @@ struct Simd {
   // 16-19, 24-27; hi: the others), which packs restores. The exact-rounding scheme is J = 11
   // (kernels/common/cns.h), as on AVX2: m_x | m_y << 16 per lane; the fraction tests are opmasks
   // (Cand). F/BW/VL only (no DQ, no VBMI).
-  struct Cns {
-    using V = __m512i;
-    using F = __m512;
+  struct Cns : Core {
     static constexpr int kPixels = 32;  // pixels per block (one V of 16-bit lanes)
     static constexpr int kJ = 11;       // fraction bits of the g scheme (cns_math::G<11>)
     struct Cand {  // one half block: m_x | m_y << 16; lanes whose frac_x, frac_y is 0
@@ -227,22 +227,7 @@ struct Simd {
     static V load_u8(const uint8_t* p) {
       return _mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
     }
-    static V loadu(const void* p) { return _mm512_loadu_si512(p); }
-    static void storeu(void* p, V v) { _mm512_storeu_si512(p, v); }
-    static V loada(const void* p) { return _mm512_load_si512(p); }
-    static void storea(void* p, V v) { _mm512_store_si512(p, v); }
-    static V add16(V a, V b) { return _mm512_add_epi16(a, b); }
-    static V sub16(V a, V b) { return _mm512_sub_epi16(a, b); }
-    static V add32(V a, V b) { return _mm512_add_epi32(a, b); }
-    static V sub32(V a, V b) { return _mm512_sub_epi32(a, b); }
-    static V set32(int32_t k) { return _mm512_set1_epi32(k); }
     static V shl4_32(V a) { return _mm512_slli_epi32(a, 4); }
-    static V unpacklo16(V a, V b) { return _mm512_unpacklo_epi16(a, b); }
-    static V unpackhi16(V a, V b) { return _mm512_unpackhi_epi16(a, b); }
-    static V madd16(V a, V b) { return _mm512_madd_epi16(a, b); }
-    static V mullo16(V a, V b) { return _mm512_mullo_epi16(a, b); }
-    static V mulhi_u16(V a, V b) { return _mm512_mulhi_epu16(a, b); }
-    static V abs16(V a) { return _mm512_abs_epi16(a); }
 
     // kScale / sqrt(max(v, 1) if kZero else v) approximately: vrsqrt14ps (relative error <
     // 2^-14, inside the 1.5 * 2^-12 the proof in cns.h allows), one Newton step without its 1/2

@@ -160,7 +160,7 @@ struct Kernel {
     const V s1 = P::add16(P::add16(au, aw), twice(P::loadu(m.a + j)));
     const V32 s2 = add32(add32(load32(u.q + j), qw), twice32(load32(m.q + j)));
     const V32 v0 = sub32(shl4_32(s2), square_u16(s1));
-    const V kb = P::set32(bias);
+    const V kb = P::set1_32(bias);
     const V32 v = {P::add32(v0.lo, kb), P::add32(v0.hi, kb)};
     const V32 q = interleave(sx, sy);
     if (__builtin_expect(g_pair<kZero, false>(q, v, out) != 0, 0))

@@ -133,14 +133,14 @@ Consts<S> make_consts(const SplitRowParams& p) {
   const int t = p.max_non_color_saturation, d = p.black_white_delimiter;
   c.m_factor = S::set1_f32(split_math::colour_m_factor(t));
   // s < T  <=>  s <= T - 1; T = 0: sat_keep = none (nothing uncoloured).
-  c.sat_tm1 = S::set1_u8(static_cast<uint8_t>(t > 0 ? t - 1 : 0));
+  c.sat_tm1 = S::set1_8(static_cast<uint8_t>(t > 0 ? t - 1 : 0));
   c.sat_keep = S::mask_all(t > 0);
   // Y < D  <=>  Y <= D - 1 (nothing is below D = 0).
-  c.bw_dm1 = S::set1_u8(static_cast<uint8_t>(d > 0 ? d - 1 : 0));
+  c.bw_dm1 = S::set1_8(static_cast<uint8_t>(d > 0 ? d - 1 : 0));
   c.bw_keep = S::mask_all(d > 0);
   // hue in [min, max], wrapping or not  <=>  (hue - min) mod 256 <= (max - min) mod 256.
-  c.hue_min = S::set1_u8(static_cast<uint8_t>(p.field_hue_min));
-  c.hue_width = S::set1_u8(static_cast<uint8_t>((p.field_hue_max - p.field_hue_min) & 255));
+  c.hue_min = S::set1_8(static_cast<uint8_t>(p.field_hue_min));
+  c.hue_width = S::set1_8(static_cast<uint8_t>((p.field_hue_max - p.field_hue_min) & 255));
   return c;
 }
 
@@ -177,48 +177,48 @@ RVK_SPLIT_INLINE void block(const uint8_t* in, const Consts<S>& c, const Out& o)
   const Masks<L>& m = *c.m;
   // Gray only: gray is non-null (split_row), no test; the ISA's cheapest way to the Y bytes.
   if constexpr (!kSat && !kHue && !kCls) {
-    S::store(o.gray, S::gray_of_block(in, S::load_table(m.y)));
+    S::storeu(o.gray, S::gray_of_block(in, S::load_table(m.y)));
     return;
   }
   V a, b;
   S::load_block(in, a, b);
   const V shuf_y = S::load_table(m.y);
-  const V y = S::unpacklo_u64(S::shuffle_u8(a, shuf_y), S::shuffle_u8(b, shuf_y));
-  if (o.gray) S::store(o.gray, y);
+  const V y = S::unpacklo_u64(S::shuffle8(a, shuf_y), S::shuffle8(b, shuf_y));
+  if (o.gray) S::storeu(o.gray, y);
   // Table entries: a's pairs and b's pairs.
   const V idx = S::load_table(m.idx);
   const uint32_t* const table = split_math::kPairTable.e;
-  const V ea = S::lookup(table, S::shuffle_u8(a, idx));
-  const V eb = S::lookup(table, S::shuffle_u8(b, idx));
+  const V ea = S::lookup(table, S::shuffle8(a, idx));
+  const V eb = S::lookup(table, S::shuffle8(b, idx));
   // The hue of each pixel (its pair's).
-  const V h = S::or_bits(S::shuffle_u8(ea, S::load_table(kHueBytes<L>.lo)),
-                         S::shuffle_u8(eb, S::load_table(kHueBytes<L>.hi)));
-  if (kHue) S::store(o.hue, h);
+  const V h = S::or_(S::shuffle8(ea, S::load_table(kHueBytes<L>.lo)),
+                         S::shuffle8(eb, S::load_table(kHueBytes<L>.hi)));
+  if (kHue) S::storeu(o.hue, h);
   if (!kSat && !kCls) return;
-  const V q_bits = S::set1_u32(0x00FFFFFFu);
-  const F qa = S::cvt_i32_f32(S::and_bits(ea, q_bits));  // 128 Q, a's pairs
-  const F qb = S::cvt_i32_f32(S::and_bits(eb, q_bits));  // b's pairs
+  const V q_bits = S::set1_32(static_cast<int32_t>(0x00FFFFFFu));
+  const F qa = S::cvt_i32_f32(S::and_(ea, q_bits));  // 128 Q, a's pairs
+  const F qb = S::cvt_i32_f32(S::and_(eb, q_bits));  // b's pairs
   typename S::M uncoloured;
   if (kSat) {
     // Per pair the saturation of its pixel 0 and of its pixel 1, then pixel order.
     const V y0 = S::load_table(m.y256_0), y1 = S::load_table(m.y256_1);
-    const V s0 = S::packs_i32_i16(saturation<S>(qa, S::shuffle_u8(a, y0)),
-                                  saturation<S>(qb, S::shuffle_u8(b, y0)));
-    const V s1 = S::packs_i32_i16(saturation<S>(qa, S::shuffle_u8(a, y1)),
-                                  saturation<S>(qb, S::shuffle_u8(b, y1)));
-    const V sat = S::shuffle_u8(S::packus_i16_u8(s0, s1), S::load_table(kInterleave<L>.b));
-    S::store(o.sat, sat);
+    const V s0 = S::packs32(saturation<S>(qa, S::shuffle8(a, y0)),
+                                  saturation<S>(qb, S::shuffle8(b, y0)));
+    const V s1 = S::packs32(saturation<S>(qa, S::shuffle8(a, y1)),
+                                  saturation<S>(qb, S::shuffle8(b, y1)));
+    const V sat = S::shuffle8(S::packus16(s0, s1), S::load_table(kInterleave<L>.b));
+    S::storeu(o.sat, sat);
     if (!kCls) return;
     uncoloured = S::le_u8(sat, c.sat_tm1);
   } else {
-    const V m_px = S::or_bits(S::shuffle_u8(colour_m<S>(qa, c), S::load_table(kLowBytes<L>.lo)),
-                              S::shuffle_u8(colour_m<S>(qb, c), S::load_table(kLowBytes<L>.hi)));
-    uncoloured = S::le_u8(m_px, S::sub_u8(y, S::set1_u8(1)));
+    const V m_px = S::or_(S::shuffle8(colour_m<S>(qa, c), S::load_table(kLowBytes<L>.lo)),
+                              S::shuffle8(colour_m<S>(qb, c), S::load_table(kLowBytes<L>.hi)));
+    uncoloured = S::le_u8(m_px, S::sub8(y, S::set1_8(1)));
   }
   uncoloured = S::mask_and(uncoloured, c.sat_keep);
   const typename S::M black = S::mask_and(S::le_u8(y, c.bw_dm1), c.bw_keep);
-  const typename S::M field = S::le_u8(S::sub_u8(h, c.hue_min), c.hue_width);
-  S::store(o.cls, S::split_classes(uncoloured, black, field));
+  const typename S::M field = S::le_u8(S::sub8(h, c.hue_min), c.hue_width);
+  S::storeu(o.cls, S::split_classes(uncoloured, black, field));
 }
 
 // Whole blocks straight from the row, the last partial block through a zero-padded stack copy

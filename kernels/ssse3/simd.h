@@ -13,26 +13,67 @@
 namespace rvk {
 namespace ssse3 {
 
-// The primitive layer of this ISA: every kernel's block math and row loop is written once in
-// kernels/common/ as templates over a primitive struct (template <class S>), and each ISA file
-// instantiates it with its own Simd. All x86 Simd structs have the same members with the same
-// semantics (16-byte vectors); what only one ISA can do is a documented primitive whose operation
-// order the exactness proofs rely on. Members are static and inline; the struct's name is
-// per ISA namespace, so no inline symbol is shared between objects compiled with different
-// flags.
-struct Simd {
-  // ---- core: loads, stores, lane arithmetic shared by several kernels ----
-  // (end core)
+// The primitive layer of this ISA (16-byte vectors): every kernel's block math and row loop is
+// written once in kernels/common/ (kernels/ball/ for the ball table) as templates over a
+// primitive struct (template <class S>), and each ISA file instantiates them with its Simd.
+//   Core   the generic part: loads, stores, set1, bitwise, 8/16/32-bit lane arithmetic, packs,
+//          shuffles, float arithmetic. The same names and semantics on every x86 ISA.
+//   Simd   Core plus one section per kernel family: the steps only that family uses, and the
+//          ones only one ISA can do (gathers vs scalar loads, opmask vs byte-mask selects, the
+//          rounding schemes of CNS): documented primitives whose operation order the exactness
+//          proofs rely on. A family with many same-named helpers nests them (Simd::Cns : Core).
+// Members are static and inline; the structs are per ISA namespace, so no inline symbol is
+// shared between objects compiled with different flags (tests/isa_symbols.cmake checks that).
+struct Core {
+  using V = __m128i;
+  using F = __m128;
+  static constexpr int kLanes = 1;
+  static constexpr int kBytes = 16;
+  static inline F set1_f32(float x) { return _mm_set1_ps(x); }
+  static inline V unpacklo_u64(V a, V b) { return _mm_unpacklo_epi64(a, b); }
+  static inline F cvt_i32_f32(V x) { return _mm_cvtepi32_ps(x); }
+  static inline V cvtt_f32_i32(F x) { return _mm_cvttps_epi32(x); }  // NaN, out of range: INT32_MIN
+  static inline F mul_f32(F a, F b) { return _mm_mul_ps(a, b); }
+  static inline F add_f32(F a, F b) { return _mm_add_ps(a, b); }
+  static inline F min_f32(F a, F b) { return _mm_min_ps(a, b); }
+  static inline V zero() { return _mm_setzero_si128(); }
+  static inline V set1_8(uint8_t x) { return _mm_set1_epi8(static_cast<char>(x)); }
+  static inline V set1_16(int16_t x) { return _mm_set1_epi16(x); }
+  static inline V set1_32(int32_t x) { return _mm_set1_epi32(x); }
+  static inline V loadu(const void* p) { return _mm_loadu_si128(static_cast<const V*>(p)); }
+  static inline void storeu(void* p, V x) { _mm_storeu_si128(static_cast<V*>(p), x); }
+  static inline V and_(V a, V b) { return _mm_and_si128(a, b); }
+  static inline V or_(V a, V b) { return _mm_or_si128(a, b); }
+  static inline V add16(V a, V b) { return _mm_add_epi16(a, b); }
+  static inline V sub16(V a, V b) { return _mm_sub_epi16(a, b); }
+  static inline V sub8(V a, V b) { return _mm_sub_epi8(a, b); }
+  static inline V subs_u8(V a, V b) { return _mm_subs_epu8(a, b); }  // unsigned saturating
+  static inline V max16(V a, V b) { return _mm_max_epi16(a, b); }  // signed
+  static inline V min16(V a, V b) { return _mm_min_epi16(a, b); }  // signed
+  static inline V avg_u16(V a, V b) { return _mm_avg_epu16(a, b); }  // (a + b + 1) >> 1
+  static inline V mullo16(V a, V b) { return _mm_mullo_epi16(a, b); }
+  static inline V madd16(V a, V b) { return _mm_madd_epi16(a, b); }  // pmaddwd
+  static inline V unpacklo16(V a, V b) { return _mm_unpacklo_epi16(a, b); }  // in-lane
+  static inline V unpackhi16(V a, V b) { return _mm_unpackhi_epi16(a, b); }  // in-lane
+  static inline V packs32(V a, V b) { return _mm_packs_epi32(a, b); }  // undoes zext_lo/hi16
+  static inline V packus16(V a, V b) { return _mm_packus_epi16(a, b); }  // in-lane
+  static inline V shuffle8(V x, V s) { return _mm_shuffle_epi8(x, s); }  // pshufb, in-lane
+  static inline V loada(const void* p) { return _mm_load_si128(static_cast<const V*>(p)); }
+  static inline void storea(void* p, V v) { _mm_store_si128(static_cast<V*>(p), v); }
+  static inline V add32(V a, V b) { return _mm_add_epi32(a, b); }
+  static inline V sub32(V a, V b) { return _mm_sub_epi32(a, b); }
+  static inline V mulhi_u16(V a, V b) { return _mm_mulhi_epu16(a, b); }
+  static inline V abs16(V a) { return _mm_abs_epi16(a); }
+};
+
+struct Simd : Core {
+  // (core: struct Core above)
 
   // ---- split (kernels/common/split_kernel.h) ----
   // Generic names (core candidates): V = 16 integer bytes, F = 4 floats, M = a byte mask
   // (here a vector whose bytes are all ones or zero). One 128-bit lane.
-  using V = __m128i;
-  using F = __m128;
   using M = __m128i;
-  static constexpr int kLanes = 1;
 
-  static inline void store(uint8_t* p, V x) { _mm_storeu_si128(reinterpret_cast<V*>(p), x); }
   // A 16-byte table that the caller keeps 16-byte aligned (shuffle masks).
   static inline V load_table(const int8_t* p) {
     return _mm_load_si128(reinterpret_cast<const V*>(p));
@@ -47,23 +88,8 @@ struct Simd {
   static inline V gray_of_block(const uint8_t* in, V shuf_y) {
     V a, b;
     load_block(in, a, b);
-    return unpacklo_u64(shuffle_u8(a, shuf_y), shuffle_u8(b, shuf_y));
+    return unpacklo_u64(shuffle8(a, shuf_y), shuffle8(b, shuf_y));
   }
-  static inline V set1_u8(uint8_t x) { return _mm_set1_epi8(static_cast<char>(x)); }
-  static inline V set1_u32(uint32_t x) { return _mm_set1_epi32(static_cast<int>(x)); }
-  static inline F set1_f32(float x) { return _mm_set1_ps(x); }
-  static inline V shuffle_u8(V x, V m) { return _mm_shuffle_epi8(x, m); }  // pshufb per lane
-  static inline V unpacklo_u64(V a, V b) { return _mm_unpacklo_epi64(a, b); }
-  static inline V or_bits(V a, V b) { return _mm_or_si128(a, b); }
-  static inline V and_bits(V a, V b) { return _mm_and_si128(a, b); }
-  static inline V sub_u8(V a, V b) { return _mm_sub_epi8(a, b); }  // mod 256
-  static inline F cvt_i32_f32(V x) { return _mm_cvtepi32_ps(x); }
-  static inline V cvtt_f32_i32(F x) { return _mm_cvttps_epi32(x); }  // NaN, out of range: INT32_MIN
-  static inline F mul_f32(F a, F b) { return _mm_mul_ps(a, b); }
-  static inline F add_f32(F a, F b) { return _mm_add_ps(a, b); }
-  static inline F min_f32(F a, F b) { return _mm_min_ps(a, b); }
-  static inline V packs_i32_i16(V a, V b) { return _mm_packs_epi32(a, b); }   // per lane
-  static inline V packus_i16_u8(V a, V b) { return _mm_packus_epi16(a, b); }  // per lane
 
   // Unsigned bytes a <= b (all ones / zero per byte): SSE has only signed byte compares, but a
   // saturating a - b is zero exactly when a <= b.
@@ -104,34 +130,10 @@ struct Simd {
   // ---- hcl (kernels/common/hcl_kernel.h) ----
   // Used by kernels/common/hcl_kernel.h. 16-bit lanes unless the name says otherwise; only
   // SSE2/SSSE3 instructions (no pblendvb, pmulld, packusdw, roundps): selects are and/andnot/or.
-  using V = __m128i;      // integer lanes
   using M16 = __m128i;    // a 16-bit-lane mask (all ones / zero per lane)
   using Count = __m128i;  // a shift count (low 64 bits)
-  static constexpr int kBytes = 16;
-  static inline V zero() { return _mm_setzero_si128(); }
-  static inline V set1_8(uint8_t x) { return _mm_set1_epi8(static_cast<char>(x)); }
-  static inline V set1_16(int16_t x) { return _mm_set1_epi16(x); }
-  static inline V set1_32(int32_t x) { return _mm_set1_epi32(x); }
-  static inline V loadu(const void* p) { return _mm_loadu_si128(static_cast<const V*>(p)); }
-  static inline void storeu(void* p, V x) { _mm_storeu_si128(static_cast<V*>(p), x); }
-  static inline V and_(V a, V b) { return _mm_and_si128(a, b); }
-  static inline V or_(V a, V b) { return _mm_or_si128(a, b); }
-  static inline V add16(V a, V b) { return _mm_add_epi16(a, b); }
-  static inline V sub16(V a, V b) { return _mm_sub_epi16(a, b); }
-  static inline V sub8(V a, V b) { return _mm_sub_epi8(a, b); }
-  static inline V subs_u8(V a, V b) { return _mm_subs_epu8(a, b); }  // unsigned saturating
-  static inline V max16(V a, V b) { return _mm_max_epi16(a, b); }  // signed
-  static inline V min16(V a, V b) { return _mm_min_epi16(a, b); }  // signed
-  static inline V avg_u16(V a, V b) { return _mm_avg_epu16(a, b); }  // (a + b + 1) >> 1
-  static inline V mullo16(V a, V b) { return _mm_mullo_epi16(a, b); }
-  static inline V madd16(V a, V b) { return _mm_madd_epi16(a, b); }  // pmaddwd
-  static inline V unpacklo16(V a, V b) { return _mm_unpacklo_epi16(a, b); }  // in-lane
-  static inline V unpackhi16(V a, V b) { return _mm_unpackhi_epi16(a, b); }  // in-lane
   static inline V zext_lo16(V x) { return _mm_unpacklo_epi16(x, _mm_setzero_si128()); }
   static inline V zext_hi16(V x) { return _mm_unpackhi_epi16(x, _mm_setzero_si128()); }
-  static inline V packs32(V a, V b) { return _mm_packs_epi32(a, b); }  // undoes zext_lo/hi16
-  static inline V packus16(V a, V b) { return _mm_packus_epi16(a, b); }  // in-lane
-  static inline V shuffle8(V x, V s) { return _mm_shuffle_epi8(x, s); }  // pshufb, in-lane
   static inline Count count(int32_t n) { return _mm_cvtsi32_si128(n); }
   static inline V srl16(V x, Count n) { return _mm_srl_epi16(x, n); }
   static inline V sll16(V x, Count n) { return _mm_sll_epi16(x, n); }
@@ -179,9 +181,7 @@ struct Simd {
   // hoisted into core). V: 8 pixels of 16 bits, or 4 lanes of 32 bits; F: 4 floats. The
   // exact-rounding scheme is J = 8 (kernels/common/cns.h): u_x and u_y share one 32-bit lane as
   // u_x + u_y * 2^16, the candidate m in bytes 1 and 3 (Cand); no SSE4.1 (no pmulld, no blend).
-  struct Cns {
-    using V = __m128i;
-    using F = __m128;
+  struct Cns : Core {
     static constexpr int kPixels = 8;  // pixels per block (one V of 16-bit lanes)
     static constexpr int kJ = 8;       // fraction bits of the g scheme (cns_math::G<8>)
     struct Cand {                      // u_x + u_y * 2^16 per pixel of one half block
@@ -192,23 +192,8 @@ struct Simd {
     static V load_u8(const uint8_t* p) {
       return _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const V*>(p)), _mm_setzero_si128());
     }
-    static V loadu(const void* p) { return _mm_loadu_si128(static_cast<const V*>(p)); }
-    static void storeu(void* p, V v) { _mm_storeu_si128(static_cast<V*>(p), v); }
     // 16-byte aligned (the row ring's 32-bit sums; movdqa: no split-load risk on the Atom)
-    static V loada(const void* p) { return _mm_load_si128(static_cast<const V*>(p)); }
-    static void storea(void* p, V v) { _mm_store_si128(static_cast<V*>(p), v); }
-    static V add16(V a, V b) { return _mm_add_epi16(a, b); }
-    static V sub16(V a, V b) { return _mm_sub_epi16(a, b); }
-    static V add32(V a, V b) { return _mm_add_epi32(a, b); }
-    static V sub32(V a, V b) { return _mm_sub_epi32(a, b); }
-    static V set32(int32_t k) { return _mm_set1_epi32(k); }
     static V shl4_32(V a) { return _mm_slli_epi32(a, 4); }
-    static V unpacklo16(V a, V b) { return _mm_unpacklo_epi16(a, b); }
-    static V unpackhi16(V a, V b) { return _mm_unpackhi_epi16(a, b); }
-    static V madd16(V a, V b) { return _mm_madd_epi16(a, b); }  // pmaddwd
-    static V mullo16(V a, V b) { return _mm_mullo_epi16(a, b); }
-    static V mulhi_u16(V a, V b) { return _mm_mulhi_epu16(a, b); }
-    static V abs16(V a) { return _mm_abs_epi16(a); }
 
     // kScale / sqrt(max(v, 1) if kZero else v) approximately: rsqrtps (relative error <= 1.5 *
     // 2^-12 on every x86 CPU), one Newton step without its 1/2 (folded into kScale), in the
