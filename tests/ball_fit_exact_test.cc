@@ -426,7 +426,7 @@ TEST_P(BallFitParity, PageGuardedPlanesEveryWidth) {
   using rvk_test::GuardedPlane;
   std::mt19937 rng(5);
   for (auto mode : {GuardedPlane::kEndAtPage, GuardedPlane::kStartAtPage})
-    for (int w = 1; w <= 3 * 16 + 1; ++w) {
+    for (int w = 1; w <= 3 * 32 + 2; ++w) {  // up to 3 AVX-512 vectors + 2 (AVX2: 6 + 2)
       const int h = 1 + static_cast<int>(rng() % 40);
       GuardedPlane plane(2 * static_cast<size_t>(w), h, mode);
       for (int y = 0; y < h; ++y)
@@ -444,6 +444,31 @@ TEST_P(BallFitParity, PageGuardedPlanesEveryWidth) {
         ASSERT_EQ(ga, gb) << "w=" << w << " h=" << h;
       }
     }
+}
+
+// Every row width n = 2S + 1 from 1 to 133 (1 ... 4 vectors of 32 centres and more: every group
+// shape of every ISA, the partial last vector included) on page-guarded planes, centres near
+// and beyond every edge.
+TEST_P(BallFitParity, EveryRowWidthGuarded) {
+  using rvk_test::GuardedPlane;
+  std::mt19937 rng(11);
+  for (int S = 0; S <= 66; ++S) {
+    const auto mode = S % 2 ? GuardedPlane::kEndAtPage : GuardedPlane::kStartAtPage;
+    const int w = 1 + static_cast<int>(rng() % 160), h = 1 + static_cast<int>(rng() % 50);
+    GuardedPlane plane(2 * static_cast<size_t>(w), h, mode);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < 2 * w; ++x) plane.row(y)[x] = static_cast<uint8_t>(rng());
+    for (int t = 0; t < 3; ++t) {
+      const int rmin = 2 + static_cast<int>(rng() % 14);
+      const rvk_ball_fit_candidate c{static_cast<int>(rng() % (w + 40)) - 20,
+                                     static_cast<int>(rng() % (h + 40)) - 20, rmin, rmin + 1, S};
+      std::vector<uint16_t> ga, gb;
+      const rvk_ball_fit_result a = fit_on(RVK_ISA_PORTABLE, plane.data(), plane.stride(), w, h, c, &ga);
+      const rvk_ball_fit_result b = fit_on(isa(), plane.data(), plane.stride(), w, h, c, &gb);
+      ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a)) << "w=" << w << " h=" << h << " S=" << S;
+      ASSERT_EQ(ga, gb) << "w=" << w << " h=" << h << " S=" << S;
+    }
+  }
 }
 
 // Larger windows and radii than the exact test (the restatement would be slow there): parity

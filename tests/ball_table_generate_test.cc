@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kernels/ball/generate.h"
+#include "kernels/ball/row_kernel.h"
 #include "kernels/ball/surface.h"
 #include "rvk/rvk.h"
 #include "tests/ball_table_reference.h"
@@ -19,18 +20,25 @@
 
 namespace {
 
-// The atan2 approximation of the row kernel, compiled here to check its error bound.
+// The atan2 approximation of the row kernel, compiled here (baseline flags, 4 lanes) to check
+// its error bound.
 namespace approx {
 #pragma GCC diagnostic ignored "-Wpsabi"
-#define RVK_BALL_LANES 4
-typedef double VD __attribute__((vector_size(32)));
-typedef int64_t VL __attribute__((vector_size(32)));
-static inline VD vsqrt(VD v) {
-  for (int l = 0; l < 4; ++l) v[l] = std::sqrt(v[l]);
-  return v;
+struct TestSimd {
+  static constexpr int kBallLanes = 4;
+  typedef double BallVD __attribute__((vector_size(32)));
+  typedef int64_t BallVL __attribute__((vector_size(32)));
+  static BallVD ball_sqrt(BallVD v) {
+    for (int l = 0; l < 4; ++l) v[l] = std::sqrt(v[l]);
+    return v;
+  }
+};
+using Kernel = rvk::ball::RowKernel<TestSimd>;
+using VD = Kernel::VD;
+using VL = Kernel::VL;
+void ball_pattern_row(const rvk::ball::RowContext& ctx, const double RxRy[9], uint32_t* out) {
+  Kernel::run(ctx, RxRy, out);
 }
-namespace ball = rvk::ball;
-#include "kernels/ball/row_kernel.inc"
 }  // namespace approx
 
 const ball_ref::Texture* texture() {
@@ -138,7 +146,7 @@ TEST(BallTableApprox, Atan2ErrorBound) {
   std::uniform_real_distribution<double> U(-1, 1);
   double worst = 0;
   auto check = [&](const approx::VD& y, const approx::VD& x) {
-    const approx::VD r = approx::atan2_approx(y, x);
+    const approx::VD r = approx::Kernel::atan2_approx(y, x);
     for (int l = 0; l < 4; ++l) worst = std::max(worst, std::fabs(r[l] - std::atan2(y[l], x[l])));
   };
   for (int i = 0; i < 500000; ++i) {
@@ -172,7 +180,7 @@ TEST(BallTableApprox, CellFloorAndMargin) {
   for (size_t i = 0; i + 4 <= ts.size(); i += 4) {
     const approx::VD t = {ts[i], ts[i + 1], ts[i + 2], ts[i + 3]};
     approx::VL unsure = {0, 0, 0, 0};
-    const approx::VD fl = approx::cell(t, m, &unsure);
+    const approx::VD fl = approx::Kernel::cell(t, m, &unsure);
     for (int l = 0; l < 4; ++l) {
       const double v = t[l];
       const bool want_unsure = !(v >= 0 && v < 1073741824.0) || v - std::floor(v) < m ||

@@ -1,6 +1,6 @@
 // rvk_ball_fit*, rvk_contour_fit, rvk_ball_fit_camera, rvk_ball_detect*: validate everything
 // (nothing written on an error), pick the response row's ISA once per call, run the SPEC §7
-// search (kernels/common/ball_fit_search.inc); detection adds CNS of the needed rectangle
+// search (fit_search in kernels/common/ball_fit.h); detection adds CNS of the needed rectangle
 // (rvk_cns_rois) and the §5 check (kernels/ball/check.cc).
 #include <cmath>
 #include <cstdio>
@@ -16,7 +16,7 @@
 namespace rvk {
 
 const IsaTable<FitRowsFn>& fit_table() {
-  static const IsaTable<FitRowsFn> table = RVK_ISA_TABLE_NO_AVX512(fit_rows);
+  static const IsaTable<FitRowsFn> table = RVK_ISA_TABLE(fit_rows);
   return table;
 }
 

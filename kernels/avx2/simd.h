@@ -68,9 +68,48 @@ struct Simd {
   // (end histogram)
 
   // ---- ball table (kernels/ball/row_kernel.h) ----
+  // 4 doubles / int64s as GCC vector types (one AVX register each; -mno-fma: no contraction).
+  static constexpr int kBallLanes = 4;
+  typedef double BallVD __attribute__((vector_size(32)));
+  typedef int64_t BallVL __attribute__((vector_size(32)));
+  // Square root of 4 doubles (vsqrtpd), correctly rounded like sqrt().
+  static BallVD ball_sqrt(BallVD v) {
+    return reinterpret_cast<BallVD>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(v)));
+  }
   // (end ball table)
 
   // ---- ball fit (kernels/common/ball_fit_kernel.h) ----
+  // The SSSE3 scheme on 32 bytes (vpmaddubsw of the CNS bytes with the normal pair, minus
+  // 128 (nx + ny), vpmulhw(v, v) = floor(v^2 / 65536) exactly). 16 centres per vector, 16-bit
+  // sums, widened in order with vpmovzxwd of each half.
+  static constexpr int32_t kFitLanes = 16;
+  using FitSq = __m256i;
+  struct FitPt {
+    __m256i nrm, corr;
+  };
+  // Both 16-bit patterns of a point built in a 32-bit register (a 16-bit store reloaded as 32
+  // bits would stall store forwarding): the normal pair (nx, ny) as signed bytes, and
+  // 128 (nx + ny) as int16, broadcast.
+  static FitPt fit_point(int nx, int ny) {
+    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
+    return {_mm256_set1_epi32(static_cast<int32_t>(pair | (pair << 16))),
+            _mm256_set1_epi32(static_cast<int32_t>(corr | (corr << 16)))};
+  }
+  static FitSq fit_sq_zero() { return _mm256_setzero_si256(); }
+  // floor(v^2 / 65536) of the 16 pixels (32 bytes) at p.
+  static FitSq fit_squares(const uint8_t* p, const FitPt& pt) {
+    const __m256i px = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    const __m256i v = _mm256_sub_epi16(_mm256_maddubs_epi16(px, pt.nrm), pt.corr);
+    return _mm256_mulhi_epi16(v, v);
+  }
+  static FitSq fit_sq_add(FitSq a, FitSq b) { return _mm256_add_epi16(a, b); }
+  // The 16 unsigned 16-bit sums as uint32, in order.
+  static void fit_store_widened(uint32_t* out, FitSq s) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_cvtepu16_epi32(_mm256_castsi256_si128(s)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 8),
+                        _mm256_cvtepu16_epi32(_mm256_extracti128_si256(s, 1)));
+  }
   // (end ball fit)
 };
 }  // namespace avx2

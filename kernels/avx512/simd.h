@@ -39,6 +39,41 @@ struct Simd {
   // (end ball table)
 
   // ---- ball fit (kernels/common/ball_fit_kernel.h) ----
+  // The SSSE3 scheme on 64 bytes (AVX-512BW vpmaddubsw of the CNS bytes with the normal pair,
+  // minus 128 (nx + ny), vpmulhw(v, v) = floor(v^2 / 65536) exactly). 32 centres per vector,
+  // 16-bit sums (the 15/16-point block bound is per lane), widened in order with vpmovzxwd of
+  // each 256-bit half.
+  static constexpr int32_t kFitLanes = 32;
+  using FitSq = __m512i;
+  struct FitPt {
+    __m512i nrm, corr;
+  };
+  // Both 16-bit patterns of a point built in a 32-bit register (a 16-bit store reloaded as 32
+  // bits would stall store forwarding): the normal pair (nx, ny) as signed bytes, and
+  // 128 (nx + ny) as int16, broadcast.
+  static FitPt fit_point(int nx, int ny) {
+    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
+    return {_mm512_set1_epi32(static_cast<int32_t>(pair | (pair << 16))),
+            _mm512_set1_epi32(static_cast<int32_t>(corr | (corr << 16)))};
+  }
+  static FitSq fit_sq_zero() { return _mm512_setzero_si512(); }
+  // floor(v^2 / 65536) of the 32 pixels (64 bytes) at p.
+  static FitSq fit_squares(const uint8_t* p, const FitPt& pt) {
+    const __m512i px = _mm512_loadu_si512(p);
+    const __m512i v = _mm512_sub_epi16(_mm512_maddubs_epi16(px, pt.nrm), pt.corr);
+    return _mm512_mulhi_epi16(v, v);
+  }
+  static FitSq fit_sq_add(FitSq a, FitSq b) { return _mm512_add_epi16(a, b); }
+  // The 32 unsigned 16-bit sums as uint32, in order. (The maskz forms with all lanes set are
+  // the plain vpmovzxwd / vextracti64x4; GCC 12's unmasked forms merge into an "undefined"
+  // vector that -Wmaybe-uninitialized reports.)
+  static void fit_store_widened(uint32_t* out, FitSq s) {
+    _mm512_storeu_si512(out, _mm512_maskz_cvtepu16_epi32(
+                                      0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 0)));
+    _mm512_storeu_si512(out + 16, _mm512_maskz_cvtepu16_epi32(
+                                      0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 1)));
+  }
   // (end ball fit)
 };
 

@@ -18,6 +18,11 @@ const int16_t kCos64[64] = {
     -6270,  -4756,  -3196,  -1606,  0,      1606,   3196,   4756,   6270,   7723,   9102,
     10394,  11585,  12665,  13623,  14449,  15137,  15679,  16069,  16305};
 
+namespace {
+int32_t cos64(int j) { return kCos64[j & 63]; }
+int32_t sin64(int j) { return kCos64[(j + 48) & 63]; }
+}  // namespace
+
 int32_t circle_contour(int32_t r, FitPoint* pts) {
   const int32_t K = circle_points(r);
   for (int32_t k = 0; k < K; ++k) {
@@ -53,6 +58,9 @@ int32_t refine_delta(int32_t qm, int32_t q0, int32_t qp) {
 
 namespace fit_camera {
 namespace {
+
+int32_t cos64(int j) { return fit_math::kCos64[j & 63]; }
+int32_t sin64(int j) { return fit_math::kCos64[(j + 48) & 63]; }
 
 inline double round_away(double v) { return v < 0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5); }
 

@@ -1,4 +1,4 @@
-// Ball-pattern row kernel, portable build of kernels/ball/row_kernel.inc (baseline flags:
+// Ball-pattern row kernel, portable instantiation of kernels/ball/row_kernel.h (baseline flags:
 // 2-double vectors, one SSE2 register).
 #include <cmath>
 #include <cstdint>
@@ -8,28 +8,35 @@
 #endif
 
 #include "kernels/ball/generate.h"
-#include "kernels/ball/samples.h"
+#include "kernels/ball/row_kernel.h"
 
 namespace rvk {
 namespace portable {
+namespace {
 
-#pragma GCC diagnostic ignored "-Wpsabi"  // static inline helpers only: no ABI crossing
-#define RVK_BALL_LANES 2
-typedef double VD __attribute__((vector_size(16)));
-typedef int64_t VL __attribute__((vector_size(16)));
-
-// Square root of 2 doubles, correctly rounded like sqrt(): one SSE2 sqrtpd on x86-64, else
-// per lane.
-static inline VD vsqrt(VD v) {
+// The ball table primitives of kernels/ball/row_kernel.h for the baseline (there is no portable
+// Simd struct: the portable paths are plain C++).
+struct BallSimd {
+  static constexpr int kBallLanes = 2;
+  typedef double BallVD __attribute__((vector_size(16)));
+  typedef int64_t BallVL __attribute__((vector_size(16)));
+  // Square root of 2 doubles, correctly rounded like sqrt(): one SSE2 sqrtpd on x86-64, else
+  // per lane.
+  static BallVD ball_sqrt(BallVD v) {
 #if defined(__SSE2__)
-  return reinterpret_cast<VD>(_mm_sqrt_pd(reinterpret_cast<__m128d>(v)));
+    return reinterpret_cast<BallVD>(_mm_sqrt_pd(reinterpret_cast<__m128d>(v)));
 #else
-  for (int l = 0; l < RVK_BALL_LANES; ++l) v[l] = std::sqrt(v[l]);
-  return v;
+    for (int l = 0; l < kBallLanes; ++l) v[l] = std::sqrt(v[l]);
+    return v;
 #endif
-}
+  }
+};
 
-#include "kernels/ball/row_kernel.inc"
+}  // namespace
+
+void ball_pattern_row(const ball::RowContext& ctx, const double RxRy[9], uint32_t* out) {
+  ball::RowKernel<BallSimd>::run(ctx, RxRy, out);
+}
 
 }  // namespace portable
 }  // namespace rvk

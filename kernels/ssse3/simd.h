@@ -66,6 +66,37 @@ struct Simd {
   // (end ball table)
 
   // ---- ball fit (kernels/common/ball_fit_kernel.h) ----
+  // pmaddubsw of the CNS bytes (unsigned) with the normal pair (signed) cannot saturate
+  // (|(gx+128) nx + (gy+128) ny| <= 255 * 128 < 32768); minus 128 (nx + ny) gives v exactly;
+  // pmulhw(v, v) = floor(v^2 / 65536) exactly (v^2 >= 0). 8 centres per vector, 16-bit sums.
+  static constexpr int32_t kFitLanes = 8;
+  using FitSq = __m128i;
+  struct FitPt {
+    __m128i nrm, corr;
+  };
+  // Both 16-bit patterns of a point built in a 32-bit register (a 16-bit store reloaded as 32
+  // bits would stall store forwarding): the normal pair (nx, ny) as signed bytes, and
+  // 128 (nx + ny) as int16, broadcast.
+  static FitPt fit_point(int nx, int ny) {
+    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
+    return {_mm_set1_epi32(static_cast<int32_t>(pair | (pair << 16))),
+            _mm_set1_epi32(static_cast<int32_t>(corr | (corr << 16)))};
+  }
+  static FitSq fit_sq_zero() { return _mm_setzero_si128(); }
+  // floor(v^2 / 65536) of the 8 pixels (16 bytes) at p.
+  static FitSq fit_squares(const uint8_t* p, const FitPt& pt) {
+    const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i v = _mm_sub_epi16(_mm_maddubs_epi16(px, pt.nrm), pt.corr);
+    return _mm_mulhi_epi16(v, v);
+  }
+  static FitSq fit_sq_add(FitSq a, FitSq b) { return _mm_add_epi16(a, b); }
+  // The 8 unsigned 16-bit sums as uint32, in order.
+  static void fit_store_widened(uint32_t* out, FitSq s) {
+    const __m128i z = _mm_setzero_si128();
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_unpacklo_epi16(s, z));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4), _mm_unpackhi_epi16(s, z));
+  }
   // (end ball fit)
 };
 }  // namespace ssse3
