@@ -1,5 +1,5 @@
 // Ball contour fit (SPEC §7) and one-call ball detection. Names:
-//   ball_fit/circle/<isa>        rvk_ball_fit of one candidate, r = 20, S = 14, radii 18 ... 22
+//   ball_fit/circle/<isa>        (every path of the kernel, avx512 included) rvk_ball_fit of one candidate, r = 20, S = 14, radii 18 ... 22
 //                                (5 x 29 x 29 centres x 64 points = 269 120 point-centre
 //                                evaluations); counter evals_per_ns
 //   ball_fit/scalar_loop         the same count of evaluations by a plain scalar loop (the
@@ -36,8 +36,8 @@ struct Fixture {
     std::mt19937 rng(7);
     for (int i = 0; i < 64; ++i) {
       const bool near = i % 4 == 0;
-      const double x = near ? 543 + static_cast<int>(rng() % 21) - 10 : 40 + rng() % (kW - 80);
-      const double y = near ? 295 + static_cast<int>(rng() % 21) - 10 : 40 + rng() % (kH - 80);
+      const double x = near ? 543 + static_cast<int>(rng() % 21) - 10 : 40 + static_cast<int>(rng() % (kW - 80));
+      const double y = near ? 295 + static_cast<int>(rng() % 21) - 10 : 40 + static_cast<int>(rng() % (kH - 80));
       cands.push_back({x, y, static_cast<double>(kR)});
     }
     rvk_ball_table_create(&table);
@@ -129,17 +129,31 @@ void bm_detect(benchmark::State& state, int32_t isa) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The kernel's paths on this CPU: bench_util's list, plus AVX-512 where bench_util's ISA list
+// does not have it yet (the integrator adds it there).
+std::vector<int32_t> fit_isas() {
+  std::vector<int32_t> isas = rvk_bench::kernel_isas(RVK_KERNEL_BALL_FIT);
+  bool have = false;
+  for (int32_t isa : isas) have |= isa == RVK_ISA_AVX512;
+  const int32_t saved = rvk_get_isa();
+  if (!have && (rvk_isas_supported() & static_cast<uint32_t>(RVK_ISA_AVX512)) &&
+      rvk_set_isa(RVK_ISA_AVX512) == RVK_OK && rvk_selected_isa(RVK_KERNEL_BALL_FIT) == RVK_ISA_AVX512)
+    isas.push_back(RVK_ISA_AVX512);
+  rvk_set_isa(saved);
+  return isas;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   rvk_bench::add_banner("ball_fit", RVK_KERNEL_BALL_FIT);
   rvk_bench::add_context("ball_fit_content", fx().g.source + ", 64 candidates, r 20");
-  for (int32_t isa : rvk_bench::kernel_isas(RVK_KERNEL_BALL_FIT))
+  for (int32_t isa : fit_isas())
     benchmark::RegisterBenchmark(("ball_fit/circle/" + std::string(rvk_isa_name(isa))).c_str(),
                                  bm_fit, isa)
         ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("ball_fit/scalar_loop", bm_scalar)->Unit(benchmark::kMicrosecond);
-  for (int32_t isa : rvk_bench::kernel_isas(RVK_KERNEL_BALL_FIT))
+  for (int32_t isa : fit_isas())
     benchmark::RegisterBenchmark(("ball_detect/" + std::string(rvk_isa_name(isa))).c_str(),
                                  bm_detect, isa)
         ->Unit(benchmark::kMicrosecond);

@@ -130,7 +130,7 @@ Cns make_cns(std::mt19937& rng, int w, int h, int kind, double* disc) {
     for (auto& b : c.px) b = static_cast<uint8_t>(rng());
   } else if (kind == 1) {
     for (auto& b : c.px) {
-      const uint32_t u = rng();
+      const uint32_t u = static_cast<uint32_t>(rng());
       if (u % 7 == 0) b = static_cast<uint8_t>(u >> 8);
     }
   } else {

@@ -6,13 +6,11 @@
 #include "kernels/common/ball_fit.h"
 #include "kernels/common/ball_fit_kernel.h"
 
-namespace rvk {
-namespace avx512 {
+namespace rvk::avx512 {
 
 void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
               int32_t n, int32_t m, uint32_t* R) {
   fit_kernel::fit_rows_kernel<Simd>(cns, pts, K, cx, cy, n, m, R);
 }
 
-}  // namespace avx512
-}  // namespace rvk
+}  // namespace rvk::avx512

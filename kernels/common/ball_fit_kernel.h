@@ -26,8 +26,7 @@
 
 #include "kernels/common/ball_fit.h"
 
-namespace rvk {
-namespace fit_kernel {
+namespace rvk::fit_kernel {
 
 constexpr int32_t kFitGroup = 4;
 constexpr int32_t kFitBlock = 16;
@@ -143,7 +142,6 @@ inline void fit_rows_kernel(const CnsView& cns, const FitPoint* pts, int32_t K, 
   }
 }
 
-}  // namespace fit_kernel
-}  // namespace rvk
+}  // namespace rvk::fit_kernel
 
 #endif  // RVK_KERNELS_COMMON_BALL_FIT_KERNEL_H
