@@ -83,6 +83,7 @@ struct Simd {
   // 128 (nx + ny), vpmulhw(v, v) = floor(v^2 / 65536) exactly). 16 centres per vector, 16-bit
   // sums, widened in order with vpmovzxwd of each half.
   static constexpr int32_t kFitLanes = 16;
+  static constexpr bool kFitMaskedAdd = false;  // no fit_add_widened: sums via a buffer
   using FitSq = __m256i;
   struct FitPt {
     __m256i nrm, corr;

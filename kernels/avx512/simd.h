@@ -44,6 +44,7 @@ struct Simd {
   // 16-bit sums (the 15/16-point block bound is per lane), widened in order with vpmovzxwd of
   // each 256-bit half.
   static constexpr int32_t kFitLanes = 32;
+  static constexpr bool kFitMaskedAdd = true;  // fit_add_widened below
   using FitSq = __m512i;
   struct FitPt {
     __m512i nrm, corr;
@@ -73,6 +74,19 @@ struct Simd {
                                       0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 0)));
     _mm512_storeu_si512(out + 16, _mm512_maskz_cvtepu16_epi32(
                                       0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 1)));
+  }
+  // R[i] += sum i for i < lanes (1 ... 32): each 16-sum half widened (vpmovzxwd) and added to R
+  // with a masked load and store (masked-off lanes are neither read nor written, so R may end
+  // anywhere: no fault, no store to a neighbour).
+  static void fit_add_widened(uint32_t* R, FitSq s, int32_t lanes) {
+    const __mmask16 m0 = lanes >= 16 ? __mmask16(0xFFFF) : static_cast<__mmask16>((1u << lanes) - 1);
+    const __m512i lo = _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 0));
+    _mm512_mask_storeu_epi32(R, m0, _mm512_add_epi32(_mm512_maskz_loadu_epi32(m0, R), lo));
+    if (lanes <= 16) return;
+    const __mmask16 m1 =
+        lanes >= 32 ? __mmask16(0xFFFF) : static_cast<__mmask16>((1u << (lanes - 16)) - 1);
+    const __m512i hi = _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 1));
+    _mm512_mask_storeu_epi32(R + 16, m1, _mm512_add_epi32(_mm512_maskz_loadu_epi32(m1, R + 16), hi));
   }
   // (end ball fit)
 };

@@ -10,6 +10,8 @@
 //   FitSq fit_squares(const uint8_t* p, const FitPt&)  floor(v^2 / 65536) of the kFitLanes
 //                                   pixels at p (2 kFitLanes bytes, gx then gy per pixel), exact
 //   void fit_store_widened(uint32_t* out, FitSq)       the kFitLanes sums as uint32, in order
+//   kFitMaskedAdd    true if S also has fit_add_widened(uint32_t* R, FitSq, int32_t lanes):
+//                    R[i] += sum i for i < lanes (1 ... kFitLanes), touching no other R[i]
 // Loop: blocks of 16 points, the block's FitPt vectors made once. A term reaches 4096 only when
 // |v| = 16384, which needs |nx| + |ny| = 128 (else |v| <= 128 * 127, term <= 4032), so 16 terms
 // fit the 16-bit sums (15 * 4096 + 4032 < 2^16) unless all 16 points have |nx| + |ny| = 128:
@@ -42,6 +44,23 @@ struct PointBlock {
   int32_t ox_min, ox_max, oy_min, oy_max;
 };
 
+// R[i] += the sums of lane i, i < lanes (1 <= lanes <= NC kFitLanes). With S::kFitMaskedAdd
+// (AVX-512: masked loads and stores, which neither read nor write the masked-off lanes) each
+// vector is widened and added in registers; else the sums go through a buffer and a loop that
+// the compiler vectorises (with a scalar tail).
+template <class S, int NC>
+inline void add_sums(const typename S::FitSq (&sq)[NC], int32_t lanes, uint32_t* R) {
+  constexpr int32_t L = S::kFitLanes;
+  if constexpr (S::kFitMaskedAdd) {
+    for (int c = 0; c < NC && c * L < lanes; ++c)
+      S::fit_add_widened(R + L * c, sq[c], lanes - c * L < L ? lanes - c * L : L);
+  } else {
+    uint32_t out[NC * L];
+    for (int c = 0; c < NC; ++c) S::fit_store_widened(out + L * c, sq[c]);
+    for (int32_t i = 0; i < lanes; ++i) R[i] += out[i];
+  }
+}
+
 // One group of NC vectors of row y0 (centres cx ...) over the points [k0, k1) of a block: adds
 // the sums of its `lanes` valid centres into R (which points at the group's first centre).
 // When every point of the block lands inside the plane for every lane, the loop is one address
@@ -61,9 +80,7 @@ inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<
       const typename S::FitPt pt = b.pv[k];
       for (int c = 0; c < NC; ++c) sq[c] = S::fit_sq_add(sq[c], S::fit_squares(p + 2 * L * c, pt));
     }
-    uint32_t out[NC * L];
-    for (int c = 0; c < NC; ++c) S::fit_store_widened(out + L * c, sq[c]);
-    for (int32_t i = 0; i < lanes; ++i) R[i] += out[i];
+    add_sums<S, NC>(sq, lanes, R);
     return;
   }
   const typename S::FitPt* pv = b.pv;
@@ -91,12 +108,18 @@ inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<
       extra[i] += static_cast<uint32_t>(v * v) >> 16;
     }
   }
-  uint32_t out[NC * L];
-  for (int c = 0; c < NC; ++c) S::fit_store_widened(out + L * c, sq[c]);
-  if (any_extra)
-    for (int32_t i = 0; i < lanes; ++i) R[i] += out[i] + extra[i];
-  else
-    for (int32_t i = 0; i < lanes; ++i) R[i] += out[i];
+  if constexpr (S::kFitMaskedAdd) {
+    if (any_extra)
+      for (int32_t i = 0; i < lanes; ++i) R[i] += extra[i];
+    add_sums<S, NC>(sq, lanes, R);
+  } else {
+    uint32_t out[NC * L];
+    for (int c = 0; c < NC; ++c) S::fit_store_widened(out + L * c, sq[c]);
+    if (any_extra)
+      for (int32_t i = 0; i < lanes; ++i) R[i] += out[i] + extra[i];
+    else
+      for (int32_t i = 0; i < lanes; ++i) R[i] += out[i];
+  }
 }
 
 template <class S>

@@ -18,6 +18,7 @@ namespace {
 // has no Simd struct yet; these move there when it does).
 struct Simd {
   static constexpr int32_t kFitLanes = 8;
+  static constexpr bool kFitMaskedAdd = false;  // no fit_add_widened: sums via a buffer
   struct FitSq {
     uint32x4_t lo, hi;
   };

@@ -70,6 +70,7 @@ struct Simd {
   // (|(gx+128) nx + (gy+128) ny| <= 255 * 128 < 32768); minus 128 (nx + ny) gives v exactly;
   // pmulhw(v, v) = floor(v^2 / 65536) exactly (v^2 >= 0). 8 centres per vector, 16-bit sums.
   static constexpr int32_t kFitLanes = 8;
+  static constexpr bool kFitMaskedAdd = false;  // no fit_add_widened: sums via a buffer
   using FitSq = __m128i;
   struct FitPt {
     __m128i nrm, corr;
