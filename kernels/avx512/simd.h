@@ -36,6 +36,16 @@ struct Simd {
   // (end histogram)
 
   // ---- ball table (kernels/ball/row_kernel.h) ----
+  // 4 doubles / int64s as GCC vector types (one ymm each: the c padding ball::kLanes is 4, so
+  // 8-double vectors would need a wider padding); AVX-512VL lets the compiler use opmask
+  // compares and blends on them. -mno-fma: no contraction.
+  static constexpr int kBallLanes = 4;
+  typedef double BallVD __attribute__((vector_size(32)));
+  typedef int64_t BallVL __attribute__((vector_size(32)));
+  // Square root of 4 doubles (vsqrtpd), correctly rounded like sqrt().
+  static BallVD ball_sqrt(BallVD v) {
+    return reinterpret_cast<BallVD>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(v)));
+  }
   // (end ball table)
 
   // ---- ball fit (kernels/common/ball_fit_kernel.h) ----

@@ -18,7 +18,7 @@ namespace ball {
 
 const IsaTable<BallRowFn>& ball_row_table() {
   static const IsaTable<BallRowFn> table = {portable::ball_pattern_row, nullptr,
-                                            RVK_IF_AVX2(avx2::ball_pattern_row), nullptr, nullptr};
+                                            RVK_IF_AVX2(avx2::ball_pattern_row), nullptr, RVK_IF_AVX512(avx512::ball_pattern_row)};
   return table;
 }
 
