@@ -6,12 +6,10 @@
 #include "kernels/ball/generate.h"
 #include "kernels/ball/row_kernel.h"
 
-namespace rvk {
-namespace avx2 {
+namespace rvk::avx2 {
 
 void ball_pattern_row(const ball::RowContext& ctx, const double RxRy[9], uint32_t* out) {
   ball::RowKernel<Simd>::run(ctx, RxRy, out);
 }
 
-}  // namespace avx2
-}  // namespace rvk
+}  // namespace rvk::avx2

@@ -10,8 +10,7 @@
 #include "kernels/ball/generate.h"
 #include "kernels/ball/row_kernel.h"
 
-namespace rvk {
-namespace portable {
+namespace rvk::portable {
 namespace {
 
 // The ball table primitives of kernels/ball/row_kernel.h for the baseline (there is no portable
@@ -38,5 +37,4 @@ void ball_pattern_row(const ball::RowContext& ctx, const double RxRy[9], uint32_
   ball::RowKernel<BallSimd>::run(ctx, RxRy, out);
 }
 
-}  // namespace portable
-}  // namespace rvk
+}  // namespace rvk::portable
