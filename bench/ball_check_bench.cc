@@ -33,7 +33,8 @@ struct Fixture {
       for (int bx = 0; bx < kW; bx += 6) {
         const int v = levels[rng() % 4];
         for (int y = by; y < by + 6 && y < kH; ++y)
-          for (int x = bx; x < bx + 6 && x < kW; ++x) gray[y * kW + x] = static_cast<uint8_t>(v + rng() % 8);
+          for (int x = bx; x < bx + 6 && x < kW; ++x)
+            gray[y * kW + x] = static_cast<uint8_t>(v + rng() % 8);
       }
     rvk_ball_table_create(&table);
     for (int i = 0; i < 10000; ++i) rvk_ball_table_insert(table, rng() & 0xFFFFFu);
@@ -48,7 +49,8 @@ struct Fixture {
     std::uniform_real_distribution<double> ua(-0.45, 0.45), ud(0.8, 4);
     for (int i = 0; i < 4096; ++i) {
       const double d = ud(rng), lon = ua(rng), lat = ua(rng) * 0.8;
-      cands3.push_back({d * std::sin(lon), d * std::sin(lat), d * std::cos(lon) * std::cos(lat), 0.05});
+      cands3.push_back(
+          {d * std::sin(lon), d * std::sin(lat), d * std::cos(lon) * std::cos(lat), 0.05});
     }
   }
   ~Fixture() { rvk_ball_table_destroy(table); }
@@ -62,9 +64,9 @@ Fixture& fx() {
 void set_counters(benchmark::State& state, int64_t n) {
   state.SetItemsProcessed(state.iterations() * n);
   // Seconds per candidate (printed with an SI prefix, e.g. 250n = 0.25 us).
-  state.counters["per_candidate"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * n),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_candidate"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * n),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_Image(benchmark::State& state) {

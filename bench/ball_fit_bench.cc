@@ -30,14 +30,17 @@ struct Fixture {
   std::vector<rvk_ball_candidate> cands;
   rvk_ball_table* table = nullptr;
   Fixture() {
-    g = rvk_bench::load_gray(kW, kH, "htwk_ChinaTest2015GAB03B_AnyBallTest3_00070111_U_640x480.yuyv");
+    g = rvk_bench::load_gray(kW, kH,
+                             "htwk_ChinaTest2015GAB03B_AnyBallTest3_00070111_U_640x480.yuyv");
     cns.resize(2 * kW * kH);
     rvk_cns(g.y.data(), kW, kW, kH, nullptr, cns.data(), 2 * kW);
     std::mt19937 rng(7);
     for (int i = 0; i < 64; ++i) {
       const bool near = i % 4 == 0;
-      const double x = near ? 543 + static_cast<int>(rng() % 21) - 10 : 40 + static_cast<int>(rng() % (kW - 80));
-      const double y = near ? 295 + static_cast<int>(rng() % 21) - 10 : 40 + static_cast<int>(rng() % (kH - 80));
+      const double x =
+          near ? 543 + static_cast<int>(rng() % 21) - 10 : 40 + static_cast<int>(rng() % (kW - 80));
+      const double y =
+          near ? 295 + static_cast<int>(rng() % 21) - 10 : 40 + static_cast<int>(rng() % (kH - 80));
       cands.push_back({x, y, static_cast<double>(kR)});
     }
     rvk_ball_table_create(&table);
@@ -124,9 +127,9 @@ void bm_detect(benchmark::State& state, int32_t isa) {
                     scratch.data(), bytes, &r);
     benchmark::DoNotOptimize(r.verdict);
   }
-  state.counters["us_per_candidate"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 1e-6,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_candidate"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // The kernel's paths on this CPU: bench_util's list, plus AVX-512 where bench_util's ISA list
@@ -137,7 +140,8 @@ std::vector<int32_t> fit_isas() {
   for (int32_t isa : isas) have |= isa == RVK_ISA_AVX512;
   const int32_t saved = rvk_get_isa();
   if (!have && (rvk_isas_supported() & static_cast<uint32_t>(RVK_ISA_AVX512)) &&
-      rvk_set_isa(RVK_ISA_AVX512) == RVK_OK && rvk_selected_isa(RVK_KERNEL_BALL_FIT) == RVK_ISA_AVX512)
+      rvk_set_isa(RVK_ISA_AVX512) == RVK_OK &&
+      rvk_selected_isa(RVK_KERNEL_BALL_FIT) == RVK_ISA_AVX512)
     isas.push_back(RVK_ISA_AVX512);
   rvk_set_isa(saved);
   return isas;

@@ -147,11 +147,16 @@ void register_all() {
   for (const GridSpec& s : kGrids) {
     const std::string base = std::string("ball_table_generate/") + s.name;
     benchmark::RegisterBenchmark((base + "/reference/1t").c_str(), BM_generate_reference, s)
-        ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1)
+        ->UseRealTime();
     for (int t : {1, 2})
       benchmark::RegisterBenchmark((base + "/rvk/" + std::to_string(t) + "t").c_str(),
                                    BM_generate_rvk, s, t)
-          ->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime()->MeasureProcessCPUTime();
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.5)
+          ->UseRealTime()
+          ->MeasureProcessCPUTime();
   }
   benchmark::RegisterBenchmark("ball_table_lookup/single", BM_lookup_single);
   for (int n : {20, 1024, 65536})

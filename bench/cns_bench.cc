@@ -45,11 +45,14 @@ const Gray& frame(int w) {
   auto it = cache.find(w);
   if (it != cache.end()) return it->second;
   Gray g = load_gray(w);
-  benchmark::AddCustomContext("frame_" + std::to_string(g.width) + "x" + std::to_string(g.height), g.source);
+  benchmark::AddCustomContext("frame_" + std::to_string(g.width) + "x" + std::to_string(g.height),
+                              g.source);
   return cache.emplace(w, std::move(g)).first->second;
 }
 
-std::string size_name(const Gray& g) { return std::to_string(g.width) + "x" + std::to_string(g.height); }
+std::string size_name(const Gray& g) {
+  return std::to_string(g.width) + "x" + std::to_string(g.height);
+}
 
 void set_bytes(benchmark::State& st, const Gray& g) {
   st.SetBytesProcessed(static_cast<int64_t>(st.iterations()) * g.width * g.height * 2);
@@ -89,7 +92,8 @@ void bm_rois(benchmark::State& st, int32_t isa) {
     return;
   }
   for (auto _ : st) {
-    rvk_cns_rois(g.y.data(), g.width, g.width, g.height, nullptr, rects.data(), 20, out.data(), 2 * g.width);
+    rvk_cns_rois(g.y.data(), g.width, g.width, g.height, nullptr, rects.data(), 20, out.data(),
+                 2 * g.width);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -126,7 +130,8 @@ const Ring& ring(int w) {
   r.frame = g.y.size();
   r.count = kRingBytes / r.frame + 1;
   r.bytes.resize(r.frame * r.count);
-  for (size_t i = 0; i < r.count; ++i) std::memcpy(r.bytes.data() + i * r.frame, g.y.data(), r.frame);
+  for (size_t i = 0; i < r.count; ++i)
+    std::memcpy(r.bytes.data() + i * r.frame, g.y.data(), r.frame);
   return cache.emplace(w, std::move(r)).first->second;
 }
 

@@ -45,7 +45,8 @@ uint8_t scalar_cell(const rvk_hcl_classes& cs, int Y, int U, int V) {
   const int B = clamp(Y + ((116130 * u + 32768) >> 16));
   const int mx = std::max({R, G, B}), mn = std::min({R, G, B}), d = mx - mn;
   const int L = (mx + mn + 1) >> 1;
-  const int C = static_cast<int>(std::floor(std::sqrt(static_cast<double>(R * R + G * G + B * B - R * G - G * B - B * R)) + 0.5));
+  const int C = static_cast<int>(std::floor(
+      std::sqrt(static_cast<double>(R * R + G * G + B * B - R * G - G * B - B * R)) + 0.5));
   int H = 0;
   if (d > 0) {
     int t = mx == R ? G - B : (mx == G ? 2 * d + B - R : 4 * d + R - G);
@@ -54,8 +55,10 @@ uint8_t scalar_cell(const rvk_hcl_classes& cs, int Y, int U, int V) {
   }
   for (int k = 0; k < cs.count; ++k) {
     const rvk_hcl_class& c = cs.classes[k];
-    const bool h_in = c.h_min <= c.h_max ? (H >= c.h_min && H <= c.h_max) : (H >= c.h_min || H <= c.h_max);
-    if (h_in && C >= c.c_min && C <= c.c_max && L >= c.l_min && L <= c.l_max) return static_cast<uint8_t>(c.id);
+    const bool h_in =
+        c.h_min <= c.h_max ? (H >= c.h_min && H <= c.h_max) : (H >= c.h_min || H <= c.h_max);
+    if (h_in && C >= c.c_min && C <= c.c_max && L >= c.l_min && L <= c.l_max)
+      return static_cast<uint8_t>(c.id);
   }
   return 0;
 }
@@ -63,7 +66,8 @@ uint8_t scalar_cell(const rvk_hcl_classes& cs, int Y, int U, int V) {
 void scalar_build(const rvk_hcl_classes& cs, int by, int bu, int bv, uint8_t* t) {
   const size_t n = size_t{1} << (by + bu + bv);
   for (size_t i = 0; i < n; ++i) {
-    const int yi = static_cast<int>(i >> (bu + bv)), ui = static_cast<int>((i >> bv) & ((1u << bu) - 1)),
+    const int yi = static_cast<int>(i >> (bu + bv)),
+              ui = static_cast<int>((i >> bv) & ((1u << bu) - 1)),
               vi = static_cast<int>(i & ((1u << bv) - 1));
     auto centre = [](int c, int b) { return (c << (8 - b)) + ((1 << (8 - b)) >> 1); };
     t[i] = scalar_cell(cs, centre(yi, by), centre(ui, bu), centre(vi, bv));
@@ -88,7 +92,8 @@ void bm_build(benchmark::State& st, int32_t isa, int bits, int threads) {
   rvk_hcl_classes_default(&cs);
   std::vector<uint8_t> t(size_t{1} << (3 * bits));
   for (auto _ : st) {
-    if (rvk_hcl_table_build(&cs, bits, bits, bits, threads, t.data(), t.size()) != RVK_OK) st.SkipWithError("build failed");
+    if (rvk_hcl_table_build(&cs, bits, bits, bits, threads, t.data(), t.size()) != RVK_OK)
+      st.SkipWithError("build failed");
     benchmark::ClobberMemory();
   }
   st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(t.size()));
@@ -125,7 +130,8 @@ void bm_apply(benchmark::State& st, int32_t isa, const Frame* f) {
   }();
   std::vector<uint8_t> src = f->yuyv, dst(static_cast<size_t>(f->width) * f->height);
   for (auto _ : st) {
-    rvk_hcl_apply(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, table.data(), table.size(), 6, 6, 6, dst.data(), f->width);
+    rvk_hcl_apply(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, table.data(),
+                  table.size(), 6, 6, 6, dst.data(), f->width);
     benchmark::ClobberMemory();
   }
   set_counters(st, *f);
@@ -135,7 +141,8 @@ void bm_planes(benchmark::State& st, const Frame* f) {
   const size_t n = static_cast<size_t>(f->width) * f->height;
   std::vector<uint8_t> src = f->yuyv, h(n), c(n), l(n);
   for (auto _ : st) {
-    rvk_hcl_planes(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, h.data(), f->width, c.data(), f->width, l.data(), f->width);
+    rvk_hcl_planes(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, h.data(),
+                   f->width, c.data(), f->width, l.data(), f->width);
     benchmark::ClobberMemory();
   }
   set_counters(st, *f);
@@ -150,7 +157,9 @@ void bm_split_all(benchmark::State& st, int32_t isa, const Frame* f) {
   const size_t n = static_cast<size_t>(f->width) * f->height;
   std::vector<uint8_t> src = f->yuyv, g(n), c(n), s(n), h(n);
   for (auto _ : st) {
-    rvk_yuv422_split(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, nullptr, g.data(), f->width, c.data(), f->width, s.data(), f->width, h.data(), f->width);
+    rvk_yuv422_split(src.data(), 2 * f->width, f->width, f->height, RVK_FORMAT_YUYV, nullptr,
+                     g.data(), f->width, c.data(), f->width, s.data(), f->width, h.data(),
+                     f->width);
     benchmark::ClobberMemory();
   }
   set_counters(st, *f);
@@ -168,34 +177,48 @@ void bm_memcpy(benchmark::State& st, const Frame* f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::pair<int32_t, const char*> isas[] = {
-      {RVK_ISA_PORTABLE, "portable"}, {RVK_ISA_SSSE3, "ssse3"}, {RVK_ISA_AVX2, "avx2"},
-      {RVK_ISA_AVX512, "avx512"}};
+  const std::pair<int32_t, const char*> isas[] = {{RVK_ISA_PORTABLE, "portable"},
+                                                  {RVK_ISA_SSSE3, "ssse3"},
+                                                  {RVK_ISA_AVX2, "avx2"},
+                                                  {RVK_ISA_AVX512, "avx512"}};
   for (int bits : {8, 6}) {
-    const std::string b = std::to_string(bits) + "-" + std::to_string(bits) + "-" + std::to_string(bits);
+    const std::string b =
+        std::to_string(bits) + "-" + std::to_string(bits) + "-" + std::to_string(bits);
     for (const auto& isa : isas)
       for (int threads : {1, 2})
-        benchmark::RegisterBenchmark(("hcl_build/" + std::string(isa.second) + "/" + b + "/" + std::to_string(threads) + "t").c_str(),
-                                     bm_build, isa.first, bits, threads)
-            ->UseRealTime()->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(
+            ("hcl_build/" + std::string(isa.second) + "/" + b + "/" + std::to_string(threads) + "t")
+                .c_str(),
+            bm_build, isa.first, bits, threads)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("hcl_build_scalar_reference/" + b).c_str(), bm_build_scalar, bits)
-        ->UseRealTime()->Unit(benchmark::kMillisecond);
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
   }
   for (const Frame& f : frames()) {
     const std::string size = std::to_string(f.width) + "x" + std::to_string(f.height);
     for (const auto& isa : isas)
-      benchmark::RegisterBenchmark(("hcl_apply/" + std::string(isa.second) + "/" + size).c_str(), bm_apply, isa.first, &f)
-          ->UseRealTime()->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("hcl_apply/" + std::string(isa.second) + "/" + size).c_str(),
+                                   bm_apply, isa.first, &f)
+          ->UseRealTime()
+          ->Unit(benchmark::kMicrosecond);
     for (const auto& isa : isas)
-      benchmark::RegisterBenchmark(("split_all/" + std::string(isa.second) + "/" + size).c_str(), bm_split_all, isa.first, &f)
-          ->UseRealTime()->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("split_all/" + std::string(isa.second) + "/" + size).c_str(),
+                                   bm_split_all, isa.first, &f)
+          ->UseRealTime()
+          ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("hcl_planes/portable/" + size).c_str(), bm_planes, &f)
-        ->UseRealTime()->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("memcpy/" + size).c_str(), bm_memcpy, &f)->UseRealTime()->Unit(benchmark::kMicrosecond);
+        ->UseRealTime()
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("memcpy/" + size).c_str(), bm_memcpy, &f)
+        ->UseRealTime()
+        ->Unit(benchmark::kMicrosecond);
   }
   rvk_bench::add_banner("hcl_apply", RVK_KERNEL_HCL_APPLY);
   uint32_t build_paths = 0;
-  for (int32_t isa : rvk_bench::kernel_isas(RVK_KERNEL_HCL_BUILD)) build_paths |= static_cast<uint32_t>(isa);
+  for (int32_t isa : rvk_bench::kernel_isas(RVK_KERNEL_HCL_BUILD))
+    build_paths |= static_cast<uint32_t>(isa);
   benchmark::AddCustomContext("rvk_hcl_build_paths", rvk_bench::isa_list(build_paths));
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -208,8 +208,7 @@ void register_all() {
 #endif
     }
     benchmark::RegisterBenchmark(("histogram_scratch/" + dims).c_str(), bm_histogram_scratch, &p);
-    benchmark::RegisterBenchmark(("otsu_plane_scratch/" + dims).c_str(), bm_otsu_plane_scratch,
-                                 &p);
+    benchmark::RegisterBenchmark(("otsu_plane_scratch/" + dims).c_str(), bm_otsu_plane_scratch, &p);
 #if defined(RVK_WITH_ORACLES)
     benchmark::RegisterBenchmark(("opencv_calcHist/" + dims).c_str(), bm_cv_calc_hist, &p);
     benchmark::RegisterBenchmark(("opencv_threshold_otsu/" + dims).c_str(), bm_cv_threshold_otsu,

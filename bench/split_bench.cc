@@ -74,10 +74,9 @@ void bm_split(benchmark::State& state, const Frame* f, Mode mode, int32_t isa, b
   if (cold) ring = std::make_unique<rvk_bench::ColdRing>(f->yuyv.data(), f->yuyv.size());
   for (auto _ : state) {
     const uint8_t* in = cold ? ring->next() : src.data();
-    const int32_t st = rvk_yuv422_split(in, 2 * w, w, h, RVK_FORMAT_YUYV, nullptr, gray.data(), w,
-                                        mode.cls ? cls.data() : nullptr, w,
-                                        mode.sat_hue ? sat.data() : nullptr, w,
-                                        mode.sat_hue ? hue.data() : nullptr, w);
+    const int32_t st = rvk_yuv422_split(
+        in, 2 * w, w, h, RVK_FORMAT_YUYV, nullptr, gray.data(), w, mode.cls ? cls.data() : nullptr,
+        w, mode.sat_hue ? sat.data() : nullptr, w, mode.sat_hue ? hue.data() : nullptr, w);
     if (st != RVK_OK) {
       state.SkipWithError(rvk_status_string(st));
       break;
@@ -131,12 +130,13 @@ std::string check_peers(const Frame& f) {
   const int32_t w = f.width, h = f.height;
   const size_t n = static_cast<size_t>(w) * h;
   std::vector<uint8_t> ours(n), yuv(n), ocv(n);
-  if (rvk_yuv422_split(f.yuyv.data(), 2 * w, w, h, RVK_FORMAT_YUYV, nullptr, ours.data(), w, nullptr, 0,
-                       nullptr, 0, nullptr, 0) != RVK_OK)
+  if (rvk_yuv422_split(f.yuyv.data(), 2 * w, w, h, RVK_FORMAT_YUYV, nullptr, ours.data(), w,
+                       nullptr, 0, nullptr, 0, nullptr, 0) != RVK_OK)
     return "rvk split failed";
   libyuv::YUY2ToY(f.yuyv.data(), 2 * w, yuv.data(), w, w, h);
   cv::Mat out(h, w, CV_8UC1, ocv.data());
-  cv::cvtColor(cv::Mat(h, w, CV_8UC2, const_cast<uint8_t*>(f.yuyv.data())), out, cv::COLOR_YUV2GRAY_YUY2);
+  cv::cvtColor(cv::Mat(h, w, CV_8UC2, const_cast<uint8_t*>(f.yuyv.data())), out,
+               cv::COLOR_YUV2GRAY_YUY2);
   if (ours != yuv) return "libyuv gray differs";
   if (ours != ocv) return "opencv gray differs";
   return "ok";
@@ -162,7 +162,8 @@ int main(int argc, char** argv) {
 #if defined(RVK_WITH_ORACLES)
   std::string checks;
   for (const Frame& f : fr)
-    checks += (checks.empty() ? "" : "; ") + rvk_bench::size_name(f.width, f.height) + ": " + check_peers(f);
+    checks += (checks.empty() ? "" : "; ") + rvk_bench::size_name(f.width, f.height) + ": " +
+              check_peers(f);
   rvk_bench::add_context("peer_gray_equals_rvk", checks);
   rvk_bench::add_context("opencv", std::string(CV_VERSION) + ", cv::setNumThreads(1)");
 #else
@@ -174,7 +175,8 @@ int main(int argc, char** argv) {
   if (std::find(isas.begin(), isas.end(), RVK_ISA_AVX512) == isas.end() &&
       (rvk_isas_supported() & static_cast<uint32_t>(RVK_ISA_AVX512))) {
     rvk_bench::ScopedIsa scoped(RVK_ISA_AVX512);
-    if (scoped.ok() && rvk_selected_isa(RVK_KERNEL_SPLIT) == RVK_ISA_AVX512) isas.push_back(RVK_ISA_AVX512);
+    if (scoped.ok() && rvk_selected_isa(RVK_KERNEL_SPLIT) == RVK_ISA_AVX512)
+      isas.push_back(RVK_ISA_AVX512);
   }
   for (const Frame& f : fr) {
     const std::string size = rvk_bench::size_name(f.width, f.height);
@@ -182,13 +184,14 @@ int main(int argc, char** argv) {
     for (const Mode& m : kModes)
       for (int32_t isa : isas)
         benchmark::RegisterBenchmark(
-            ("split/" + std::string(m.name) + "/" + rvk_isa_name(isa) + "/" + size).c_str(), bm_split, fp,
-            m, isa, false);
+            ("split/" + std::string(m.name) + "/" + rvk_isa_name(isa) + "/" + size).c_str(),
+            bm_split, fp, m, isa, false);
     benchmark::RegisterBenchmark(("memcpy/" + size).c_str(), bm_memcpy, fp, false);
     for (int32_t isa : isas)
       if (isa != RVK_ISA_PORTABLE)
-        benchmark::RegisterBenchmark(("split/all_cold/" + std::string(rvk_isa_name(isa)) + "/" + size).c_str(),
-                                     bm_split, fp, kAllFour, isa, true);
+        benchmark::RegisterBenchmark(
+            ("split/all_cold/" + std::string(rvk_isa_name(isa)) + "/" + size).c_str(), bm_split, fp,
+            kAllFour, isa, true);
     benchmark::RegisterBenchmark(("memcpy_cold/" + size).c_str(), bm_memcpy, fp, true);
 #if defined(RVK_WITH_ORACLES)
     benchmark::RegisterBenchmark(("libyuv_YUY2ToY/" + size).c_str(), bm_libyuv, fp);

@@ -9,7 +9,9 @@
 
 namespace {
 rvk_ball_table* table() { return rvk_fuzz::patterned_table(); }
-double value(rvk_fuzz::Input& in, double scale, double offset) { return rvk_fuzz::real_value(in, scale, offset); }
+double value(rvk_fuzz::Input& in, double scale, double offset) {
+  return rvk_fuzz::real_value(in, scale, offset);
+}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -46,18 +48,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (int model = 0; model < 2; ++model) {
     rvk_fuzz::Buffer batch(esize * (n > 0 ? n : 1)), single(esize);
     std::memcpy(batch.ptr(), &rsize, 4);
-    const int32_t sb = model == 0 ? rvk_ball_check_batch(gray.ptr(), ss, w, h, table(), c2, n, pp,
-                                                         reinterpret_cast<rvk_ball_check_result*>(batch.ptr()))
-                                  : rvk_ball_check_camera_batch(gray.ptr(), ss, w, h, table(), &cam, c3, n, pp,
-                                                                reinterpret_cast<rvk_ball_check_result*>(batch.ptr()));
+    const int32_t sb =
+        model == 0
+            ? rvk_ball_check_batch(gray.ptr(), ss, w, h, table(), c2, n, pp,
+                                   reinterpret_cast<rvk_ball_check_result*>(batch.ptr()))
+            : rvk_ball_check_camera_batch(gray.ptr(), ss, w, h, table(), &cam, c3, n, pp,
+                                          reinterpret_cast<rvk_ball_check_result*>(batch.ptr()));
     if (sb == RVK_OK && n > 0 && !bytes) __builtin_trap();
     for (int32_t k = 0; k < n; ++k) {
       std::memset(single.ptr(), 0, esize);
       std::memcpy(single.ptr(), &rsize, 4);
       auto* r = reinterpret_cast<rvk_ball_check_result*>(single.ptr());
-      const int32_t s1 = model == 0 ? rvk_ball_check(gray.ptr(), ss, w, h, table(), &c2[k], pp, r)
-                                    : rvk_ball_check_camera(gray.ptr(), ss, w, h, table(), &cam, &c3[k], pp, r);
-      if (sb == RVK_OK && (s1 != RVK_OK || std::memcmp(single.ptr() + 4, batch.ptr() + k * esize + 4, esize - 4) != 0))
+      const int32_t s1 =
+          model == 0 ? rvk_ball_check(gray.ptr(), ss, w, h, table(), &c2[k], pp, r)
+                     : rvk_ball_check_camera(gray.ptr(), ss, w, h, table(), &cam, &c3[k], pp, r);
+      if (sb == RVK_OK &&
+          (s1 != RVK_OK ||
+           std::memcmp(single.ptr() + 4, batch.ptr() + k * esize + 4, esize - 4) != 0))
         __builtin_trap();
       if (s1 == RVK_OK && esize >= 8 && (r->verdict < 0 || r->verdict > 4)) __builtin_trap();
     }

@@ -24,8 +24,8 @@ namespace {
 using rvk_fuzz::Input;
 using rvk_fuzz::real_value;
 
-#define CHECK(c) \
-  do {           \
+#define CHECK(c)                \
+  do {                          \
     if (!(c)) __builtin_trap(); \
   } while (0)
 
@@ -42,7 +42,8 @@ struct Guarded {
   static constexpr size_t kPad = 32;
   std::vector<uint8_t> v, before;
   size_t n, off;
-  Guarded(size_t bytes, size_t mis, uint8_t seed) : v(2 * kPad + mis + bytes), n(bytes), off(kPad + mis) {
+  Guarded(size_t bytes, size_t mis, uint8_t seed)
+      : v(2 * kPad + mis + bytes), n(bytes), off(kPad + mis) {
     for (size_t i = 0; i < v.size() && i < 256; ++i) v[i] = static_cast<uint8_t>(i * 167 + seed);
     for (size_t i = 256; i < v.size(); i += 256)  // the pattern repeats every 256 bytes
       std::memcpy(v.data() + i, v.data(), v.size() - i < 256 ? v.size() - i : 256);
@@ -81,7 +82,8 @@ struct Src {
     const size_t mis = (mode & 1) ? (mode >> 1) % 16 : 0;
     bytes = wanted ? rvk_fuzz::plane_bytes(w, h, stride, bpp) : 0;
     if (bytes > max_bytes) bytes = 0;
-    const bool valid = w > 0 && h > 0 && stride >= int64_t(w) * bpp && !rvk_fuzz::plane_impossible(w, h, stride, bpp);
+    const bool valid = w > 0 && h > 0 && stride >= int64_t(w) * bpp &&
+                       !rvk_fuzz::plane_impossible(w, h, stride, bpp);
     if (!wanted || (valid && !bytes)) return;
     mem.resize(mis + (bytes ? bytes : 64));
     p = mem.data() + mis;
@@ -96,7 +98,8 @@ struct Src {
       case 1: std::memset(p, in.take<uint8_t>(), bytes); break;
       case 2: {  // extreme bytes (CNS 0 / 255 are the largest gradients)
         static const uint8_t kEx[8] = {0, 255, 128, 1, 254, 127, 129, 0};
-        for (size_t i = 0; i < bytes; ++i) p[i] = kEx[(in.remaining() ? in.take<uint8_t>() : i * 7 + i / 5) % 8];
+        for (size_t i = 0; i < bytes; ++i)
+          p[i] = kEx[(in.remaining() ? in.take<uint8_t>() : i * 7 + i / 5) % 8];
         break;
       }
       default:  // flat with a few random bytes
@@ -132,7 +135,8 @@ template <class T>
 T effective(const T& defaults, const T* user) {
   T e = defaults;
   if (user && params_size_ok<T>(user->struct_size))
-    std::memcpy(reinterpret_cast<uint8_t*>(&e) + 4, reinterpret_cast<const uint8_t*>(user) + 4, user->struct_size - 4);
+    std::memcpy(reinterpret_cast<uint8_t*>(&e) + 4, reinterpret_cast<const uint8_t*>(user) + 4,
+                user->struct_size - 4);
   return e;
 }
 
@@ -150,7 +154,9 @@ T check_default(Input& in, F fn) {
   const int32_t st = fn(reinterpret_cast<T*>(g.ptr()));
   CHECK((st == RVK_OK) == params_size_ok<T>(size));
   if (st != RVK_OK) CHECK(st == RVK_ERR_BAD_STRUCT_SIZE && g.untouched());
-  else CHECK(g.only_range(4, size) && std::memcmp(g.ptr() + 4, reinterpret_cast<uint8_t*>(&full) + 4, size - 4) == 0);
+  else
+    CHECK(g.only_range(4, size) &&
+          std::memcmp(g.ptr() + 4, reinterpret_cast<uint8_t*>(&full) + 4, size - 4) == 0);
   CHECK(fn(nullptr) == RVK_ERR_NULL_POINTER);
   return full;
 }
@@ -159,15 +165,18 @@ T check_default(Input& in, F fn) {
 
 bool fit_valid(const rvk_ball_fit_candidate& c) {
   const int32_t M = RVK_BALL_FIT_MAX_COORD;
-  return c.x >= -M && c.x <= M && c.y >= -M && c.y <= M && c.radius_min >= 2 && c.radius_min <= c.radius_max &&
-         c.radius_max <= 512 && c.half_window >= 0 && c.half_window <= 255;
+  return c.x >= -M && c.x <= M && c.y >= -M && c.y <= M && c.radius_min >= 2 &&
+         c.radius_min <= c.radius_max && c.radius_max <= 512 && c.half_window >= 0 &&
+         c.half_window <= 255;
 }
 int64_t fit_grid(const rvk_ball_fit_candidate& c) {
   const int64_t n = 2 * int64_t{c.half_window} + 1;
   return (int64_t{c.radius_max} - c.radius_min + 1) * n * n;
 }
 int64_t points(int32_t r) { return r < 6 ? 16 : (r < 12 ? 32 : 64); }
-int64_t fit_cost(const rvk_ball_fit_candidate& c) { return fit_valid(c) ? fit_grid(c) * points(c.radius_max) : 0; }
+int64_t fit_cost(const rvk_ball_fit_candidate& c) {
+  return fit_valid(c) ? fit_grid(c) * points(c.radius_max) : 0;
+}
 // Shrinks a valid candidate's window, then its radius range, until its search fits the budget.
 void bound(rvk_ball_fit_candidate* c) {
   while (fit_cost(*c) > kBudget && c->half_window > 0) c->half_window /= 2;
@@ -198,7 +207,6 @@ rvk_ball_fit_candidate fit_candidate(Input& in, int32_t w, int32_t h) {
   return c;
 }
 
-
 // A caller's buffer argument for `need` units of `unit` bytes (an accepting call writes exactly
 // `need`): NULL, or `claim` units declared (exact, too small, larger, any int64) over
 // min(claim, cap) units of memory, `mis` bytes off alignment.
@@ -215,8 +223,10 @@ struct Claimed {
     }
   }
   Claimed(bool null_, int64_t claim_, int64_t cap, size_t unit, size_t mis, uint8_t seed)
-      : null(null_), claim(claim_),
-        g(null_ ? 0 : unit * static_cast<size_t>(claim_ < 0 ? 0 : (claim_ < cap ? claim_ : cap)), mis, seed) {}
+      : null(null_),
+        claim(claim_),
+        g(null_ ? 0 : unit * static_cast<size_t>(claim_ < 0 ? 0 : (claim_ < cap ? claim_ : cap)),
+          mis, seed) {}
   void* ptr() { return null ? nullptr : g.ptr(); }
   uint16_t* grid() { return static_cast<uint16_t*>(ptr()); }
   uint16_t at(int64_t i) const {
@@ -255,16 +265,19 @@ R read(const Guarded& g, size_t at = 0) {
   return r;
 }
 
-bool near16(int32_t v16, int32_t v) { return v16 - 16 * int64_t{v} >= -8 && v16 - 16 * int64_t{v} <= 8; }
+bool near16(int32_t v16, int32_t v) {
+  return v16 - 16 * int64_t{v} >= -8 && v16 - 16 * int64_t{v} <= 8;
+}
 
-rvk_ball_fit_result full_fit(const Src& cns, int64_t cs, int32_t w, int32_t h, const rvk_ball_fit_candidate& c,
-                             uint16_t* grid, int64_t need) {
+rvk_ball_fit_result full_fit(const Src& cns, int64_t cs, int32_t w, int32_t h,
+                             const rvk_ball_fit_candidate& c, uint16_t* grid, int64_t need) {
   rvk_ball_fit_result r;
   r.struct_size = sizeof r;
   CHECK(rvk_ball_fit(cns.p, cs, w, h, &c, &r, grid, need) == RVK_OK);
-  CHECK(r.response >= 0 && r.response <= 65535 && r.radius >= c.radius_min && r.radius <= c.radius_max &&
-        r.x >= c.x - c.half_window && r.x <= c.x + c.half_window && r.y >= c.y - c.half_window &&
-        r.y <= c.y + c.half_window && near16(r.x16, r.x) && near16(r.y16, r.y) && near16(r.radius16, r.radius));
+  CHECK(r.response >= 0 && r.response <= 65535 && r.radius >= c.radius_min &&
+        r.radius <= c.radius_max && r.x >= c.x - c.half_window && r.x <= c.x + c.half_window &&
+        r.y >= c.y - c.half_window && r.y <= c.y + c.half_window && near16(r.x16, r.x) &&
+        near16(r.y16, r.y) && near16(r.radius16, r.radius));
   return r;
 }
 
@@ -302,19 +315,24 @@ void fuzz_circle_fit(Input& in) {
   Guarded res(esize, 0, seed ^ 1);
   std::memcpy(res.ptr(), &rsize, 4);
   res.snap();
-  st = rvk_ball_fit(cns.p, cs, w, h, &c[0], reinterpret_cast<rvk_ball_fit_result*>(res.ptr()), grid.grid(), grid.claim);
+  st = rvk_ball_fit(cns.p, cs, w, h, &c[0], reinterpret_cast<rvk_ball_fit_result*>(res.ptr()),
+                    grid.grid(), grid.claim);
   const bool size_ok = result_size_ok(rsize, sizeof(rvk_ball_fit_result));
-  CHECK((st == RVK_OK) == (cns.real() && fit_valid(c[0]) && size_ok && (grid.null || grid.claim >= need)));
+  CHECK((st == RVK_OK) ==
+        (cns.real() && fit_valid(c[0]) && size_ok && (grid.null || grid.claim >= need)));
   if (st != RVK_OK) {
     CHECK(res.untouched() && grid.g.untouched());
   } else {
     CHECK(res.only_range(4, rsize) && grid.g.only_range(0, 2 * need));
-    const rvk_ball_fit_result full = full_fit(cns, cs, w, h, c[0], nullptr, 0);  // the no-grid search
+    const rvk_ball_fit_result full =
+        full_fit(cns, cs, w, h, c[0], nullptr, 0);  // the no-grid search
     CHECK(std::memcmp(res.ptr() + 4, reinterpret_cast<const uint8_t*>(&full) + 4, rsize - 4) == 0);
     const int64_t S = c[0].half_window, nn = 2 * S + 1;
     if (!grid.null)
-      check_grid_best(grid, need, ((full.radius - c[0].radius_min) * nn + full.y - c[0].y + S) * nn + full.x - c[0].x + S,
-                      full.response);
+      check_grid_best(
+          grid, need,
+          ((full.radius - c[0].radius_min) * nn + full.y - c[0].y + S) * nn + full.x - c[0].x + S,
+          full.response);
     on_other_isa([&] {
       Claimed other = exact_grid(need, seed);
       const rvk_ball_fit_result o = full_fit(cns, cs, w, h, c[0], other.grid(), need);
@@ -331,7 +349,8 @@ void fuzz_circle_fit(Input& in) {
                           null_r ? nullptr : reinterpret_cast<rvk_ball_fit_result*>(batch.ptr()));
   bool all = true;
   for (int32_t k = 0; k < n; ++k) all &= fit_valid(c[k]);
-  CHECK((st == RVK_OK) == (cns.real() && n >= 0 && (n == 0 || (!null_c && !null_r && size_ok && all))));
+  CHECK((st == RVK_OK) ==
+        (cns.real() && n >= 0 && (n == 0 || (!null_c && !null_r && size_ok && all))));
   if (st != RVK_OK) {
     CHECK(batch.untouched());
     return;
@@ -339,7 +358,8 @@ void fuzz_circle_fit(Input& in) {
   CHECK(only_elements(batch, n, esize, rsize));
   for (int32_t k = 0; k < n; ++k) {
     const rvk_ball_fit_result one = full_fit(cns, cs, w, h, c[k], nullptr, 0);
-    CHECK(std::memcmp(batch.ptr() + k * esize + 4, reinterpret_cast<const uint8_t*>(&one) + 4, rsize - 4) == 0);
+    CHECK(std::memcmp(batch.ptr() + k * esize + 4, reinterpret_cast<const uint8_t*>(&one) + 4,
+                      rsize - 4) == 0);
   }
 }
 
@@ -350,7 +370,8 @@ int64_t contour_q(const Src& cns, int64_t cs, int32_t w, int32_t h, const std::v
                   const std::vector<int8_t>& nrm, int32_t count, int64_t px, int64_t py) {
   int64_t R = 0, D = 0;
   for (int32_t k = 0; k < count; ++k) {
-    const int64_t x = px + off[2 * k], y = py + off[2 * k + 1], nx = nrm[2 * k], ny = nrm[2 * k + 1];
+    const int64_t x = px + off[2 * k], y = py + off[2 * k + 1], nx = nrm[2 * k],
+                  ny = nrm[2 * k + 1];
     D += (nx * nx + ny * ny) / 4;
     if (x < 0 || y < 0 || x >= w || y >= h) continue;
     const uint8_t* p = cns.p + y * cs + 2 * x;
@@ -367,13 +388,14 @@ void fuzz_contour_fit(Input& in) {
   const uint8_t mode = in.take<uint8_t>();
   const Src cns(in, w, h, cs, 2, !(mode & 1), kMaxPlane);
   const int32_t count = (mode & 2) ? in.take<int16_t>() % 4200 : 1 + in.take<uint8_t>() % 48;
-  const int32_t n = count < 0 ? 0 : (count > RVK_CONTOUR_MAX_POINTS ? RVK_CONTOUR_MAX_POINTS : count);
+  const int32_t n =
+      count < 0 ? 0 : (count > RVK_CONTOUR_MAX_POINTS ? RVK_CONTOUR_MAX_POINTS : count);
   // Exactly n points (one dummy point when there are none: the library must not read it).
   std::vector<int16_t> off(2 * (n ? n : 1));
   std::vector<int8_t> nrm(2 * (n ? n : 1));
   const uint8_t pm = in.take<uint8_t>();
   static const int8_t kExtreme[9][2] = {{-128, 0}, {0, -128}, {64, 64}, {-64, -64}, {64, -64},
-                                        {-64, 64}, {127, 1}, {0, 0}, {1, 1}};
+                                        {-64, 64}, {127, 1},  {0, 0},   {1, 1}};
   bool normals_ok = true;
   int64_t D = 0;
   for (int32_t k = 0; k < n; ++k) {
@@ -412,14 +434,16 @@ void fuzz_contour_fit(Input& in) {
   std::memcpy(res.ptr(), &rsize, 4);
   res.snap();
   auto call = [&](uint8_t* r, uint16_t* g, int64_t claim) {
-    return rvk_contour_fit(cns.p, cs, w, h, null_o ? nullptr : off.data(), null_n ? nullptr : nrm.data(), count, x0,
-                           y0, S, reinterpret_cast<rvk_ball_fit_result*>(r), g, claim);
+    return rvk_contour_fit(cns.p, cs, w, h, null_o ? nullptr : off.data(),
+                           null_n ? nullptr : nrm.data(), count, x0, y0, S,
+                           reinterpret_cast<rvk_ball_fit_result*>(r), g, claim);
   };
   const int32_t st = call(res.ptr(), grid.grid(), grid.claim);
   const int32_t M = RVK_BALL_FIT_MAX_COORD;
-  CHECK((st == RVK_OK) == (cns.real() && !null_o && !null_n && count >= 1 && count <= RVK_CONTOUR_MAX_POINTS &&
-                           normals_ok && D >= 1 && s_ok && x0 >= -M && x0 <= M && y0 >= -M && y0 <= M &&
-                           result_size_ok(rsize, sizeof(rvk_ball_fit_result)) && (grid.null || grid.claim >= need)));
+  CHECK((st == RVK_OK) ==
+        (cns.real() && !null_o && !null_n && count >= 1 && count <= RVK_CONTOUR_MAX_POINTS &&
+         normals_ok && D >= 1 && s_ok && x0 >= -M && x0 <= M && y0 >= -M && y0 <= M &&
+         result_size_ok(rsize, sizeof(rvk_ball_fit_result)) && (grid.null || grid.claim >= need)));
   if (st != RVK_OK) {
     CHECK(res.untouched() && grid.g.untouched());
     return;
@@ -429,8 +453,9 @@ void fuzz_contour_fit(Input& in) {
     rvk_ball_fit_result r;
     r.struct_size = sizeof r;
     CHECK(call(reinterpret_cast<uint8_t*>(&r), g, need) == RVK_OK);
-    CHECK(r.radius == 0 && r.radius16 == 0 && r.x >= x0 - S && r.x <= x0 + S && r.y >= y0 - S && r.y <= y0 + S &&
-          near16(r.x16, r.x) && near16(r.y16, r.y) && r.response == contour_q(cns, cs, w, h, off, nrm, n, r.x, r.y));
+    CHECK(r.radius == 0 && r.radius16 == 0 && r.x >= x0 - S && r.x <= x0 + S && r.y >= y0 - S &&
+          r.y <= y0 + S && near16(r.x16, r.x) && near16(r.y16, r.y) &&
+          r.response == contour_q(cns, cs, w, h, off, nrm, n, r.x, r.y));
     return r;
   };
   const rvk_ball_fit_result full = full_call(nullptr);
@@ -461,8 +486,8 @@ void fuzz_camera_fit(Input& in) {
       check_default<rvk_ball_fit_camera_params>(in, rvk_ball_fit_camera_params_default);
   CHECK(def.half_window == 4 && def.step_min == -3 && def.step_max == 3);
   const rvk_camera cam = rvk_fuzz::camera(in, mode & 2, mode & 4);
-  const rvk_ball_candidate_3d c{real_value(in, 1, 0), real_value(in, 0.6, 0.2), real_value(in, 3, 3.2),
-                                real_value(in, 0.1, 0.1)};
+  const rvk_ball_candidate_3d c{real_value(in, 1, 0), real_value(in, 0.6, 0.2),
+                                real_value(in, 3, 3.2), real_value(in, 0.1, 0.1)};
   rvk_ball_fit_camera_params p = def;
   const uint8_t pm = in.take<uint8_t>();
   if (pm & 1) {
@@ -484,7 +509,8 @@ void fuzz_camera_fit(Input& in) {
   // Bound the search (only fields inside the caller's struct can shrink; the defaults are small).
   while (e_ok() && cells() * 64 > kBudget && pp && p.struct_size >= 8 && e.half_window > 0)
     e.half_window = p.half_window /= 2;
-  if (e_ok() && cells() * 64 > kBudget && pp && p.struct_size >= 16) e.step_max = p.step_max = p.step_min;
+  if (e_ok() && cells() * 64 > kBudget && pp && p.struct_size >= 16)
+    e.step_max = p.step_max = p.step_min;
   const int64_t need = e_ok() ? cells() : 4;
   const uint32_t rsize = pick_size<rvk_ball_fit_result>(in, mode & 16);
   const uint8_t seed = in.take<uint8_t>();
@@ -505,9 +531,11 @@ void fuzz_camera_fit(Input& in) {
     return;
   }
   // Accepted: at least every simple rule holds.
-  CHECK(cns.real() && !null_cam && cam.struct_size == sizeof cam && (!pp || params_size_ok<rvk_ball_fit_camera_params>(p.struct_size)) &&
-        result_size_ok(rsize, sizeof(rvk_ball_fit_result)) && std::isfinite(c.x) && std::isfinite(c.y) &&
-        std::isfinite(c.radius) && c.radius > 0 && c.z > c.radius && e_ok() && (grid.null || grid.claim >= need));
+  CHECK(cns.real() && !null_cam && cam.struct_size == sizeof cam &&
+        (!pp || params_size_ok<rvk_ball_fit_camera_params>(p.struct_size)) &&
+        result_size_ok(rsize, sizeof(rvk_ball_fit_result)) && std::isfinite(c.x) &&
+        std::isfinite(c.y) && std::isfinite(c.radius) && c.radius > 0 && c.z > c.radius && e_ok() &&
+        (grid.null || grid.claim >= need));
   CHECK(res.only_range(4, rsize) && grid.g.only_range(0, 2 * need));
   const int64_t nn = 2 * int64_t{e.half_window} + 1;
   auto full_call = [&](uint16_t* g) {
@@ -515,9 +543,9 @@ void fuzz_camera_fit(Input& in) {
     r.struct_size = sizeof r;
     CHECK(call(reinterpret_cast<uint8_t*>(&r), g, need) == RVK_OK);
     const bool edge = r.radius == e.step_min || r.radius == e.step_max;
-    CHECK(r.response >= 0 && r.response <= 65535 && r.radius >= e.step_min && r.radius <= e.step_max &&
-          near16(r.x16, r.x) && near16(r.y16, r.y) && near16(r.radius16, r.radius) &&
-          (!edge || r.radius16 == 16 * r.radius));
+    CHECK(r.response >= 0 && r.response <= 65535 && r.radius >= e.step_min &&
+          r.radius <= e.step_max && near16(r.x16, r.x) && near16(r.y16, r.y) &&
+          near16(r.radius16, r.radius) && (!edge || r.radius16 == 16 * r.radius));
     return r;
   };
   const rvk_ball_fit_result full = full_call(nullptr);
@@ -544,10 +572,12 @@ int32_t field(Input& in, int32_t lo, int32_t hi) {
 }
 
 bool detect_params_ok(const rvk_ball_detect_params& p) {
-  return p.cns_min_contrast >= 0 && p.cns_min_contrast <= 255 && p.window_percent >= 0 && p.window_percent <= 200 &&
-         p.max_half_window >= 0 && p.max_half_window <= 255 && p.radius_percent >= 0 && p.radius_percent <= 90 &&
-         p.min_response >= 0 && p.min_response <= 65536 && p.recheck_steps >= 0 && p.recheck_steps <= 8 &&
-         p.reserved == 0 && p.brightness_bonus >= 0 && p.brightness_bonus <= 1000 && std::isfinite(p.check_min_contrast);
+  return p.cns_min_contrast >= 0 && p.cns_min_contrast <= 255 && p.window_percent >= 0 &&
+         p.window_percent <= 200 && p.max_half_window >= 0 && p.max_half_window <= 255 &&
+         p.radius_percent >= 0 && p.radius_percent <= 90 && p.min_response >= 0 &&
+         p.min_response <= 65536 && p.recheck_steps >= 0 && p.recheck_steps <= 8 &&
+         p.reserved == 0 && p.brightness_bonus >= 0 && p.brightness_bonus <= 1000 &&
+         std::isfinite(p.check_min_contrast);
 }
 
 bool candidate_ok(const rvk_ball_candidate& c) {
@@ -568,18 +598,24 @@ struct Detect {
     std::vector<uint8_t> scratch(static_cast<size_t>(need));
     rvk_ball_detect_result r;
     r.struct_size = sizeof r;
-    CHECK(rvk_ball_detect(gray.p, gs, w, h, rvk_fuzz::patterned_table(), &c, pp, scratch.data(), need, &r) == RVK_OK);
-    CHECK(r.verdict >= 0 && r.verdict <= RVK_BALL_REJECT_WEAK_FIT && r.response >= 0 && r.response <= 65535);
+    CHECK(rvk_ball_detect(gray.p, gs, w, h, rvk_fuzz::patterned_table(), &c, pp, scratch.data(),
+                          need, &r) == RVK_OK);
+    CHECK(r.verdict >= 0 && r.verdict <= RVK_BALL_REJECT_WEAK_FIT && r.response >= 0 &&
+          r.response <= 65535);
     if (r.verdict == RVK_BALL_REJECT_WEAK_FIT) {
-      CHECK(r.response < e.min_response && r.check_index == -1 && r.threshold == -1 && r.mean_dark == -1 &&
-            r.mean_bright == -1 && r.pattern == 0 && r.cx == 0 && r.cy == 0 && r.checked_radius == 0);
+      CHECK(r.response < e.min_response && r.check_index == -1 && r.threshold == -1 &&
+            r.mean_dark == -1 && r.mean_bright == -1 && r.pattern == 0 && r.cx == 0 && r.cy == 0 &&
+            r.checked_radius == 0);
     } else {
-      CHECK(r.response >= e.min_response && r.check_index >= 0 && r.check_index <= 5 * e.recheck_steps);
+      CHECK(r.response >= e.min_response && r.check_index >= 0 &&
+            r.check_index <= 5 * e.recheck_steps);
       if (r.verdict != RVK_BALL_ACCEPTED || r.check_index == 0)
-        CHECK(r.check_index == 0 && r.cx == r.x16 / 16.0 && r.cy == r.y16 / 16.0 && r.checked_radius == r.radius16 / 16.0);
+        CHECK(r.check_index == 0 && r.cx == r.x16 / 16.0 && r.cy == r.y16 / 16.0 &&
+              r.checked_radius == r.radius16 / 16.0);
       if (r.verdict == RVK_BALL_ACCEPTED) {
         int32_t found = 0;
-        CHECK(rvk_ball_table_contains(rvk_fuzz::patterned_table(), r.pattern, &found) == RVK_OK && found == 1);
+        CHECK(rvk_ball_table_contains(rvk_fuzz::patterned_table(), r.pattern, &found) == RVK_OK &&
+              found == 1);
       }
     }
     // The fit fields are rvk_ball_fit of the planned candidate on the CNS left in the scratch.
@@ -596,7 +632,8 @@ struct Detect {
   bool scratch_only(const Claimed& s, const rvk_rect* rects, int32_t n) const {
     return s.g.only([&](size_t i) {
       if (static_cast<int64_t>(i) >= need) return false;
-      const int64_t y = static_cast<int64_t>(i) / (2 * int64_t{w}), x = static_cast<int64_t>(i) % (2 * int64_t{w}) / 2;
+      const int64_t y = static_cast<int64_t>(i) / (2 * int64_t{w}),
+                    x = static_cast<int64_t>(i) % (2 * int64_t{w}) / 2;
       for (int32_t k = 0; k < n; ++k)
         if (x >= rects[k].x && x < int64_t{rects[k].x} + rects[k].width && y >= rects[k].y &&
             y < int64_t{rects[k].y} + rects[k].height)
@@ -611,7 +648,8 @@ void fuzz_detect(Input& in) {
   const int64_t gs = in.stride(w);
   const uint8_t mode = in.take<uint8_t>();
   const Src gray(in, w, h, gs, 1, !(mode & 1), kMaxPlane / 8);
-  const rvk_ball_detect_params def = check_default<rvk_ball_detect_params>(in, rvk_ball_detect_params_default);
+  const rvk_ball_detect_params def =
+      check_default<rvk_ball_detect_params>(in, rvk_ball_detect_params_default);
   const uint8_t seed = in.take<uint8_t>();
   {  // rvk_ball_detect_scratch_bytes
     const int32_t sw = in.size(), sh = in.size();
@@ -638,10 +676,12 @@ void fuzz_detect(Input& in) {
   if (pm & 2) p.struct_size = in.take<uint8_t>();
   const rvk_ball_detect_params* pp = (pm & 4) ? nullptr : &p;
   const rvk_ball_detect_params e = effective(def, pp);
-  const bool params_ok = (!pp || params_size_ok<rvk_ball_detect_params>(p.struct_size)) && detect_params_ok(e);
+  const bool params_ok =
+      (!pp || params_size_ok<rvk_ball_detect_params>(p.struct_size)) && detect_params_ok(e);
   constexpr int kMax = 3;
   rvk_ball_candidate c[kMax];
-  for (rvk_ball_candidate& x : c) x = {real_value(in, 200, w / 2), real_value(in, 200, h / 2), real_value(in, 15, 12)};
+  for (rvk_ball_candidate& x : c)
+    x = {real_value(in, 200, w / 2), real_value(in, 200, h / 2), real_value(in, 15, 12)};
   const int32_t count = (pm & 8) ? in.take<int8_t>() : in.take<uint8_t>() % (kMax + 1);
   const int32_t n = count > kMax ? kMax : count;
 
@@ -651,21 +691,25 @@ void fuzz_detect(Input& in) {
     const uint8_t om = in.take<uint8_t>();
     Guarded fit(sizeof(rvk_ball_fit_candidate), 0, seed ^ 5), rect(sizeof(rvk_rect), 0, seed ^ 6);
     const bool nf = om & 1, nr = om & 2;
-    int32_t st = rvk_ball_detect_plan(&c[k], pp, nf ? nullptr : reinterpret_cast<rvk_ball_fit_candidate*>(fit.ptr()),
-                                      nr ? nullptr : reinterpret_cast<rvk_rect*>(rect.ptr()));
+    int32_t st = rvk_ball_detect_plan(
+        &c[k], pp, nf ? nullptr : reinterpret_cast<rvk_ball_fit_candidate*>(fit.ptr()),
+        nr ? nullptr : reinterpret_cast<rvk_rect*>(rect.ptr()));
     if (nf && nr) CHECK(st == RVK_ERR_NO_OUTPUT);
     else CHECK((st == RVK_OK) == (params_ok && candidate_ok(c[k])));
     if (st != RVK_OK) CHECK(fit.untouched() && rect.untouched());
-    else CHECK(fit.only_range(0, nf ? 0 : sizeof(rvk_ball_fit_candidate)) && rect.only_range(0, nr ? 0 : sizeof(rvk_rect)));
+    else
+      CHECK(fit.only_range(0, nf ? 0 : sizeof(rvk_ball_fit_candidate)) &&
+            rect.only_range(0, nr ? 0 : sizeof(rvk_rect)));
     rvk_ball_fit_candidate fc;
     rvk_rect r;
     if (rvk_ball_detect_plan(&c[k], pp, &fc, &r) != RVK_OK) continue;
     if (!nf) CHECK(std::memcmp(fit.ptr(), &fc, sizeof fc) == 0);
     if (!nr) CHECK(std::memcmp(rect.ptr(), &r, sizeof r) == 0);
     const int32_t reach = fc.half_window + 1 + fc.radius_max;
-    CHECK(fit_valid(fc) && fc.half_window <= e.max_half_window && fc.x == std::floor(c[k].cx + 0.5) &&
-          fc.y == std::floor(c[k].cy + 0.5) && r.x == fc.x - reach && r.y == fc.y - reach &&
-          r.width == 2 * reach + 16 && r.height == 2 * reach + 1);
+    CHECK(fit_valid(fc) && fc.half_window <= e.max_half_window &&
+          fc.x == std::floor(c[k].cx + 0.5) && fc.y == std::floor(c[k].cy + 0.5) &&
+          r.x == fc.x - reach && r.y == fc.y - reach && r.width == 2 * reach + 16 &&
+          r.height == 2 * reach + 1);
     while (fit_cost(fc) > kBudget) {  // halve the radius guess until the search fits
       c[k].radius *= 0.5;
       CHECK(rvk_ball_detect_plan(&c[k], pp, &fc, &r) == RVK_OK);
@@ -694,15 +738,19 @@ void fuzz_detect(Input& in) {
     std::memcpy(res.ptr(), &rsize, 4);
     res.snap();
     auto* r = reinterpret_cast<rvk_ball_detect_result*>(res.ptr());
-    CHECK(rvk_ball_detect(gray.p, gs, w, h, nullptr, &c[0], pp, s.ptr(), claim, r) == RVK_ERR_NULL_POINTER);
-    const int32_t st = rvk_ball_detect(gray.p, gs, w, h, table, null_c ? nullptr : &c[0], pp, s.ptr(), claim, r);
-    CHECK((st == RVK_OK) == (gray.real() && !null_c && !null_s && claim >= need && params_ok && candidate_ok(c[0]) && size_ok));
+    CHECK(rvk_ball_detect(gray.p, gs, w, h, nullptr, &c[0], pp, s.ptr(), claim, r) ==
+          RVK_ERR_NULL_POINTER);
+    const int32_t st =
+        rvk_ball_detect(gray.p, gs, w, h, table, null_c ? nullptr : &c[0], pp, s.ptr(), claim, r);
+    CHECK((st == RVK_OK) == (gray.real() && !null_c && !null_s && claim >= need && params_ok &&
+                             candidate_ok(c[0]) && size_ok));
     if (st != RVK_OK) {
       CHECK(res.untouched() && s.g.untouched());
     } else {
       CHECK(res.only_range(4, rsize) && d.scratch_only(s, rects, 1));
       const rvk_ball_detect_result full = d.full(c[0]);
-      CHECK(std::memcmp(res.ptr() + 4, reinterpret_cast<const uint8_t*>(&full) + 4, rsize - 4) == 0);
+      CHECK(std::memcmp(res.ptr() + 4, reinterpret_cast<const uint8_t*>(&full) + 4, rsize - 4) ==
+            0);
       on_other_isa([&] {
         const rvk_ball_detect_result o = d.full(c[0]);
         CHECK(std::memcmp(&o, &full, sizeof o) == 0);
@@ -714,8 +762,9 @@ void fuzz_detect(Input& in) {
   Guarded batch(esize * (n > 0 ? n : 1), 0, seed ^ 10);
   std::memcpy(batch.ptr(), &rsize, 4);
   batch.snap();
-  const int32_t st = rvk_ball_detect_batch(gray.p, gs, w, h, table, null_c ? nullptr : c, n, pp, s.ptr(), claim,
-                                           null_r ? nullptr : reinterpret_cast<rvk_ball_detect_result*>(batch.ptr()));
+  const int32_t st = rvk_ball_detect_batch(
+      gray.p, gs, w, h, table, null_c ? nullptr : c, n, pp, s.ptr(), claim,
+      null_r ? nullptr : reinterpret_cast<rvk_ball_detect_result*>(batch.ptr()));
   bool all = true;
   for (int32_t k = 0; k < n; ++k) all &= candidate_ok(c[k]);
   CHECK((st == RVK_OK) == (gray.real() && !null_s && claim >= need && params_ok && n >= 0 &&
@@ -727,7 +776,8 @@ void fuzz_detect(Input& in) {
   CHECK(only_elements(batch, n, esize, rsize) && d.scratch_only(s, rects, n));
   for (int32_t k = 0; k < n && k < 2; ++k) {
     const rvk_ball_detect_result one = d.full(c[k]);
-    CHECK(std::memcmp(batch.ptr() + k * esize + 4, reinterpret_cast<const uint8_t*>(&one) + 4, rsize - 4) == 0);
+    CHECK(std::memcmp(batch.ptr() + k * esize + 4, reinterpret_cast<const uint8_t*>(&one) + 4,
+                      rsize - 4) == 0);
   }
 }
 

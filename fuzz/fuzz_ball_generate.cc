@@ -28,7 +28,8 @@ double rotations(const rvk_ball_grid& g) {
   const double* ax[3] = {&g.a_min_deg, &g.b_min_deg, &g.c_min_deg};
   double total = 1.0 + (g.blur_count > 0 ? g.blur_count : 0);
   for (const double* a : ax) {
-    if (!(a[2] > 0) || !std::isfinite(a[0]) || !std::isfinite(a[1]) || !(a[0] <= a[1])) return 1e300;
+    if (!(a[2] > 0) || !std::isfinite(a[0]) || !std::isfinite(a[1]) || !(a[0] <= a[1]))
+      return 1e300;
     const double n = std::floor((a[1] - a[0]) / a[2] + 1e-9) + 1;
     if (!(n >= 1)) return 1e300;
     total *= n;
@@ -54,7 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rvk_ball_grid g;
   std::memset(&g, 0, sizeof g);
   g.struct_size = sizeof g;
-  if (rvk_ball_grid_preset((mode & 1) ? RVK_BALL_GRID_BHUMAN2016 : RVK_BALL_GRID_FULL_1DEG, &g) != RVK_OK)
+  if (rvk_ball_grid_preset((mode & 1) ? RVK_BALL_GRID_BHUMAN2016 : RVK_BALL_GRID_FULL_1DEG, &g) !=
+      RVK_OK)
     __builtin_trap();
   double* axes = &g.a_min_deg;
   for (int k = 0; k < 9; ++k) {
@@ -79,7 +81,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const bool use_texture = in.take<uint8_t>() & 1;
   // Mostly 0 ... 4 threads; sometimes negative, above the limit of 256, or up to 31.
   const uint8_t tmode = in.take<uint8_t>();
-  const int32_t threads = !(mode & 64) ? tmode % 5 : tmode < 16 ? in.take<int16_t>() : tmode % 40 - 8;
+  const int32_t threads = !(mode & 64) ? tmode % 5
+                          : tmode < 16 ? in.take<int16_t>()
+                                       : tmode % 40 - 8;
   Cancel cancel;
   cancel.cancel_at = (mode & 128) ? in.take<uint8_t>() % 4 : -1;
   in.pick_isa();
@@ -99,11 +103,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!small && !default_grid && g.blur_count > 0 && g.blur_count <= RVK_BALL_MAX_BLUR &&
       rotations(g) <= 1099511627776.0)
     return 0;
-  const int32_t st = rvk_ball_table_generate(t, use_texture ? &tex : nullptr, default_grid ? nullptr : &g,
-                                             threads, progress, user);
+  const int32_t st = rvk_ball_table_generate(t, use_texture ? &tex : nullptr,
+                                             default_grid ? nullptr : &g, threads, progress, user);
   uint32_t count = 0;
   int32_t marker = 0;
-  if (rvk_ball_table_count(t, &count) != RVK_OK || rvk_ball_table_contains(t, 4242, &marker) != RVK_OK)
+  if (rvk_ball_table_count(t, &count) != RVK_OK ||
+      rvk_ball_table_contains(t, 4242, &marker) != RVK_OK)
     __builtin_trap();
   if (st != RVK_OK) {
     if (count != 1 || !marker) __builtin_trap();  // unchanged
@@ -114,8 +119,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // info_get with every struct_size: bytes beyond it untouched, struct_size never written.
   uint8_t raw[sizeof(rvk_ball_table_info) + 16];
   std::memset(raw, 0xA5, sizeof raw);
-  const uint32_t isz = (in.take<uint8_t>() & 1) ? in.take<uint16_t>() % (sizeof(rvk_ball_table_info) + 9)
-                                                 : sizeof(rvk_ball_table_info);
+  const uint32_t isz = (in.take<uint8_t>() & 1)
+                           ? in.take<uint16_t>() % (sizeof(rvk_ball_table_info) + 9)
+                           : sizeof(rvk_ball_table_info);
   std::memcpy(raw, &isz, 4);
   const int32_t si = rvk_ball_table_info_get(t, reinterpret_cast<rvk_ball_table_info*>(raw));
   uint32_t back;
@@ -132,9 +138,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   uint8_t graw[sizeof(rvk_ball_grid) + 16];
   std::memset(graw, 0x5A, sizeof graw);
   const uint32_t gsz = (in.take<uint8_t>() & 1) ? in.take<uint16_t>() % (sizeof(rvk_ball_grid) + 9)
-                                                 : sizeof(rvk_ball_grid);
+                                                : sizeof(rvk_ball_grid);
   std::memcpy(graw, &gsz, 4);
-  const int32_t sp = rvk_ball_grid_preset(in.take<int8_t>(), reinterpret_cast<rvk_ball_grid*>(graw));
+  const int32_t sp =
+      rvk_ball_grid_preset(in.take<int8_t>(), reinterpret_cast<rvk_ball_grid*>(graw));
   for (size_t i = (sp == RVK_OK ? gsz : 4); i < sizeof graw; ++i)
     if (graw[i] != 0x5A) __builtin_trap();
   // Whatever the table holds now saves and loads back to the same bytes.
@@ -144,7 +151,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rvk_ball_table* u = nullptr;
   if (rvk_ball_table_create(&u) != RVK_OK) __builtin_trap();
   if (rvk_ball_table_load(u, a.data(), n) != RVK_OK) __builtin_trap();
-  if (rvk_ball_table_save(u, b.data(), RVK_BALL_TABLE_BYTES, &n) != RVK_OK || a != b) __builtin_trap();
+  if (rvk_ball_table_save(u, b.data(), RVK_BALL_TABLE_BYTES, &n) != RVK_OK || a != b)
+    __builtin_trap();
   rvk_ball_table_destroy(u);
   return 0;
 }

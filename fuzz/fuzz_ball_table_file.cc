@@ -128,7 +128,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (rvk_ball_table_load_file(t, bad.c_str()) != RVK_ERR_IO) __builtin_trap();
   if ((mode >> 1) % 4 == 1 || (mode >> 1) % 4 == 3)
     if (rvk_ball_table_save_file(t, bad.c_str()) != RVK_ERR_IO) __builtin_trap();
-  if (rvk_ball_table_save_file(t, "") != RVK_ERR_IO || rvk_ball_table_load_file(t, "") != RVK_ERR_IO)
+  if (rvk_ball_table_save_file(t, "") != RVK_ERR_IO ||
+      rvk_ball_table_load_file(t, "") != RVK_ERR_IO)
     __builtin_trap();
   return 0;
 }

@@ -29,7 +29,8 @@ void one(const uint8_t* data, size_t size, bool fix_sum) {
   int32_t found = 0;
   if (rvk_ball_table_count(t, &count) != RVK_OK) __builtin_trap();
   if (st != RVK_OK) {
-    if (count != 1 || rvk_ball_table_contains(t, 12345, &found) != RVK_OK || !found) __builtin_trap();
+    if (count != 1 || rvk_ball_table_contains(t, 12345, &found) != RVK_OK || !found)
+      __builtin_trap();
     return;
   }
   if (size != RVK_BALL_TABLE_BYTES) __builtin_trap();
@@ -47,7 +48,8 @@ void one(const uint8_t* data, size_t size, bool fix_sum) {
     pats[i] = (v & 0x80000000u) ? v : (v & 0xFFFFFu);
   }
   rvk_fuzz::Buffer res(n);
-  const int32_t sb = rvk_ball_table_contains_batch(t, pats.data(), static_cast<int32_t>(n), res.ptr());
+  const int32_t sb =
+      rvk_ball_table_contains_batch(t, pats.data(), static_cast<int32_t>(n), res.ptr());
   bool any_bad = false;
   uint32_t popcount = 0;
   for (size_t i = 0; i < n; ++i) {

@@ -29,12 +29,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const size_t dst_bytes = full.bytes;
   in.fill(src.ptr(), src.bytes);
   if (dst_bytes) std::memset(rois.ptr(), 0x5A, dst_bytes);
-  if (mode & 32) in.pick_isa(); else rvk_set_isa(RVK_ISA_AUTO);
+  if (mode & 32) in.pick_isa();
+  else rvk_set_isa(RVK_ISA_AUTO);
   const rvk_cns_params* pp = (mode & 64) ? nullptr : &p;
   const int32_t st = rvk_cns(src.ptr(), ss, w, h, pp, full.ptr(), ds);
   if (st == RVK_OK && (!src.real() || !full.real())) __builtin_trap();
   const int32_t n = n_rects > 8 ? 8 : n_rects;
-  const int32_t st2 = rvk_cns_rois(src.ptr(), ss, w, h, pp, (mode & 128) ? nullptr : rects, n, rois.ptr(), ds);
+  const int32_t st2 =
+      rvk_cns_rois(src.ptr(), ss, w, h, pp, (mode & 128) ? nullptr : rects, n, rois.ptr(), ds);
   if (st2 == RVK_OK && n > 0 && (!src.real() || !rois.real())) __builtin_trap();
   if (st2 != RVK_OK || st != RVK_OK) return 0;
   for (int64_t y = 0; y < h; ++y)
@@ -42,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       bool inside = false;
       for (int32_t i = 0; i < n; ++i)
         inside |= x >= rects[i].x && x < int64_t(rects[i].x) + rects[i].width && y >= rects[i].y &&
-                   y < int64_t(rects[i].y) + rects[i].height;
+                  y < int64_t(rects[i].y) + rects[i].height;
       for (int k = 0; k < 2; ++k) {
         const size_t o = static_cast<size_t>(y * ds + 2 * x + k);
         if (rois.buf.v[o] != (inside ? full.buf.v[o] : 0x5A)) __builtin_trap();

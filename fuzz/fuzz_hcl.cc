@@ -29,8 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rvk_fuzz::Buffer table(static_cast<size_t>(table_bytes > 0 ? table_bytes : 1));
   in.fill(table.ptr(), table.v.size());
   in.pick_isa();
-  int32_t st = rvk_hcl_table_build((mode & 64) ? nullptr : &cs, b[0], b[1], b[2], threads, table.ptr(),
-                                   table_bytes);
+  int32_t st = rvk_hcl_table_build((mode & 64) ? nullptr : &cs, b[0], b[1], b[2], threads,
+                                   table.ptr(), table_bytes);
   if (st == RVK_OK && (!bits_ok || table_bytes < cells)) __builtin_trap();
   for (uint8_t v : table.v)
     if (st == RVK_OK && v > 15) __builtin_trap();  // a class id is at most 15
@@ -44,13 +44,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const uint8_t outs = in.take<uint8_t>();
   rvk_fuzz::Plane src(w, h, ss, 2);
   in.fill(src.ptr(), src.bytes);
-  rvk_fuzz::Plane dst[4] = {rvk_fuzz::Plane(w, h, os[0], 1), rvk_fuzz::Plane(w, h, os[1], 1, outs & 1),
-                            rvk_fuzz::Plane(w, h, os[2], 1, outs & 2), rvk_fuzz::Plane(w, h, os[3], 1, outs & 4)};
-  if (outs & 8) in.pick_isa(); else rvk_set_isa(RVK_ISA_AUTO);
+  rvk_fuzz::Plane dst[4] = {
+      rvk_fuzz::Plane(w, h, os[0], 1), rvk_fuzz::Plane(w, h, os[1], 1, outs & 1),
+      rvk_fuzz::Plane(w, h, os[2], 1, outs & 2), rvk_fuzz::Plane(w, h, os[3], 1, outs & 4)};
+  if (outs & 8) in.pick_isa();
+  else rvk_set_isa(RVK_ISA_AUTO);
   const int32_t fmt = format == 0 ? 7 : format;
-  st = rvk_hcl_apply(src.ptr(), ss, w, h, fmt, table.ptr(), table_bytes, b[0], b[1], b[2], dst[0].ptr(), os[0]);
+  st = rvk_hcl_apply(src.ptr(), ss, w, h, fmt, table.ptr(), table_bytes, b[0], b[1], b[2],
+                     dst[0].ptr(), os[0]);
   if (st == RVK_OK && (!src.real() || !dst[0].real() || !bits_ok)) __builtin_trap();
-  st = rvk_hcl_planes(src.ptr(), ss, w, h, fmt, dst[1].ptr(), os[1], dst[2].ptr(), os[2], dst[3].ptr(), os[3]);
-  if (st == RVK_OK && (!src.real() || dst[1].decoy || dst[2].decoy || dst[3].decoy)) __builtin_trap();
+  st = rvk_hcl_planes(src.ptr(), ss, w, h, fmt, dst[1].ptr(), os[1], dst[2].ptr(), os[2],
+                      dst[3].ptr(), os[3]);
+  if (st == RVK_OK && (!src.real() || dst[1].decoy || dst[2].decoy || dst[3].decoy))
+    __builtin_trap();
   return 0;
 }

@@ -30,22 +30,25 @@ void one(const uint8_t* data, size_t size, bool fix_crc) {
   rvk_hcl_classes cs;
   int32_t by = 0, bu = 0, bv = 0;
   // Verify only, then ask for the bit widths, then load into an exactly sized table.
-  int32_t st = rvk_hcl_table_load(buf.ptr() ? buf.ptr() : data, static_cast<int64_t>(size), nullptr, nullptr,
-                                  nullptr, nullptr, nullptr, 0);
+  int32_t st = rvk_hcl_table_load(buf.ptr() ? buf.ptr() : data, static_cast<int64_t>(size), nullptr,
+                                  nullptr, nullptr, nullptr, nullptr, 0);
   if (st != RVK_OK) return;
   cs.struct_size = sizeof cs;
-  if (rvk_hcl_table_load(buf.ptr(), size, &cs, &by, &bu, &bv, nullptr, 0) != RVK_OK) __builtin_trap();
+  if (rvk_hcl_table_load(buf.ptr(), size, &cs, &by, &bu, &bv, nullptr, 0) != RVK_OK)
+    __builtin_trap();
   int64_t cells = 0;
   if (rvk_hcl_table_size(by, bu, bv, &cells) != RVK_OK) __builtin_trap();
   rvk_fuzz::Buffer table(static_cast<size_t>(cells));
-  if (rvk_hcl_table_load(buf.ptr(), size, nullptr, nullptr, nullptr, nullptr, table.ptr(), cells - 1) !=
-      RVK_ERR_BUFFER_TOO_SMALL)
+  if (rvk_hcl_table_load(buf.ptr(), size, nullptr, nullptr, nullptr, nullptr, table.ptr(),
+                         cells - 1) != RVK_ERR_BUFFER_TOO_SMALL)
     __builtin_trap();
-  if (rvk_hcl_table_load(buf.ptr(), size, &cs, &by, &bu, &bv, table.ptr(), cells) != RVK_OK) __builtin_trap();
+  if (rvk_hcl_table_load(buf.ptr(), size, &cs, &by, &bu, &bv, table.ptr(), cells) != RVK_OK)
+    __builtin_trap();
   // Round trip: saving what was loaded reproduces the input byte for byte.
   rvk_fuzz::Buffer out(size);
   int64_t written = 0;
-  st = rvk_hcl_table_save(&cs, by, bu, bv, table.ptr(), cells, out.ptr(), static_cast<int64_t>(size), &written);
+  st = rvk_hcl_table_save(&cs, by, bu, bv, table.ptr(), cells, out.ptr(),
+                          static_cast<int64_t>(size), &written);
   if (st != RVK_OK || written != static_cast<int64_t>(size) || out.v != buf.v) __builtin_trap();
 }
 

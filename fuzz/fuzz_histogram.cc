@@ -14,8 +14,9 @@ namespace {
 // The scratch variants give exactly the plain functions' status and bytes when their scratch
 // is large enough (an exact-size heap buffer, so ASan sees any byte beyond it; allocated once,
 // a fresh 256 KiB per input would slow the fuzzer down), and refuse `short_by` bytes too few.
-void check_scratch_variants(const uint8_t* src, int64_t ss, int32_t w, int32_t h, const rvk_rect* rp,
-                            int32_t st, const uint32_t hist[256], rvk_otsu_result a, int64_t short_by) {
+void check_scratch_variants(const uint8_t* src, int64_t ss, int32_t w, int32_t h,
+                            const rvk_rect* rp, int32_t st, const uint32_t hist[256],
+                            rvk_otsu_result a, int64_t short_by) {
   const int64_t need = rvk_histogram_scratch_bytes(), have = need - short_by;
   static rvk_fuzz::Buffer scratch(static_cast<size_t>(need));
   uint32_t hist2[256];
@@ -40,7 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int32_t w = in.size(), h = in.size();
   const int64_t ss = in.stride(w);
   const uint8_t mode = in.take<uint8_t>();
-  rvk_rect r{in.take<int8_t>(), in.take<int8_t>(), in.take<int16_t>() % 320, in.take<int16_t>() % 320};
+  rvk_rect r{in.take<int8_t>(), in.take<int8_t>(), in.take<int16_t>() % 320,
+             in.take<int16_t>() % 320};
   const rvk_rect* rp = (mode & 1) ? &r : nullptr;
   rvk_otsu_result a, b, c;
   std::memset(&a, 0, sizeof a);
@@ -54,12 +56,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rvk_fuzz::Buffer samples(count > 0 ? size_t(count) : 0);
   in.fill(src.ptr(), src_bytes);
   in.fill(samples.ptr(), samples.v.size());
-  if (mode & 8) in.pick_isa(); else rvk_set_isa(RVK_ISA_AUTO);
+  if (mode & 8) in.pick_isa();
+  else rvk_set_isa(RVK_ISA_AUTO);
   uint32_t hist[256];
   const int32_t st = rvk_histogram(src.ptr(), ss, w, h, rp, hist);
   if (st == RVK_OK) {
     if (!src_bytes) __builtin_trap();
-    const int64_t x0 = rp ? r.x : 0, y0 = rp ? r.y : 0, rw = rp ? r.width : w, rh = rp ? r.height : h;
+    const int64_t x0 = rp ? r.x : 0, y0 = rp ? r.y : 0, rw = rp ? r.width : w,
+                  rh = rp ? r.height : h;
     uint32_t ref[256] = {0};
     for (int64_t y = y0; y < y0 + rh; ++y)
       for (int64_t x = x0; x < x0 + rw; ++x) ++ref[src.buf.v[static_cast<size_t>(y * ss + x)]];
@@ -72,7 +76,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   // Half the inputs only: a large region's pair table (zeroed and summed per call, 256 KiB)
   // under coverage instrumentation costs milliseconds.
-  if (mode & 128) check_scratch_variants(src.ptr(), ss, w, h, rp, st, hist, a, (mode & 64) ? 1 + in.take<uint8_t>() : 0);
+  if (mode & 128)
+    check_scratch_variants(src.ptr(), ss, w, h, rp, st, hist, a,
+                           (mode & 64) ? 1 + in.take<uint8_t>() : 0);
   (void)rvk_otsu_samples((mode & 16) ? nullptr : samples.ptr(), count, &c);
   // An arbitrary histogram (possibly summing beyond UINT32_MAX).
   for (uint32_t& v : hist) v = (mode & 32) ? in.take<uint32_t>() : in.take<uint8_t>();

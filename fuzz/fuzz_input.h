@@ -49,7 +49,8 @@ class Input {
     rvk_set_isa(kIsas[take<uint8_t>() % 5]);
   }
   void fill(uint8_t* dst, size_t bytes) {
-    for (size_t i = 0; i < bytes; ++i) dst[i] = n_ ? take<uint8_t>() : static_cast<uint8_t>(i * 131 + 7);
+    for (size_t i = 0; i < bytes; ++i)
+      dst[i] = n_ ? take<uint8_t>() : static_cast<uint8_t>(i * 131 + 7);
   }
   size_t remaining() const { return n_; }
 
@@ -91,7 +92,8 @@ struct Plane {
   size_t bytes;  // the exact span when real, else 0
   bool decoy;
   Plane(int32_t w, int32_t h, int64_t stride, int32_t bpp, bool wanted = true)
-      : buf(0), bytes(wanted ? plane_bytes(w, h, stride, bpp) : 0),
+      : buf(0),
+        bytes(wanted ? plane_bytes(w, h, stride, bpp) : 0),
         decoy(wanted && !bytes && plane_impossible(w, h, stride, bpp)) {
     buf.v.resize(decoy ? 64 : bytes);
   }
@@ -128,7 +130,8 @@ inline rvk_camera camera(Input& in, bool random_size, bool random_rotation) {
   cam.cx = real_value(in, 400, 160);
   cam.cy = real_value(in, 400, 120);
   const double level[9] = {0, 0, 1, -1, 0, 0, 0, -1, 0};
-  for (int k = 0; k < 9; ++k) cam.cam_to_upright[k] = random_rotation ? real_value(in, 1, 0) : level[k];
+  for (int k = 0; k < 9; ++k)
+    cam.cam_to_upright[k] = random_rotation ? real_value(in, 1, 0) : level[k];
   return cam;
 }
 

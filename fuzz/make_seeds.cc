@@ -33,14 +33,22 @@ void emit(const std::string& path, const std::vector<uint8_t>& bytes) {
   if (f) std::fclose(f);
 }
 
-void hcl_seed(const std::string& dir, const char* name, int by, int bu, int bv, const rvk_hcl_classes* cs) {
+void hcl_seed(const std::string& dir, const char* name, int by, int bu, int bv,
+              const rvk_hcl_classes* cs) {
   int64_t cells = 0, written = 0;
-  if (rvk_hcl_table_size(by, bu, bv, &cells) != RVK_OK) { ++failures; return; }
+  if (rvk_hcl_table_size(by, bu, bv, &cells) != RVK_OK) {
+    ++failures;
+    return;
+  }
   std::vector<uint8_t> table(static_cast<size_t>(cells));
-  if (rvk_hcl_table_build(cs, by, bu, bv, 1, table.data(), cells) != RVK_OK) { ++failures; return; }
+  if (rvk_hcl_table_build(cs, by, bu, bv, 1, table.data(), cells) != RVK_OK) {
+    ++failures;
+    return;
+  }
   rvk_hcl_table_save(cs, by, bu, bv, table.data(), cells, nullptr, 0, &written);
   std::vector<uint8_t> buf(static_cast<size_t>(written));
-  if (rvk_hcl_table_save(cs, by, bu, bv, table.data(), cells, buf.data(), written, &written) != RVK_OK) {
+  if (rvk_hcl_table_save(cs, by, bu, bv, table.data(), cells, buf.data(), written, &written) !=
+      RVK_OK) {
     ++failures;
     return;
   }
@@ -49,7 +57,10 @@ void hcl_seed(const std::string& dir, const char* name, int by, int bu, int bv, 
 
 void ball_seed(const std::string& dir, const char* name, const rvk_ball_grid* grid) {
   rvk_ball_table* t = nullptr;
-  if (rvk_ball_table_create(&t) != RVK_OK) { ++failures; return; }
+  if (rvk_ball_table_create(&t) != RVK_OK) {
+    ++failures;
+    return;
+  }
   if (grid && rvk_ball_table_generate(t, nullptr, grid, 1, nullptr, nullptr) != RVK_OK) ++failures;
   std::vector<uint8_t> buf(RVK_BALL_TABLE_BYTES);
   int64_t written = 0;

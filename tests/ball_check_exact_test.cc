@@ -45,7 +45,13 @@ bool otsu20(const uint8_t* v, int* t_out, int64_t* sd_out, int64_t* nd_out, int6
   for (int t = 0; t <= 254; ++t) {
     int64_t nd = 0, sd = 0, nb = 0, sb = 0;
     for (int i = 0; i < 20; ++i) {
-      if (v[i] <= t) { ++nd; sd += v[i]; } else { ++nb; sb += v[i]; }
+      if (v[i] <= t) {
+        ++nd;
+        sd += v[i];
+      } else {
+        ++nb;
+        sb += v[i];
+      }
     }
     if (nd == 0 || nb == 0) continue;
     const int64_t num = sd * sd * nb + sb * sb * nd, den = nd * nb;
@@ -54,7 +60,10 @@ bool otsu20(const uint8_t* v, int* t_out, int64_t* sd_out, int64_t* nd_out, int6
       best_num = num;
       best_den = den;
       *t_out = t;
-      *sd_out = sd; *nd_out = nd; *sb_out = sb; *nb_out = nb;
+      *sd_out = sd;
+      *nd_out = nd;
+      *sb_out = sb;
+      *nb_out = nb;
     }
   }
   return found;
@@ -73,7 +82,10 @@ Expected finish(const std::vector<uint8_t>& img, int64_t stride, int w, int h, c
   }
   e.threshold = e.mean_dark = e.mean_bright = -1;
   e.pattern = 0;
-  if (!inside) { e.verdict = RVK_BALL_REJECT_OUTSIDE; return e; }
+  if (!inside) {
+    e.verdict = RVK_BALL_REJECT_OUTSIDE;
+    return e;
+  }
   for (int i = 0; i < 20; ++i) {
     const double I = img[static_cast<size_t>(py[i] * stride + px[i])];
     const double v = std::floor(I * (1.0 + (1.0 - height[i]) * bonus));
@@ -81,13 +93,19 @@ Expected finish(const std::vector<uint8_t>& img, int64_t stride, int w, int h, c
   }
   int t;
   int64_t sd, nd, sb, nb;
-  if (!otsu20(e.b, &t, &sd, &nd, &sb, &nb)) { e.verdict = RVK_BALL_REJECT_NO_THRESHOLD; return e; }
+  if (!otsu20(e.b, &t, &sd, &nd, &sb, &nb)) {
+    e.verdict = RVK_BALL_REJECT_NO_THRESHOLD;
+    return e;
+  }
   e.threshold = t;
   for (int i = 0; i < 20; ++i) e.pattern |= (e.b[i] > t ? 1u : 0u) << (19 - i);
   e.mean_dark = static_cast<int32_t>(sd / nd);
   e.mean_bright = static_cast<int32_t>(sb / nb);
   const double contrast = double(e.mean_bright - e.mean_dark) / double(e.mean_bright);
-  if (!(contrast >= min_contrast)) { e.verdict = RVK_BALL_REJECT_LOW_CONTRAST; return e; }
+  if (!(contrast >= min_contrast)) {
+    e.verdict = RVK_BALL_REJECT_LOW_CONTRAST;
+    return e;
+  }
   e.verdict = in_table[e.pattern] ? RVK_BALL_ACCEPTED : RVK_BALL_REJECT_PATTERN;
   return e;
 }
@@ -110,10 +128,9 @@ Expected expect_camera(const std::vector<uint8_t>& img, int64_t stride, int w, i
                        double min_contrast, const std::vector<uint8_t>& in_table) {
   using Eigen::AngleAxisd;
   using Eigen::Vector3d;
-  const Eigen::Matrix3d R =
-      (AngleAxisd(-std::atan2(c.y, c.z), Vector3d::UnitX()) *
-       AngleAxisd(std::atan2(c.x, c.z), Vector3d::UnitY()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d R = (AngleAxisd(-std::atan2(c.y, c.z), Vector3d::UnitX()) *
+                             AngleAxisd(std::atan2(c.x, c.z), Vector3d::UnitY()))
+                                .toRotationMatrix();
   Eigen::Matrix3d U;
   for (int i = 0; i < 9; ++i) U(i / 3, i % 3) = cam.cam_to_upright[i];
   const Vector3d t(c.x, c.y, c.z);
@@ -149,7 +166,10 @@ void expect_equal(const Expected& e, const rvk_ball_check_result& r, const char*
 rvk_camera level_camera(double fx, double fy, double cx, double cy) {
   rvk_camera cam{};
   cam.struct_size = sizeof cam;
-  cam.fx = fx; cam.fy = fy; cam.cx = cx; cam.cy = cy;
+  cam.fx = fx;
+  cam.fy = fy;
+  cam.cx = cx;
+  cam.cy = cy;
   const double U[9] = {0, 0, 1, -1, 0, 0, 0, -1, 0};
   std::memcpy(cam.cam_to_upright, U, sizeof U);
   return cam;
@@ -203,8 +223,8 @@ TEST(BallCheckExact, ImageModelMatchesRestatement) {
     const int w = 16 + static_cast<int>(rng() % 300), h = 16 + static_cast<int>(rng() % 200);
     const int64_t stride = w + static_cast<int>(rng() % 5);
     const std::vector<uint8_t> img = random_image(rng, w, h, stride);
-    std::uniform_real_distribution<double> ux(-10, w + 10), uy(-10, h + 10), ur(0.3, 60),
-        ub(0, 3), uc(0, 0.8);
+    std::uniform_real_distribution<double> ux(-10, w + 10), uy(-10, h + 10), ur(0.3, 60), ub(0, 3),
+        uc(0, 0.8);
     rvk_ball_check_params params;
     params.struct_size = sizeof params;
     ASSERT_EQ(rvk_ball_check_params_default(&params), RVK_OK);
@@ -216,14 +236,18 @@ TEST(BallCheckExact, ImageModelMatchesRestatement) {
     std::vector<Expected> expected;
     for (int k = 0; k < 250; ++k) {
       rvk_ball_candidate c{ux(rng), uy(rng), ur(rng)};
-      if (k % 7 == 0) { c.cx = std::round(c.cx); c.cy = std::round(c.cy) + 0.5; }  // ties
+      if (k % 7 == 0) {
+        c.cx = std::round(c.cx);
+        c.cy = std::round(c.cy) + 0.5;
+      }  // ties
       if (k % 11 == 0) c.radius = std::max(1.0, std::round(c.radius));
       cands.push_back(c);
       expected.push_back(expect_image(img, stride, w, h, c, params.brightness_bonus,
                                       params.min_contrast, table.member));
       rvk_ball_check_result r = fresh();
-      ASSERT_EQ(rvk_ball_check(img.data(), stride, w, h, table.t, &c, round % 4 ? &params : nullptr, &r),
-                RVK_OK);
+      ASSERT_EQ(
+          rvk_ball_check(img.data(), stride, w, h, table.t, &c, round % 4 ? &params : nullptr, &r),
+          RVK_OK);
       expect_equal(expected.back(), r, "single", k);
       ++verdicts[r.verdict];
     }
@@ -255,7 +279,8 @@ TEST(BallCheckExact, CameraModelMatchesRestatement) {
     // Tilt the camera: U = U_level * Rx(pitch) (a pitched camera, a little roll).
     const double pitch = uang(rng), roll = uang(rng) * 0.2;
     const Eigen::Matrix3d R = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
-                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()))
+                                  .toRotationMatrix();
     Eigen::Matrix3d L;
     for (int i = 0; i < 9; ++i) L(i / 3, i % 3) = cam.cam_to_upright[i];
     const Eigen::Matrix3d U = L * R;
@@ -286,7 +311,8 @@ TEST(BallCheckExact, CameraModelMatchesRestatement) {
     ASSERT_EQ(rvk_ball_check_camera_batch(img.data(), w, w, h, table.t, &cam, cands.data(),
                                           static_cast<int32_t>(cands.size()), &params, rs.data()),
               RVK_OK);
-    for (size_t k = 0; k < cands.size(); ++k) expect_equal(expected[k], rs[k], "camera batch", int(k));
+    for (size_t k = 0; k < cands.size(); ++k)
+      expect_equal(expected[k], rs[k], "camera batch", int(k));
   }
   for (int v = 0; v < 5; ++v) EXPECT_GT(verdicts[v], 10) << "verdict " << v;
 }
@@ -392,7 +418,8 @@ TEST(BallCheckExact, ExtremeCameraCandidatesAreRejectedCleanly) {
         rvk_ball_candidate_3d{0, 0, std::numeric_limits<double>::denorm_min(), 1e-300},
         rvk_ball_candidate_3d{1e200, -1e200, 1e-200, 1e100}}) {
     rvk_ball_check_result r = fresh();
-    ASSERT_EQ(rvk_ball_check_camera(img.data(), 32, 32, 32, table.t, &cam, &c, nullptr, &r), RVK_OK);
+    ASSERT_EQ(rvk_ball_check_camera(img.data(), 32, 32, 32, table.t, &cam, &c, nullptr, &r),
+              RVK_OK);
     EXPECT_EQ(r.verdict, RVK_BALL_REJECT_OUTSIDE);
     EXPECT_EQ(r.threshold, -1);
   }
@@ -439,7 +466,8 @@ TEST(BallCheckExact, ReadsOnlyInsideGuardedPlanes) {
       for (double cy = 3.5; cy <= h - 3.5; cy += 0.5) {
         const rvk_ball_candidate c{cx, cy, 5.6};
         rvk_ball_check_result r = fresh();
-        ASSERT_EQ(rvk_ball_check(plane.data(), plane.stride(), w, h, table.t, &c, nullptr, &r), RVK_OK);
+        ASSERT_EQ(rvk_ball_check(plane.data(), plane.stride(), w, h, table.t, &c, nullptr, &r),
+                  RVK_OK);
       }
   }
 }
@@ -458,7 +486,9 @@ TEST(BallCheckExact, Errors) {
   auto untouched = [&] { return std::memcmp(&r, &sentinel, sizeof r) == 0; };
   auto img_call = [&](const uint8_t* g, int64_t s, int32_t w, int32_t h, const rvk_ball_table* t,
                       const rvk_ball_candidate* cc, const rvk_ball_check_params* pp,
-                      rvk_ball_check_result* rr) { return rvk_ball_check(g, s, w, h, t, cc, pp, rr); };
+                      rvk_ball_check_result* rr) {
+    return rvk_ball_check(g, s, w, h, t, cc, pp, rr);
+  };
   const uint8_t* g = img.data();
   EXPECT_EQ(img_call(nullptr, 64, 64, 64, table.t, &c, &p, &r), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(img_call(g, 64, 64, 64, nullptr, &c, &p, &r), RVK_ERR_NULL_POINTER);
@@ -543,8 +573,13 @@ TEST(BallCheckExact, Errors) {
   EXPECT_EQ(bad_cam([&](rvk_camera& k) { k.cx = inf; }), RVK_ERR_BAD_PARAM);
   EXPECT_EQ(bad_cam([&](rvk_camera& k) { k.cam_to_upright[4] = nan; }), RVK_ERR_BAD_PARAM);
   EXPECT_EQ(bad_cam([](rvk_camera& k) { k.cam_to_upright[2] = 1.001; }), RVK_ERR_BAD_PARAM);
-  EXPECT_EQ(bad_cam([](rvk_camera& k) { for (double& v : k.cam_to_upright) v = 0; }), RVK_ERR_BAD_PARAM);
-  EXPECT_EQ(bad_cam([](rvk_camera& k) { for (int i = 0; i < 3; ++i) k.cam_to_upright[i] *= -1; }),
+  EXPECT_EQ(bad_cam([](rvk_camera& k) {
+              for (double& v : k.cam_to_upright) v = 0;
+            }),
+            RVK_ERR_BAD_PARAM);
+  EXPECT_EQ(bad_cam([](rvk_camera& k) {
+              for (int i = 0; i < 3; ++i) k.cam_to_upright[i] *= -1;
+            }),
             RVK_ERR_BAD_PARAM);  // a reflection (det -1)
   for (const rvk_ball_candidate_3d& bad :
        {rvk_ball_candidate_3d{0, 0, 0, 0.1}, rvk_ball_candidate_3d{0, 0, -1, 0.1},

@@ -29,9 +29,9 @@
 
 namespace {
 
+using ball_real::cases;
 using ball_real::FrameCase;
 using ball_real::Spot;
-using ball_real::cases;
 using ball_real::texture_table;
 
 // The search around a spot: centre +-3 px, radius x 0.85 ... 1.15 (7 x 7 x 7 candidates).
@@ -80,12 +80,13 @@ TEST(BallCheckReal, BallsAcceptedNonBallsRejected) {
       int n_acc = 0, first = -1, nominal = run({{b.x, b.y, b.r}})[0].verdict;
       for (size_t k = 0; k < r.size(); ++k)
         if (r[k].verdict == RVK_BALL_ACCEPTED && (n_acc++, first < 0)) first = static_cast<int>(k);
-      std::printf("[ball check] %s: ball (%.1f, %.1f, r %.1f) nominal %s; search: %d / %zu accepted%s\n",
-                  fc.file, b.x, b.y, b.r, verdict_name(nominal), n_acc, r.size(),
-                  first >= 0 ? "" : " -> MISSED");
+      std::printf(
+          "[ball check] %s: ball (%.1f, %.1f, r %.1f) nominal %s; search: %d / %zu accepted%s\n",
+          fc.file, b.x, b.y, b.r, verdict_name(nominal), n_acc, r.size(),
+          first >= 0 ? "" : " -> MISSED");
       if (first >= 0)
-        std::printf("[ball check]   first accepted at (%.1f, %.1f, r %.2f)\n", c[first].cx, c[first].cy,
-                    c[first].radius);
+        std::printf("[ball check]   first accepted at (%.1f, %.1f, r %.2f)\n", c[first].cx,
+                    c[first].cy, c[first].radius);
       found += n_acc > 0;
       EXPECT_EQ(n_acc > 0, b.expect_found) << b.what;
     }
@@ -98,25 +99,29 @@ TEST(BallCheckReal, BallsAcceptedNonBallsRejected) {
       rej += nominal_rejected;
       rej_search += n_acc == 0;
       if (!nominal_rejected || n_acc)
-        std::printf("[ball check]   spot (%.0f, %.0f, r %.0f) %s: nominal %s, search accepts %d / 343\n",
-                    s.x, s.y, s.r, s.what, verdict_name(r0.verdict), n_acc);
+        std::printf(
+            "[ball check]   spot (%.0f, %.0f, r %.0f) %s: nominal %s, search accepts %d / 343\n",
+            s.x, s.y, s.r, s.what, verdict_name(r0.verdict), n_acc);
       EXPECT_NE(r0.verdict, RVK_BALL_REJECT_OUTSIDE) << "spot must lie inside: " << s.what;
     }
-    std::printf("[ball check] %s: balls %d / %zu found; non-ball spots rejected %d / %zu (nominal), "
-                "%d / %zu (under the search)\n",
-                fc.file, found, fc.balls.size(), rej, fc.spots.size(), rej_search, fc.spots.size());
+    std::printf(
+        "[ball check] %s: balls %d / %zu found; non-ball spots rejected %d / %zu (nominal), "
+        "%d / %zu (under the search)\n",
+        fc.file, found, fc.balls.size(), rej, fc.spots.size(), rej_search, fc.spots.size());
     EXPECT_GE(fc.spots.size(), 20u);
-    EXPECT_EQ(rej, static_cast<int>(fc.spots.size()));    // every spot rejected at its candidate
-    EXPECT_GE(rej_search, static_cast<int>(fc.spots.size()) * 9 / 10);  // and mostly under the search
+    EXPECT_EQ(rej, static_cast<int>(fc.spots.size()));  // every spot rejected at its candidate
+    EXPECT_GE(rej_search,
+              static_cast<int>(fc.spots.size()) * 9 / 10);  // and mostly under the search
     balls += static_cast<int>(fc.balls.size());
     balls_found += found;
     spots += static_cast<int>(fc.spots.size());
     spots_rejected += rej;
     spots_rejected_search += rej_search;
   }
-  std::printf("[ball check] all frames: balls %d / %d; spots rejected %d / %d nominal, %d / %d under "
-              "the search\n",
-              balls_found, balls, spots_rejected, spots, spots_rejected_search, spots);
+  std::printf(
+      "[ball check] all frames: balls %d / %d; spots rejected %d / %d nominal, %d / %d under "
+      "the search\n",
+      balls_found, balls, spots_rejected, spots, spots_rejected_search, spots);
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ struct Scene {
 void fill_field(Scene* s, std::mt19937& rng, double level, double sigma) {
   s->img.assign(static_cast<size_t>(s->w) * s->h, 0);
   std::normal_distribution<double> n(0.0, sigma);
-  for (auto& v : s->img) v = static_cast<uint8_t>(std::clamp(std::lround(level + n(rng)), 0L, 255L));
+  for (auto& v : s->img)
+    v = static_cast<uint8_t>(std::clamp(std::lround(level + n(rng)), 0L, 255L));
 }
 
 int check(const Scene& s, double cx, double cy, double r) {
@@ -72,9 +73,10 @@ TEST(BallCheckRender, AcceptsRenderedBalls) {
     accepted += v == RVK_BALL_ACCEPTED;
   }
   const double rate = 100.0 * accepted / n;
-  std::printf("[ball check] synthetic balls accepted: %d / %d = %.1f%% (outside %d, no threshold %d, "
-              "low contrast %d, pattern %d)\n",
-              accepted, n, rate, by_verdict[1], by_verdict[2], by_verdict[3], by_verdict[4]);
+  std::printf(
+      "[ball check] synthetic balls accepted: %d / %d = %.1f%% (outside %d, no threshold %d, "
+      "low contrast %d, pattern %d)\n",
+      accepted, n, rate, by_verdict[1], by_verdict[2], by_verdict[3], by_verdict[4]);
   EXPECT_GE(rate, 95.0);
 }
 
@@ -104,9 +106,15 @@ TEST(BallCheckRender, RejectsFieldsLinesAndBlobs) {
         const double rr = std::sqrt(dx * dx + dy * dy);
         const double shade = 1.0 - 0.4 * (dy / r + 1) / 2;  // darker towards the bottom
         switch (kind) {
-          case 1: if (d1 < lw / 2) v = white; break;
-          case 2: if (d1 < lw / 2 || d2 < lw / 2) v = white; break;
-          case 3: if (rr < r * 1.3) v = white * shade; break;
+          case 1:
+            if (d1 < lw / 2) v = white;
+            break;
+          case 2:
+            if (d1 < lw / 2 || d2 < lw / 2) v = white;
+            break;
+          case 3:
+            if (rr < r * 1.3) v = white * shade;
+            break;
           case 4:
             if (rr < r * 1.3) v = (d1 < lw / 2 ? dark : white) * shade;
             break;
@@ -117,14 +125,16 @@ TEST(BallCheckRender, RejectsFieldsLinesAndBlobs) {
             break;
           default: break;
         }
-        if (v >= 0) s.img[static_cast<size_t>(y) * s.w + x] = static_cast<uint8_t>(std::clamp(v, 0.0, 255.0));
+        if (v >= 0)
+          s.img[static_cast<size_t>(y) * s.w + x] = static_cast<uint8_t>(std::clamp(v, 0.0, 255.0));
       }
     ++total[kind];
     rejected[kind] += check(s, cx, cy, r) != RVK_BALL_ACCEPTED;
   }
   int all = 0, all_rejected = 0;
   for (int i = 0; i < 6; ++i) {
-    std::printf("[ball check] synthetic %-12s rejected: %d / %d\n", names[i], rejected[i], total[i]);
+    std::printf("[ball check] synthetic %-12s rejected: %d / %d\n", names[i], rejected[i],
+                total[i]);
     all += total[i];
     all_rejected += rejected[i];
   }

@@ -72,8 +72,8 @@ std::vector<rvk_ball_candidate> perturbed_starts(const Spot& b) {
 }
 
 const char* verdict_name(int v) {
-  static const char* n[6] = {"accepted", "outside", "no threshold", "low contrast", "pattern",
-                             "weak fit"};
+  static const char* n[6] = {"accepted",     "outside", "no threshold",
+                             "low contrast", "pattern", "weak fit"};
   return v >= 0 && v < 6 ? n[v] : "?";
 }
 
@@ -110,9 +110,10 @@ TEST(BallDetectReal, BallsFromPerturbedStartsAndFalseAccepts) {
           std::printf("DBG ball fit (%.1f %.1f r %.1f) q %d verdict %d idx %d\n", fx, fy, fr,
                       d.response, d.verdict, d.check_index);
       }
-      std::printf("[ball detect] %s: ball (%.0f, %.0f, r %.0f): accepted %d / %zu starts (%d with "
-                  "the fit on the outline); fit on the outline %d / %zu; rejections:",
-                  fc.file, b.x, b.y, b.r, acc_on, c.size(), acc_fit, fit_near, c.size());
+      std::printf(
+          "[ball detect] %s: ball (%.0f, %.0f, r %.0f): accepted %d / %zu starts (%d with "
+          "the fit on the outline); fit on the outline %d / %zu; rejections:",
+          fc.file, b.x, b.y, b.r, acc_on, c.size(), acc_fit, fit_near, c.size());
       for (int v = 1; v < 6; ++v)
         if (by_verdict[v]) std::printf(" %s %d", verdict_name(v), by_verdict[v]);
       std::printf("\n");
@@ -130,9 +131,11 @@ TEST(BallDetectReal, BallsFromPerturbedStartsAndFalseAccepts) {
     for (size_t k = 0; k < sr.size(); ++k)
       if (sr[k].verdict == RVK_BALL_ACCEPTED) {
         ++fa;
-        std::printf("[ball detect]   false accept at spot (%.0f, %.0f, r %.0f) %s: fitted (%.1f, %.1f, r %.1f)\n",
-                    fc.spots[k].x, fc.spots[k].y, fc.spots[k].r, fc.spots[k].what, sr[k].x16 / 16.0,
-                    sr[k].y16 / 16.0, sr[k].radius16 / 16.0);
+        std::printf(
+            "[ball detect]   false accept at spot (%.0f, %.0f, r %.0f) %s: fitted (%.1f, %.1f, r "
+            "%.1f)\n",
+            fc.spots[k].x, fc.spots[k].y, fc.spots[k].r, fc.spots[k].what, sr[k].x16 / 16.0,
+            sr[k].y16 / 16.0, sr[k].radius16 / 16.0);
       }
     spots += static_cast<int>(sc.size());
     spot_acc += fa;
@@ -151,16 +154,20 @@ TEST(BallDetectReal, BallsFromPerturbedStartsAndFalseAccepts) {
       for (const rvk_ball_detect_result& d : detect(g, table, rc)) {
         rfa += d.verdict == RVK_BALL_ACCEPTED;
         if (std::getenv("RVK_DEBUG_DETECT") && d.verdict == RVK_BALL_ACCEPTED)
-          std::printf("DBG random accept (%.1f %.1f r %.1f) q %d idx %d\n", d.x16/16.0, d.y16/16.0, d.radius16/16.0, d.response, d.check_index);
+          std::printf("DBG random accept (%.1f %.1f r %.1f) q %d idx %d\n", d.x16 / 16.0,
+                      d.y16 / 16.0, d.radius16 / 16.0, d.response, d.check_index);
       }
       randoms += 1000;
       random_acc += rfa;
     }
     std::printf("[ball detect] %s: hand-picked spots accepted %d / %zu%s\n", fc.file, fa, sc.size(),
-                fc.balls.empty() ? (", random spots accepted " + std::to_string(rfa) + " / 1000").c_str() : "");
+                fc.balls.empty()
+                    ? (", random spots accepted " + std::to_string(rfa) + " / 1000").c_str()
+                    : "");
   }
-  std::printf("[ball detect] all frames: false accepts %d / %d hand-picked spots, %d / %d random spots\n",
-              spot_acc, spots, random_acc, randoms);
+  std::printf(
+      "[ball detect] all frames: false accepts %d / %d hand-picked spots, %d / %d random spots\n",
+      spot_acc, spots, random_acc, randoms);
   EXPECT_LE(spot_acc * 200, spots);      // <= 0.5 %
   EXPECT_LE(random_acc * 200, randoms);  // <= 0.5 %
 }

@@ -133,22 +133,34 @@ TEST(BallFitApi, FitBadInput) {
       {"stride < 2 width", RVK_ERR_STRIDE_TOO_SMALL, nullptr,
        [](E e) { return rvk_ball_fit(e.cns.data(), 2 * W - 1, W, H, &e.fc, e.fr, nullptr, 0); }},
       {"stride overflow", RVK_ERR_SIZE_OVERFLOW, nullptr,
-       [](E e) { return rvk_ball_fit(e.cns.data(), INT64_MAX / 2, W, H, &e.fc, e.fr, nullptr, 0); }},
+       [](E e) {
+         return rvk_ball_fit(e.cns.data(), INT64_MAX / 2, W, H, &e.fc, e.fr, nullptr, 0);
+       }},
       {"result struct_size 0", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.fr[0].struct_size = 0; },
        [](E e) { return e.fit(&e.fc); }},
       {"result struct_size 6", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.fr[0].struct_size = 6; },
        [](E e) { return e.fit(&e.fc); }},
       {"result struct_size too big", RVK_ERR_BAD_STRUCT_SIZE,
-       [](E e) { e.fr[0].struct_size = sizeof(rvk_ball_fit_result) + 4; }, [](E e) { return e.fit(&e.fc); }},
-      {"radius_min 1", RVK_ERR_BAD_PARAM, [](E e) { e.fc.radius_min = 1; }, [](E e) { return e.fit(&e.fc); }},
-      {"radius_max < min", RVK_ERR_BAD_PARAM, [](E e) { e.fc.radius_max = 4; }, [](E e) { return e.fit(&e.fc); }},
-      {"radius_max 513", RVK_ERR_BAD_PARAM, [](E e) { e.fc.radius_max = 513; }, [](E e) { return e.fit(&e.fc); }},
-      {"half_window -1", RVK_ERR_BAD_PARAM, [](E e) { e.fc.half_window = -1; }, [](E e) { return e.fit(&e.fc); }},
-      {"half_window 256", RVK_ERR_BAD_PARAM, [](E e) { e.fc.half_window = 256; }, [](E e) { return e.fit(&e.fc); }},
-      {"x beyond 2^24", RVK_ERR_BAD_PARAM, [](E e) { e.fc.x = (1 << 24) + 1; }, [](E e) { return e.fit(&e.fc); }},
-      {"y below -2^24", RVK_ERR_BAD_PARAM, [](E e) { e.fc.y = -(1 << 24) - 1; }, [](E e) { return e.fit(&e.fc); }},
-      {"grid too small", RVK_ERR_BUFFER_TOO_SMALL, nullptr, [](E e) { return e.fit(&e.fc, e.grid.data(), 146); }},
-      {"result inside cns", RVK_ERR_OVERLAP, [](E e) { std::memcpy(e.cns.data() + 8, &e.fr[0].struct_size, 4); },
+       [](E e) { e.fr[0].struct_size = sizeof(rvk_ball_fit_result) + 4; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"radius_min 1", RVK_ERR_BAD_PARAM, [](E e) { e.fc.radius_min = 1; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"radius_max < min", RVK_ERR_BAD_PARAM, [](E e) { e.fc.radius_max = 4; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"radius_max 513", RVK_ERR_BAD_PARAM, [](E e) { e.fc.radius_max = 513; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"half_window -1", RVK_ERR_BAD_PARAM, [](E e) { e.fc.half_window = -1; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"half_window 256", RVK_ERR_BAD_PARAM, [](E e) { e.fc.half_window = 256; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"x beyond 2^24", RVK_ERR_BAD_PARAM, [](E e) { e.fc.x = (1 << 24) + 1; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"y below -2^24", RVK_ERR_BAD_PARAM, [](E e) { e.fc.y = -(1 << 24) - 1; },
+       [](E e) { return e.fit(&e.fc); }},
+      {"grid too small", RVK_ERR_BUFFER_TOO_SMALL, nullptr,
+       [](E e) { return e.fit(&e.fc, e.grid.data(), 146); }},
+      {"result inside cns", RVK_ERR_OVERLAP,
+       [](E e) { std::memcpy(e.cns.data() + 8, &e.fr[0].struct_size, 4); },
        [](E e) {
          return rvk_ball_fit(e.cns.data(), 2 * W, W, H, &e.fc,
                              reinterpret_cast<rvk_ball_fit_result*>(e.cns.data() + 8), nullptr, 0);
@@ -171,7 +183,8 @@ TEST(BallFitApi, FitBadInput) {
          const rvk_ball_fit_candidate c[2] = {e.fc, {0, 0, 9, 8, 0}};
          return rvk_ball_fit_batch(e.cns.data(), 2 * W, W, H, c, 2, e.fr);
        }},
-      {"grid count NULL", RVK_ERR_NULL_POINTER, nullptr, [](E e) { return rvk_ball_fit_grid_count(&e.fc, nullptr); }},
+      {"grid count NULL", RVK_ERR_NULL_POINTER, nullptr,
+       [](E e) { return rvk_ball_fit_grid_count(&e.fc, nullptr); }},
       {"grid count bad candidate", RVK_ERR_BAD_PARAM, [](E e) { e.fc.radius_min = 600; },
        [](E e) {
          int64_t n = 0;
@@ -187,25 +200,38 @@ TEST(BallFitApi, ContourBadInput) {
   run_cases({
       {"ok", RVK_OK, nullptr, [=](E e) { return call(e, 4); }},
       {"NULL offsets", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_contour_fit(e.cns.data(), 2 * W, W, H, nullptr, e.nrm, 4, 0, 0, 0, e.fr, nullptr, 0); }},
+       [](E e) {
+         return rvk_contour_fit(e.cns.data(), 2 * W, W, H, nullptr, e.nrm, 4, 0, 0, 0, e.fr,
+                                nullptr, 0);
+       }},
       {"NULL normals", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_contour_fit(e.cns.data(), 2 * W, W, H, e.off, nullptr, 4, 0, 0, 0, e.fr, nullptr, 0); }},
+       [](E e) {
+         return rvk_contour_fit(e.cns.data(), 2 * W, W, H, e.off, nullptr, 4, 0, 0, 0, e.fr,
+                                nullptr, 0);
+       }},
       {"count 0", RVK_ERR_BAD_SIZE, nullptr, [=](E e) { return call(e, 0); }},
-      {"count too big", RVK_ERR_BAD_SIZE, nullptr, [=](E e) { return call(e, RVK_CONTOUR_MAX_POINTS + 1); }},
-      {"|nx| + |ny| = 129", RVK_ERR_BAD_PARAM, [](E e) { e.nrm[2] = 64, e.nrm[3] = -65; }, [=](E e) { return call(e, 4); }},
-      {"-128 + 1", RVK_ERR_BAD_PARAM, [](E e) { e.nrm[0] = -128, e.nrm[1] = 1; }, [=](E e) { return call(e, 4); }},
-      {"D = 0", RVK_ERR_BAD_PARAM, [](E e) { std::memset(e.nrm, 1, sizeof e.nrm); }, [=](E e) { return call(e, 4); }},
+      {"count too big", RVK_ERR_BAD_SIZE, nullptr,
+       [=](E e) { return call(e, RVK_CONTOUR_MAX_POINTS + 1); }},
+      {"|nx| + |ny| = 129", RVK_ERR_BAD_PARAM, [](E e) { e.nrm[2] = 64, e.nrm[3] = -65; },
+       [=](E e) { return call(e, 4); }},
+      {"-128 + 1", RVK_ERR_BAD_PARAM, [](E e) { e.nrm[0] = -128, e.nrm[1] = 1; },
+       [=](E e) { return call(e, 4); }},
+      {"D = 0", RVK_ERR_BAD_PARAM, [](E e) { std::memset(e.nrm, 1, sizeof e.nrm); },
+       [=](E e) { return call(e, 4); }},
       {"S = 256", RVK_ERR_BAD_PARAM, nullptr, [=](E e) { return call(e, 4, 256); }},
-      {"grid too small", RVK_ERR_BUFFER_TOO_SMALL, nullptr, [=](E e) { return call(e, 4, 1, 8, e.grid.data()); }},
-      {"result struct_size 2", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.fr[0].struct_size = 2; }, [=](E e) { return call(e, 4); }},
+      {"grid too small", RVK_ERR_BUFFER_TOO_SMALL, nullptr,
+       [=](E e) { return call(e, 4, 1, 8, e.grid.data()); }},
+      {"result struct_size 2", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.fr[0].struct_size = 2; },
+       [=](E e) { return call(e, 4); }},
       {"result over the normals", RVK_ERR_OVERLAP, nullptr,
        [](E e) {
          alignas(8) uint8_t buf[64] = {};
          const uint32_t sz = sizeof(rvk_ball_fit_result);
          std::memcpy(buf, &sz, 4);
          std::memcpy(buf + 8, e.nrm, 8);
-         return rvk_contour_fit(e.cns.data(), 2 * W, W, H, e.off, reinterpret_cast<int8_t*>(buf + 8), 4, 0,
-                                0, 0, reinterpret_cast<rvk_ball_fit_result*>(buf), nullptr, 0);
+         return rvk_contour_fit(e.cns.data(), 2 * W, W, H, e.off,
+                                reinterpret_cast<int8_t*>(buf + 8), 4, 0, 0, 0,
+                                reinterpret_cast<rvk_ball_fit_result*>(buf), nullptr, 0);
        }},
   });
 }
@@ -215,20 +241,38 @@ TEST(BallFitApi, CameraBadInput) {
       {"ok", RVK_OK, nullptr, [](E e) { return e.camera(nullptr); }},
       {"ok params", RVK_OK, nullptr, [](E e) { return e.camera(&e.cp); }},
       {"NULL camera", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_ball_fit_camera(e.cns.data(), 2 * W, W, H, nullptr, &e.c3, nullptr, e.fr, nullptr, 0); }},
+       [](E e) {
+         return rvk_ball_fit_camera(e.cns.data(), 2 * W, W, H, nullptr, &e.c3, nullptr, e.fr,
+                                    nullptr, 0);
+       }},
       {"NULL candidate", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_ball_fit_camera(e.cns.data(), 2 * W, W, H, &e.cam, nullptr, nullptr, e.fr, nullptr, 0); }},
-      {"camera struct_size", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.cam.struct_size -= 8; }, [](E e) { return e.camera(nullptr); }},
-      {"params struct_size 6", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.cp.struct_size = 6; }, [](E e) { return e.camera(&e.cp); }},
-      {"camera fx 0", RVK_ERR_BAD_PARAM, [](E e) { e.cam.fx = 0; }, [](E e) { return e.camera(nullptr); }},
-      {"camera not a rotation", RVK_ERR_BAD_PARAM, [](E e) { e.cam.cam_to_upright[0] = 0.5; }, [](E e) { return e.camera(nullptr); }},
-      {"candidate z <= radius", RVK_ERR_BAD_PARAM, [](E e) { e.c3.z = 0.05; }, [](E e) { return e.camera(nullptr); }},
-      {"candidate NaN", RVK_ERR_BAD_PARAM, [](E e) { e.c3.x = kNaN; }, [](E e) { return e.camera(nullptr); }},
-      {"steps reversed", RVK_ERR_BAD_PARAM, [](E e) { e.cp.step_min = 2, e.cp.step_max = 1; }, [](E e) { return e.camera(&e.cp); }},
-      {"65 steps", RVK_ERR_BAD_PARAM, [](E e) { e.cp.step_min = -32, e.cp.step_max = 32; }, [](E e) { return e.camera(&e.cp); }},
-      {"image radius < 2", RVK_ERR_BAD_PARAM, [](E e) { e.c3.z = 100; }, [](E e) { return e.camera(nullptr); }},
+       [](E e) {
+         return rvk_ball_fit_camera(e.cns.data(), 2 * W, W, H, &e.cam, nullptr, nullptr, e.fr,
+                                    nullptr, 0);
+       }},
+      {"camera struct_size", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.cam.struct_size -= 8; },
+       [](E e) { return e.camera(nullptr); }},
+      {"params struct_size 6", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.cp.struct_size = 6; },
+       [](E e) { return e.camera(&e.cp); }},
+      {"camera fx 0", RVK_ERR_BAD_PARAM, [](E e) { e.cam.fx = 0; },
+       [](E e) { return e.camera(nullptr); }},
+      {"camera not a rotation", RVK_ERR_BAD_PARAM, [](E e) { e.cam.cam_to_upright[0] = 0.5; },
+       [](E e) { return e.camera(nullptr); }},
+      {"candidate z <= radius", RVK_ERR_BAD_PARAM, [](E e) { e.c3.z = 0.05; },
+       [](E e) { return e.camera(nullptr); }},
+      {"candidate NaN", RVK_ERR_BAD_PARAM, [](E e) { e.c3.x = kNaN; },
+       [](E e) { return e.camera(nullptr); }},
+      {"steps reversed", RVK_ERR_BAD_PARAM, [](E e) { e.cp.step_min = 2, e.cp.step_max = 1; },
+       [](E e) { return e.camera(&e.cp); }},
+      {"65 steps", RVK_ERR_BAD_PARAM, [](E e) { e.cp.step_min = -32, e.cp.step_max = 32; },
+       [](E e) { return e.camera(&e.cp); }},
+      {"image radius < 2", RVK_ERR_BAD_PARAM, [](E e) { e.c3.z = 100; },
+       [](E e) { return e.camera(nullptr); }},
       {"grid too small", RVK_ERR_BUFFER_TOO_SMALL, nullptr,
-       [](E e) { return rvk_ball_fit_camera(e.cns.data(), 2 * W, W, H, &e.cam, &e.c3, nullptr, e.fr, e.grid.data(), 10); }},
+       [](E e) {
+         return rvk_ball_fit_camera(e.cns.data(), 2 * W, W, H, &e.cam, &e.c3, nullptr, e.fr,
+                                    e.grid.data(), 10);
+       }},
   });
 }
 
@@ -237,59 +281,107 @@ TEST(BallFitApi, DetectBadInput) {
       {"ok", RVK_OK, nullptr, [](E e) { return e.detect(nullptr); }},
       {"ok params", RVK_OK, nullptr, [](E e) { return e.detect(&e.dp); }},
       {"NULL gray", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_ball_detect(nullptr, W, W, H, e.table, e.cand, nullptr, e.scratch.data(), 2 * W * H, e.dr); }},
+       [](E e) {
+         return rvk_ball_detect(nullptr, W, W, H, e.table, e.cand, nullptr, e.scratch.data(),
+                                2 * W * H, e.dr);
+       }},
       {"NULL table", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_ball_detect(e.gray.data(), W, W, H, nullptr, e.cand, nullptr, e.scratch.data(), 2 * W * H, e.dr); }},
+       [](E e) {
+         return rvk_ball_detect(e.gray.data(), W, W, H, nullptr, e.cand, nullptr, e.scratch.data(),
+                                2 * W * H, e.dr);
+       }},
       {"NULL scratch", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_ball_detect(e.gray.data(), W, W, H, e.table, e.cand, nullptr, nullptr, 2 * W * H, e.dr); }},
+       [](E e) {
+         return rvk_ball_detect(e.gray.data(), W, W, H, e.table, e.cand, nullptr, nullptr,
+                                2 * W * H, e.dr);
+       }},
       {"NULL result", RVK_ERR_NULL_POINTER, nullptr,
-       [](E e) { return rvk_ball_detect(e.gray.data(), W, W, H, e.table, e.cand, nullptr, e.scratch.data(), 2 * W * H, nullptr); }},
+       [](E e) {
+         return rvk_ball_detect(e.gray.data(), W, W, H, e.table, e.cand, nullptr, e.scratch.data(),
+                                2 * W * H, nullptr);
+       }},
       {"height 0", RVK_ERR_BAD_SIZE, nullptr,
-       [](E e) { return rvk_ball_detect(e.gray.data(), W, W, 0, e.table, e.cand, nullptr, e.scratch.data(), 2 * W * H, e.dr); }},
+       [](E e) {
+         return rvk_ball_detect(e.gray.data(), W, W, 0, e.table, e.cand, nullptr, e.scratch.data(),
+                                2 * W * H, e.dr);
+       }},
       {"stride < width", RVK_ERR_STRIDE_TOO_SMALL, nullptr,
-       [](E e) { return rvk_ball_detect(e.gray.data(), W - 1, W, H, e.table, e.cand, nullptr, e.scratch.data(), 2 * W * H, e.dr); }},
-      {"params struct_size 12", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dp.struct_size = 12; }, [](E e) { return e.detect(&e.dp); }},
-      {"params struct_size too big", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dp.struct_size += 8; }, [](E e) { return e.detect(&e.dp); }},
-      {"result struct_size 0", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dr[0].struct_size = 0; }, [](E e) { return e.detect(nullptr); }},
-      {"cns sigma 256", RVK_ERR_BAD_PARAM, [](E e) { e.dp.cns_min_contrast = 256; }, [](E e) { return e.detect(&e.dp); }},
-      {"window 201 %", RVK_ERR_BAD_PARAM, [](E e) { e.dp.window_percent = 201; }, [](E e) { return e.detect(&e.dp); }},
-      {"max window 256", RVK_ERR_BAD_PARAM, [](E e) { e.dp.max_half_window = 256; }, [](E e) { return e.detect(&e.dp); }},
-      {"radius 91 %", RVK_ERR_BAD_PARAM, [](E e) { e.dp.radius_percent = 91; }, [](E e) { return e.detect(&e.dp); }},
-      {"min response -1", RVK_ERR_BAD_PARAM, [](E e) { e.dp.min_response = -1; }, [](E e) { return e.detect(&e.dp); }},
-      {"recheck 9", RVK_ERR_BAD_PARAM, [](E e) { e.dp.recheck_steps = 9; }, [](E e) { return e.detect(&e.dp); }},
-      {"reserved 1", RVK_ERR_BAD_PARAM, [](E e) { e.dp.reserved = 1; }, [](E e) { return e.detect(&e.dp); }},
-      {"bonus NaN", RVK_ERR_BAD_PARAM, [](E e) { e.dp.brightness_bonus = kNaN; }, [](E e) { return e.detect(&e.dp); }},
-      {"contrast inf", RVK_ERR_BAD_PARAM, [](E e) { e.dp.check_min_contrast = INFINITY; }, [](E e) { return e.detect(&e.dp); }},
-      {"candidate radius 0", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].radius = 0; }, [](E e) { return e.detect(nullptr); }},
-      {"candidate cx NaN", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].cx = kNaN; }, [](E e) { return e.detect(nullptr); }},
-      {"candidate cy 2^25", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].cy = 33554432.0; }, [](E e) { return e.detect(nullptr); }},
-      {"scratch too small", RVK_ERR_BUFFER_TOO_SMALL, nullptr, [](E e) { return e.detect(nullptr, 2 * W * H - 1); }},
+       [](E e) {
+         return rvk_ball_detect(e.gray.data(), W - 1, W, H, e.table, e.cand, nullptr,
+                                e.scratch.data(), 2 * W * H, e.dr);
+       }},
+      {"params struct_size 12", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dp.struct_size = 12; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"params struct_size too big", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dp.struct_size += 8; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"result struct_size 0", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dr[0].struct_size = 0; },
+       [](E e) { return e.detect(nullptr); }},
+      {"cns sigma 256", RVK_ERR_BAD_PARAM, [](E e) { e.dp.cns_min_contrast = 256; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"window 201 %", RVK_ERR_BAD_PARAM, [](E e) { e.dp.window_percent = 201; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"max window 256", RVK_ERR_BAD_PARAM, [](E e) { e.dp.max_half_window = 256; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"radius 91 %", RVK_ERR_BAD_PARAM, [](E e) { e.dp.radius_percent = 91; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"min response -1", RVK_ERR_BAD_PARAM, [](E e) { e.dp.min_response = -1; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"recheck 9", RVK_ERR_BAD_PARAM, [](E e) { e.dp.recheck_steps = 9; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"reserved 1", RVK_ERR_BAD_PARAM, [](E e) { e.dp.reserved = 1; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"bonus NaN", RVK_ERR_BAD_PARAM, [](E e) { e.dp.brightness_bonus = kNaN; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"contrast inf", RVK_ERR_BAD_PARAM, [](E e) { e.dp.check_min_contrast = INFINITY; },
+       [](E e) { return e.detect(&e.dp); }},
+      {"candidate radius 0", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].radius = 0; },
+       [](E e) { return e.detect(nullptr); }},
+      {"candidate cx NaN", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].cx = kNaN; },
+       [](E e) { return e.detect(nullptr); }},
+      {"candidate cy 2^25", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].cy = 33554432.0; },
+       [](E e) { return e.detect(nullptr); }},
+      {"scratch too small", RVK_ERR_BUFFER_TOO_SMALL, nullptr,
+       [](E e) { return e.detect(nullptr, 2 * W * H - 1); }},
       {"scratch is the gray plane", RVK_ERR_OVERLAP, nullptr,
        [](E e) {
          std::vector<uint8_t> big(3 * W * H);
-         return rvk_ball_detect(big.data(), W, W, H, e.table, e.cand, nullptr, big.data() + W * H - 1, 2 * W * H, e.dr);
+         return rvk_ball_detect(big.data(), W, W, H, e.table, e.cand, nullptr,
+                                big.data() + W * H - 1, 2 * W * H, e.dr);
        }},
-      {"result inside scratch", RVK_ERR_OVERLAP, [](E e) { std::memcpy(e.scratch.data() + 16, &e.dr[0].struct_size, 4); },
+      {"result inside scratch", RVK_ERR_OVERLAP,
+       [](E e) { std::memcpy(e.scratch.data() + 16, &e.dr[0].struct_size, 4); },
        [](E e) {
-         return rvk_ball_detect(e.gray.data(), W, W, H, e.table, e.cand, nullptr, e.scratch.data(), 2 * W * H,
+         return rvk_ball_detect(e.gray.data(), W, W, H, e.table, e.cand, nullptr, e.scratch.data(),
+                                2 * W * H,
                                 reinterpret_cast<rvk_ball_detect_result*>(e.scratch.data() + 16));
        }},
       {"batch count -1", RVK_ERR_BAD_SIZE, nullptr,
-       [](E e) { return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, e.cand, -1, nullptr, e.scratch.data(), 2 * W * H, e.dr); }},
+       [](E e) {
+         return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, e.cand, -1, nullptr,
+                                      e.scratch.data(), 2 * W * H, e.dr);
+       }},
       {"batch count 0 NULLs", RVK_OK, nullptr,
-       [](E e) { return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, nullptr, 0, nullptr, e.scratch.data(), 2 * W * H, nullptr); }},
+       [](E e) {
+         return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, nullptr, 0, nullptr,
+                                      e.scratch.data(), 2 * W * H, nullptr);
+       }},
       {"batch second candidate bad", RVK_ERR_BAD_PARAM, [](E e) { e.cand[1].radius = -1; },
-       [](E e) { return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, e.cand, 2, nullptr, e.scratch.data(), 2 * W * H, e.dr); }},
+       [](E e) {
+         return rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, e.cand, 2, nullptr,
+                                      e.scratch.data(), 2 * W * H, e.dr);
+       }},
       {"plan NULL candidate", RVK_ERR_NULL_POINTER, nullptr,
        [](E e) { return rvk_ball_detect_plan(nullptr, nullptr, &e.fc, nullptr); }},
-      {"plan no output", RVK_ERR_NO_OUTPUT, nullptr, [](E e) { return rvk_ball_detect_plan(e.cand, nullptr, nullptr, nullptr); }},
+      {"plan no output", RVK_ERR_NO_OUTPUT, nullptr,
+       [](E e) { return rvk_ball_detect_plan(e.cand, nullptr, nullptr, nullptr); }},
       {"plan params struct_size", RVK_ERR_BAD_STRUCT_SIZE, [](E e) { e.dp.struct_size = 3; },
        [](E e) { return rvk_ball_detect_plan(e.cand, &e.dp, &e.fc, nullptr); }},
       {"plan bad candidate", RVK_ERR_BAD_PARAM, [](E e) { e.cand[0].radius = kNaN; },
        [](E e) { return rvk_ball_detect_plan(e.cand, nullptr, &e.fc, nullptr); }},
       {"plan bad params", RVK_ERR_BAD_PARAM, [](E e) { e.dp.window_percent = -1; },
        [](E e) { return rvk_ball_detect_plan(e.cand, &e.dp, &e.fc, nullptr); }},
-      {"scratch bytes NULL", RVK_ERR_NULL_POINTER, nullptr, [](E) { return rvk_ball_detect_scratch_bytes(W, H, nullptr); }},
+      {"scratch bytes NULL", RVK_ERR_NULL_POINTER, nullptr,
+       [](E) { return rvk_ball_detect_scratch_bytes(W, H, nullptr); }},
       {"scratch bytes width 0", RVK_ERR_BAD_SIZE, nullptr,
        [](E) {
          int64_t b = 0;
@@ -340,7 +432,8 @@ TEST(BallFitApi, DefaultsAndStructSizes) {
   std::memcpy(buf, &small, 4);
   const rvk_ball_fit_candidate cs[2] = {e.fc, {10, 10, 3, 4, 2}};
   ASSERT_EQ(rvk_ball_fit_batch(e.cns.data(), 2 * W, W, H, cs, 2,
-                               reinterpret_cast<rvk_ball_fit_result*>(buf)), RVK_OK);
+                               reinterpret_cast<rvk_ball_fit_result*>(buf)),
+            RVK_OK);
   for (size_t i = 32; i < sizeof buf; ++i) EXPECT_EQ(buf[i], 0xEE) << i;
   rvk_ball_fit_result full[2];
   full[0].struct_size = sizeof full[0];
@@ -358,25 +451,31 @@ TEST(BallFitApi, DefaultsAndStructSizes) {
 TEST(BallFitApi, DetectBatchEqualsSingleAndDocumentedSteps) {
   Env e;
   rvk_ball_table_insert(e.table, 0x12345);
-  std::vector<rvk_ball_candidate> c = {{20, 15, 6}, {3, 3, 4}, {39.4, 29.6, 9.7}, {-100, 5, 3}, {20, 15, 700}};
+  std::vector<rvk_ball_candidate> c = {
+      {20, 15, 6}, {3, 3, 4}, {39.4, 29.6, 9.7}, {-100, 5, 3}, {20, 15, 700}};
   std::vector<rvk_ball_detect_result> batch(c.size());
   for (auto& r : batch) r.struct_size = sizeof r;
-  ASSERT_EQ(rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, c.data(), static_cast<int32_t>(c.size()),
-                                  nullptr, e.scratch.data(), 2 * W * H, batch.data()),
+  ASSERT_EQ(rvk_ball_detect_batch(e.gray.data(), W, W, H, e.table, c.data(),
+                                  static_cast<int32_t>(c.size()), nullptr, e.scratch.data(),
+                                  2 * W * H, batch.data()),
             RVK_OK);
   for (size_t k = 0; k < c.size(); ++k) {
     rvk_ball_detect_result one;
     std::memset(&one, 0, sizeof one);
     one.struct_size = sizeof one;
-    ASSERT_EQ(rvk_ball_detect(e.gray.data(), W, W, H, e.table, &c[k], nullptr, e.scratch.data(), 2 * W * H, &one), RVK_OK);
+    ASSERT_EQ(rvk_ball_detect(e.gray.data(), W, W, H, e.table, &c[k], nullptr, e.scratch.data(),
+                              2 * W * H, &one),
+              RVK_OK);
     EXPECT_EQ(0, std::memcmp(&one, &batch[k], sizeof one)) << k;
     // step 1 by hand: S = min(64, ceil(0.7 r)), radii floor(0.75 r) ... ceil(1.25 r) in [2, 512]
     rvk_ball_fit_candidate fc;
     fc.x = static_cast<int>(std::floor(c[k].cx + 0.5));
     fc.y = static_cast<int>(std::floor(c[k].cy + 0.5));
     fc.half_window = std::min(64, static_cast<int>(std::ceil(c[k].radius * 70 / 100.0)));
-    fc.radius_min = std::min(512, std::max(2, static_cast<int>(std::floor(c[k].radius * 75 / 100.0))));
-    fc.radius_max = std::min(512, std::max(fc.radius_min, static_cast<int>(std::ceil(c[k].radius * 125 / 100.0))));
+    fc.radius_min =
+        std::min(512, std::max(2, static_cast<int>(std::floor(c[k].radius * 75 / 100.0))));
+    fc.radius_max = std::min(
+        512, std::max(fc.radius_min, static_cast<int>(std::ceil(c[k].radius * 125 / 100.0))));
     rvk_ball_fit_candidate planned;
     rvk_rect rect;
     ASSERT_EQ(rvk_ball_detect_plan(&c[k], nullptr, &planned, &rect), RVK_OK);
@@ -418,11 +517,14 @@ TEST(BallFitApi, DetectBatchEqualsSingleAndDocumentedSteps) {
   p.min_response = 65536;
   rvk_ball_detect_result r;
   r.struct_size = sizeof r;
-  ASSERT_EQ(rvk_ball_detect(e.gray.data(), W, W, H, e.table, &c[0], &p, e.scratch.data(), 2 * W * H, &r), RVK_OK);
+  ASSERT_EQ(
+      rvk_ball_detect(e.gray.data(), W, W, H, e.table, &c[0], &p, e.scratch.data(), 2 * W * H, &r),
+      RVK_OK);
   EXPECT_EQ(r.verdict, RVK_BALL_REJECT_WEAK_FIT);
   EXPECT_EQ(r.check_index, -1);
   EXPECT_EQ(r.threshold, -1);
-  EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_BALL_FIT) & rvk_isas_supported(), rvk_selected_isa(RVK_KERNEL_BALL_FIT));
+  EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_BALL_FIT) & rvk_isas_supported(),
+            rvk_selected_isa(RVK_KERNEL_BALL_FIT));
 }
 
 }  // namespace

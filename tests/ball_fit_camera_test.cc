@@ -47,9 +47,11 @@ std::vector<uint8_t> render(const rvk_camera& cam, const double P[3], double rho
       int in = 0;
       for (int sy = 0; sy < 4; ++sy)
         for (int sx = 0; sx < 4; ++sx) {
-          const double d[3] = {(x - 0.375 + 0.25 * sx - cam.cx) / cam.fx, (y - 0.375 + 0.25 * sy - cam.cy) / cam.fy, 1.0};
+          const double d[3] = {(x - 0.375 + 0.25 * sx - cam.cx) / cam.fx,
+                               (y - 0.375 + 0.25 * sy - cam.cy) / cam.fy, 1.0};
           const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-          const double t = (d[0] * P[0] + d[1] * P[1] + d[2] * P[2]) / dd;  // closest point on the ray
+          const double t =
+              (d[0] * P[0] + d[1] * P[1] + d[2] * P[2]) / dd;  // closest point on the ray
           const double q[3] = {t * d[0] - P[0], t * d[1] - P[1], t * d[2] - P[2]};
           in += q[0] * q[0] + q[1] * q[1] + q[2] * q[2] < rho * rho;
         }
@@ -97,10 +99,13 @@ TEST_P(BallFitCamera, RecoversDistanceAndCentre) {
                       std::hypot(r.x16 / 16.0 - tx, r.y16 / 16.0 - ty) <= 1.0;
     ok += good;
     if (!good)
-      std::printf("[ball fit camera] dist %.3f (start x%.3f, rho_img %.1f): fitted %.3f, centre (%.2f, %.2f) vs (%.2f, %.2f), s16 %d, Q %d\n",
-                  dist, f, rho_img, got, r.x16 / 16.0, r.y16 / 16.0, tx, ty, r.radius16, r.response);
+      std::printf(
+          "[ball fit camera] dist %.3f (start x%.3f, rho_img %.1f): fitted %.3f, centre (%.2f, "
+          "%.2f) vs (%.2f, %.2f), s16 %d, Q %d\n",
+          dist, f, rho_img, got, r.x16 / 16.0, r.y16 / 16.0, tx, ty, r.radius16, r.response);
   }
-  std::printf("[ball fit camera] %d / %d fits within 2 %% of the distance and 1 px of the centre\n", ok, n);
+  std::printf("[ball fit camera] %d / %d fits within 2 %% of the distance and 1 px of the centre\n",
+              ok, n);
   EXPECT_EQ(ok, n);
 }
 
@@ -121,7 +126,8 @@ TEST_P(BallFitCamera, OnAxisStepZeroIsTheCircleContour) {
     std::vector<uint16_t> ga(25), gb(25);
     rvk_ball_fit_result a, b;
     a.struct_size = b.struct_size = sizeof a;
-    ASSERT_EQ(rvk_ball_fit_camera(cns.data(), 2 * W, W, H, &cam, &c, &p, &a, ga.data(), 25), RVK_OK);
+    ASSERT_EQ(rvk_ball_fit_camera(cns.data(), 2 * W, W, H, &cam, &c, &p, &a, ga.data(), 25),
+              RVK_OK);
     const rvk_ball_fit_candidate fc{W / 2, H / 2, r, r, 2};
     ASSERT_EQ(rvk_ball_fit(cns.data(), 2 * W, W, H, &fc, &b, gb.data(), 25), RVK_OK);
     // the rim's points and normals round to C(r)'s except where a coordinate lies within

@@ -57,15 +57,19 @@ struct Cns {
     return x < 0 || y < 0 || x >= w || y >= h ? 0 : px[2 * (static_cast<size_t>(y) * w + x)] - 128;
   }
   int gy(int x, int y) const {
-    return x < 0 || y < 0 || x >= w || y >= h ? 0 : px[2 * (static_cast<size_t>(y) * w + x) + 1] - 128;
+    return x < 0 || y < 0 || x >= w || y >= h ? 0
+                                              : px[2 * (static_cast<size_t>(y) * w + x) + 1] - 128;
   }
 };
 
 long long Q_ref(const Cns& c, const std::vector<P4>& pts, long long px, long long py) {
   long long R = 0, D = 0;
   for (const P4& p : pts) {
-    const long long v = static_cast<long long>(c.gx(static_cast<int>(px + p.ox), static_cast<int>(py + p.oy))) * p.nx +
-                        static_cast<long long>(c.gy(static_cast<int>(px + p.ox), static_cast<int>(py + p.oy))) * p.ny;
+    const long long v =
+        static_cast<long long>(c.gx(static_cast<int>(px + p.ox), static_cast<int>(py + p.oy))) *
+            p.nx +
+        static_cast<long long>(c.gy(static_cast<int>(px + p.ox), static_cast<int>(py + p.oy))) *
+            p.ny;
     R += (v * v) / 65536;  // v^2 >= 0: truncation is floor
     D += (static_cast<long long>(p.nx) * p.nx + static_cast<long long>(p.ny) * p.ny) / 4;
   }
@@ -80,7 +84,7 @@ int delta_ref(long long qm, long long q0, long long qp) {
   if (den >= 0) return 0;
   const long long num = 8 * (qm - qp);  // value num / den
   int best = 0;
-  long long best_err = -1;               // |num - d den| * 1 compared over d (den fixed)
+  long long best_err = -1;  // |num - d den| * 1 compared over d (den fixed)
   for (int d = -20; d <= 20; ++d) {
     const long long err = std::llabs(num - d * den);
     if (best_err < 0 || err < best_err || (err == best_err && std::abs(d) > std::abs(best))) {
@@ -113,7 +117,8 @@ Fit fit_ref(const Cns& c, int x0, int y0, int S, int rmin, int rmax, std::vector
   const int dy = delta_ref(Q_ref(c, pts, b.x, b.y - 1), b.q, Q_ref(c, pts, b.x, b.y + 1));
   int dr = 0;
   if (b.r - 1 >= 2 && b.r + 1 <= 512)
-    dr = delta_ref(Q_ref(c, circle_ref(b.r - 1), b.x, b.y), b.q, Q_ref(c, circle_ref(b.r + 1), b.x, b.y));
+    dr = delta_ref(Q_ref(c, circle_ref(b.r - 1), b.x, b.y), b.q,
+                   Q_ref(c, circle_ref(b.r + 1), b.x, b.y));
   b.x16 = 16 * b.x + dx;
   b.y16 = 16 * b.y + dy;
   b.r16 = 16 * b.r + dr;
@@ -186,7 +191,8 @@ TEST(BallFitExactTable, RefinementRoundingAndClamp) {
   for (int qm = 0; qm <= 64; ++qm)
     for (int q0 = 0; q0 <= 64; ++q0)
       for (int qp = 0; qp <= 64; ++qp) {
-        ASSERT_EQ(rvk::fit_math::refine_delta(qm, q0, qp), delta_ref(qm, q0, qp)) << qm << " " << q0 << " " << qp;
+        ASSERT_EQ(rvk::fit_math::refine_delta(qm, q0, qp), delta_ref(qm, q0, qp))
+            << qm << " " << q0 << " " << qp;
         const long long den = qm - 2 * q0 + qp;
         halves += den < 0 && (16 * (qm - qp)) % den == 0 && (8 * (qm - qp)) % den != 0;
       }
@@ -206,11 +212,13 @@ TEST(BallFitExactTable, ResponseWithoutDivision) {
     const double inv = 1.0 / static_cast<double>(D);
     auto want = [&](long long R) { return std::min(65535LL, 65535 * R / D); };
     for (long long R = 0; R <= 300000; R += (R < 70000 ? 1 : 7))
-      ASSERT_EQ(rvk::fit_math::response_q_fast(static_cast<uint32_t>(R), D, inv), want(R)) << D << " " << R;
+      ASSERT_EQ(rvk::fit_math::response_q_fast(static_cast<uint32_t>(R), D, inv), want(R))
+          << D << " " << R;
     for (long long q = 0; q <= 65536; ++q)  // around every exact quotient 65535 R = q D
       for (long long R : {q * D / 65535 - 1, q * D / 65535, q * D / 65535 + 1})
         if (R >= 0 && R <= 4032LL * 4096) {
-          ASSERT_EQ(rvk::fit_math::response_q_fast(static_cast<uint32_t>(R), D, inv), want(R)) << D << " " << R;
+          ASSERT_EQ(rvk::fit_math::response_q_fast(static_cast<uint32_t>(R), D, inv), want(R))
+              << D << " " << R;
         }
   }
 }
@@ -239,7 +247,7 @@ TEST_P(BallFitExact, RandomContentWindowsAndRadii) {
       rmin = std::max(2, static_cast<int>(disc[2]) - 3);
       rmax = rmin + 6;
     }
-    if (it == 7) rmin = rmax = 2;      // the smallest radius: r - 1 outside [2, 512]
+    if (it == 7) rmin = rmax = 2;  // the smallest radius: r - 1 outside [2, 512]
     cand = {x0, y0, rmin, rmax, S};
     std::vector<uint16_t> want_grid;
     const Fit want = fit_ref(c, x0, y0, S, rmin, rmax, &want_grid);
@@ -251,9 +259,9 @@ TEST_P(BallFitExact, RandomContentWindowsAndRadii) {
     std::memset(&r, 0x55, sizeof r);
     r.struct_size = sizeof r;
     ASSERT_EQ(rvk_ball_fit(c.px.data(), 2 * w, w, h, &cand, &r, grid.data(), n), RVK_OK);
-    SCOPED_TRACE(::testing::Message() << "it " << it << " " << w << "x" << h << " kind " << kind
-                                      << " cand " << x0 << "," << y0 << " r " << rmin << "..."
-                                      << rmax << " S " << S);
+    SCOPED_TRACE(::testing::Message()
+                 << "it " << it << " " << w << "x" << h << " kind " << kind << " cand " << x0 << ","
+                 << y0 << " r " << rmin << "..." << rmax << " S " << S);
     EXPECT_EQ(r.x, want.x);
     EXPECT_EQ(r.y, want.y);
     EXPECT_EQ(r.radius, want.r);
@@ -302,7 +310,8 @@ TEST_P(BallFitExact, CodedContours) {
       pts.push_back({off[2 * k], off[2 * k + 1], nx, ny});
     }
     const int S = static_cast<int>(rng() % 6);
-    const int x0 = static_cast<int>(rng() % (w + 20)) - 10, y0 = static_cast<int>(rng() % (h + 20)) - 10;
+    const int x0 = static_cast<int>(rng() % (w + 20)) - 10,
+              y0 = static_cast<int>(rng() % (h + 20)) - 10;
     Fit b{0, 0, 0, 0, 0, 0, -1};
     std::vector<uint16_t> want_grid;
     for (int dy = -S; dy <= S; ++dy)
@@ -355,11 +364,12 @@ TEST_P(BallFitExact, SixteenFullTermsInARow) {
     const int S = 4, x0 = 6 + static_cast<int>(rng() % 28), y0 = 6 + static_cast<int>(rng() % 18);
     std::vector<uint16_t> want, grid((2 * S + 1) * (2 * S + 1));
     for (int dy = -S; dy <= S; ++dy)
-      for (int dx = -S; dx <= S; ++dx) want.push_back(static_cast<uint16_t>(Q_ref(c, pts, x0 + dx, y0 + dy)));
+      for (int dx = -S; dx <= S; ++dx)
+        want.push_back(static_cast<uint16_t>(Q_ref(c, pts, x0 + dx, y0 + dy)));
     rvk_ball_fit_result r;
     r.struct_size = sizeof r;
-    ASSERT_EQ(rvk_contour_fit(c.px.data(), 2 * w, w, h, off.data(), nrm.data(), K, x0, y0, S, &r, grid.data(),
-                              static_cast<int64_t>(grid.size())),
+    ASSERT_EQ(rvk_contour_fit(c.px.data(), 2 * w, w, h, off.data(), nrm.data(), K, x0, y0, S, &r,
+                              grid.data(), static_cast<int64_t>(grid.size())),
               RVK_OK);
     EXPECT_EQ(grid, want) << "K=" << K;
     EXPECT_EQ(r.response, *std::max_element(want.begin(), want.end())) << "K=" << K;
@@ -379,8 +389,9 @@ TEST_P(BallFitExact, OneRowPlaneHugeStride) {
   for (int64_t stride : {int64_t{2} * w, int64_t{1} << 40, int64_t{1} << 61, INT64_MAX}) {
     for (int t = 0; t < 20; ++t) {
       const int rmin = 2 + static_cast<int>(rng() % 20);
-      const rvk_ball_fit_candidate cand{static_cast<int>(rng() % (w + 40)) - 20, static_cast<int>(rng() % 41) - 20,
-                                        rmin, rmin + static_cast<int>(rng() % 3), static_cast<int>(rng() % 25)};
+      const rvk_ball_fit_candidate cand{
+          static_cast<int>(rng() % (w + 40)) - 20, static_cast<int>(rng() % 41) - 20, rmin,
+          rmin + static_cast<int>(rng() % 3), static_cast<int>(rng() % 25)};
       rvk_ball_fit_result a, b;
       a.struct_size = b.struct_size = sizeof a;
       ASSERT_EQ(rvk_ball_fit(row.data(), 2 * w, w, 1, &cand, &a, nullptr, 0), RVK_OK);
@@ -398,8 +409,10 @@ TEST_P(BallFitExact, OneRowPlaneHugeStride) {
     const rvk_ball_candidate_3d ball{0.01, 0.02, 1.0, 0.05};
     rvk_ball_fit_result a, b;
     a.struct_size = b.struct_size = sizeof a;
-    ASSERT_EQ(rvk_ball_fit_camera(row.data(), 2 * w, w, 1, &cam, &ball, nullptr, &a, nullptr, 0), RVK_OK);
-    ASSERT_EQ(rvk_ball_fit_camera(row.data(), stride, w, 1, &cam, &ball, nullptr, &b, nullptr, 0), RVK_OK);
+    ASSERT_EQ(rvk_ball_fit_camera(row.data(), 2 * w, w, 1, &cam, &ball, nullptr, &a, nullptr, 0),
+              RVK_OK);
+    ASSERT_EQ(rvk_ball_fit_camera(row.data(), stride, w, 1, &cam, &ball, nullptr, &b, nullptr, 0),
+              RVK_OK);
     EXPECT_EQ(0, std::memcmp(&a, &b, sizeof a)) << "stride=" << stride;
   }
 }
@@ -438,7 +451,8 @@ TEST_P(BallFitParity, PageGuardedPlanesEveryWidth) {
                                        static_cast<int>(rng() % (h + 30)) - 15, rmin,
                                        rmin + static_cast<int>(rng() % 3), S};
         std::vector<uint16_t> ga, gb;
-        const rvk_ball_fit_result a = fit_on(RVK_ISA_PORTABLE, plane.data(), plane.stride(), w, h, c, &ga);
+        const rvk_ball_fit_result a =
+            fit_on(RVK_ISA_PORTABLE, plane.data(), plane.stride(), w, h, c, &ga);
         const rvk_ball_fit_result b = fit_on(isa(), plane.data(), plane.stride(), w, h, c, &gb);
         ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a)) << "w=" << w << " h=" << h << " S=" << S;
         ASSERT_EQ(ga, gb) << "w=" << w << " h=" << h;
@@ -463,7 +477,8 @@ TEST_P(BallFitParity, EveryRowWidthGuarded) {
       const rvk_ball_fit_candidate c{static_cast<int>(rng() % (w + 40)) - 20,
                                      static_cast<int>(rng() % (h + 40)) - 20, rmin, rmin + 1, S};
       std::vector<uint16_t> ga, gb;
-      const rvk_ball_fit_result a = fit_on(RVK_ISA_PORTABLE, plane.data(), plane.stride(), w, h, c, &ga);
+      const rvk_ball_fit_result a =
+          fit_on(RVK_ISA_PORTABLE, plane.data(), plane.stride(), w, h, c, &ga);
       const rvk_ball_fit_result b = fit_on(isa(), plane.data(), plane.stride(), w, h, c, &gb);
       ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a)) << "w=" << w << " h=" << h << " S=" << S;
       ASSERT_EQ(ga, gb) << "w=" << w << " h=" << h << " S=" << S;
@@ -480,9 +495,9 @@ TEST_P(BallFitParity, LargeWindowsAndRadii) {
   for (auto& b : cns) b = static_cast<uint8_t>(rng() % 5 == 0 ? rng() : 128 + rng() % 7 - 3);
   for (int t = 0; t < 30; ++t) {
     const int rmin = 2 + static_cast<int>(rng() % 80);
-    const rvk_ball_fit_candidate c{static_cast<int>(rng() % 300) - 50, static_cast<int>(rng() % 250) - 50,
-                                   rmin, rmin + static_cast<int>(rng() % 4),
-                                   static_cast<int>(rng() % 40)};
+    const rvk_ball_fit_candidate c{
+        static_cast<int>(rng() % 300) - 50, static_cast<int>(rng() % 250) - 50, rmin,
+        rmin + static_cast<int>(rng() % 4), static_cast<int>(rng() % 40)};
     std::vector<uint16_t> ga, gb;
     const rvk_ball_fit_result a = fit_on(RVK_ISA_PORTABLE, cns.data(), 2 * w, w, h, c, &ga);
     const rvk_ball_fit_result b = fit_on(isa(), cns.data(), 2 * w, w, h, c, &gb);

@@ -111,9 +111,10 @@ TEST_P(BallFitRender, DiscsAndBallsWithinOnePixel) {
                     ball ? "ball" : "disc", s.r, s.cx, s.cy, r.x16 / 16.0, r.y16 / 16.0,
                     r.radius16 / 16.0, r.response);
     }
-    std::printf("[ball fit] %s: %d / %d fits within 1 px of centre and radius (worst %.2f px); "
-                "radius < 10 px: %d / %d\n",
-                ball ? "procedural balls" : "plain discs", within, n, worst, small_within, small);
+    std::printf(
+        "[ball fit] %s: %d / %d fits within 1 px of centre and radius (worst %.2f px); "
+        "radius < 10 px: %d / %d\n",
+        ball ? "procedural balls" : "plain discs", within, n, worst, small_within, small);
     if (!ball) {
       EXPECT_EQ(within, n);
     } else {
@@ -153,8 +154,10 @@ TEST(BallDetectRender, AcceptsRenderedBallsFromRoughStarts) {
       EXPECT_LT(s.r, 10.0) << "fit off the ball at r " << s.r;
     }
   }
-  std::printf("[ball detect] synthetic balls from rough starts: accepted %d / %d, fit within 1 px %d / %d\n",
-              accepted, n, on_ball, n);
+  std::printf(
+      "[ball detect] synthetic balls from rough starts: accepted %d / %d, fit within 1 px %d / "
+      "%d\n",
+      accepted, n, on_ball, n);
   EXPECT_GE(accepted * 100, n * 95);
   EXPECT_GE(on_ball * 100, n * 95);  // misses: balls under 10 px (see above)
 }

@@ -18,7 +18,9 @@ inline const rvk_ball_table* procedural_2016_table() {
     rvk_ball_grid grid;
     grid.struct_size = sizeof grid;
     EXPECT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid), RVK_OK);
-    EXPECT_EQ(rvk_ball_table_generate(t, nullptr, &grid, rvk_test::test_threads(2), nullptr, nullptr), RVK_OK);
+    EXPECT_EQ(
+        rvk_ball_table_generate(t, nullptr, &grid, rvk_test::test_threads(2), nullptr, nullptr),
+        RVK_OK);
     return t;
   }();
   return table;

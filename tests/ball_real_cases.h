@@ -292,9 +292,12 @@ inline const rvk_ball_table* texture_table() {
     const bool full = env && env[0] == '1';
     rvk_ball_grid grid;
     grid.struct_size = sizeof grid;
-    EXPECT_EQ(rvk_ball_grid_preset(full ? RVK_BALL_GRID_FULL_1DEG : RVK_BALL_GRID_BHUMAN2016, &grid),
-              RVK_OK);
-    EXPECT_EQ(rvk_ball_table_generate(t, &texture, &grid, rvk_test::test_threads(2), nullptr, nullptr), RVK_OK);
+    EXPECT_EQ(
+        rvk_ball_grid_preset(full ? RVK_BALL_GRID_FULL_1DEG : RVK_BALL_GRID_BHUMAN2016, &grid),
+        RVK_OK);
+    EXPECT_EQ(
+        rvk_ball_table_generate(t, &texture, &grid, rvk_test::test_threads(2), nullptr, nullptr),
+        RVK_OK);
     uint32_t count = 0;
     EXPECT_EQ(rvk_ball_table_count(t, &count), RVK_OK);
     EXPECT_EQ(count, full ? 4604u : 9608u);

@@ -64,7 +64,8 @@ void fill(rvk_ball_table* t) {
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
   g.a_step_deg = g.b_step_deg = g.c_step_deg = 20;
   g.blur_count = 3;
-  ASSERT_EQ(rvk_ball_table_generate(t, nullptr, &g, rvk_test::test_threads(2), nullptr, nullptr), RVK_OK);
+  ASSERT_EQ(rvk_ball_table_generate(t, nullptr, &g, rvk_test::test_threads(2), nullptr, nullptr),
+            RVK_OK);
 }
 
 TEST(BallTableFormat, BufferRoundTrip) {
@@ -146,8 +147,8 @@ TEST(BallTableFormat, EveryDamageIsRefused) {
     refused(bad, static_cast<int64_t>(bad.size()));
   }
   // Truncated at every length class, extended by a byte.
-  for (int64_t n : {int64_t{0}, int64_t{1}, int64_t{7}, int64_t{8}, int64_t{23}, int64_t{24}, int64_t{648},
-                    int64_t{RVK_BALL_TABLE_BYTES - 1}})
+  for (int64_t n : {int64_t{0}, int64_t{1}, int64_t{7}, int64_t{8}, int64_t{23}, int64_t{24},
+                    int64_t{648}, int64_t{RVK_BALL_TABLE_BYTES - 1}})
     EXPECT_EQ(rvk_ball_table_load(b.t, good.data(), n), RVK_ERR_CORRUPT_DATA) << n;
   std::vector<uint8_t> longer = good;
   longer.push_back(0);
@@ -192,11 +193,14 @@ TEST(BallTableFormat, SaveArguments) {
   Table a;
   std::vector<uint8_t> buf(RVK_BALL_TABLE_BYTES, 0xAB);
   int64_t n = 5;
-  EXPECT_EQ(rvk_ball_table_save(a.t, buf.data(), RVK_BALL_TABLE_BYTES - 1, &n), RVK_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(rvk_ball_table_save(a.t, buf.data(), RVK_BALL_TABLE_BYTES - 1, &n),
+            RVK_ERR_BUFFER_TOO_SMALL);
   EXPECT_EQ(n, RVK_BALL_TABLE_BYTES);
   for (uint8_t v : buf) ASSERT_EQ(v, 0xAB);  // nothing written
-  EXPECT_EQ(rvk_ball_table_save(a.t, buf.data(), RVK_BALL_TABLE_BYTES, nullptr), RVK_ERR_NULL_POINTER);
-  EXPECT_EQ(rvk_ball_table_save(nullptr, buf.data(), RVK_BALL_TABLE_BYTES, &n), RVK_ERR_NULL_POINTER);
+  EXPECT_EQ(rvk_ball_table_save(a.t, buf.data(), RVK_BALL_TABLE_BYTES, nullptr),
+            RVK_ERR_NULL_POINTER);
+  EXPECT_EQ(rvk_ball_table_save(nullptr, buf.data(), RVK_BALL_TABLE_BYTES, &n),
+            RVK_ERR_NULL_POINTER);
   EXPECT_EQ(rvk_ball_table_load(a.t, nullptr, 10), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(rvk_ball_table_load(nullptr, buf.data(), 10), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(rvk_ball_table_load(a.t, buf.data(), -1), RVK_ERR_BAD_SIZE);

@@ -48,15 +48,16 @@ const ball_ref::Texture* texture() {
     state = 2;
 #ifdef RVK_WITH_PNG
     const std::string dir = rvk_test::shared_dir();
-    if (!dir.empty() && ball_ref::load_png_red(dir + "/data/real/texture/bhuman_textures-ball.png", &t))
+    if (!dir.empty() &&
+        ball_ref::load_png_red(dir + "/data/real/texture/bhuman_textures-ball.png", &t))
       state = 1;
 #endif
   }
   return state == 1 ? &t : nullptr;
 }
 
-#define REQUIRE_TEXTURE()                                                             \
-  const ball_ref::Texture* tex = texture();                                           \
+#define REQUIRE_TEXTURE()                   \
+  const ball_ref::Texture* tex = texture(); \
   if (!tex) GTEST_SKIP() << "ball texture (../shared/data/real/texture) or libpng absent"
 
 rvk_ball_texture to_rvk(const ball_ref::Texture& t) {
@@ -104,7 +105,8 @@ void expect_same_set(const std::vector<uint8_t>& want, const std::vector<uint8_t
   ASSERT_EQ(want.size(), got.size());
   int shown = 0;
   for (uint32_t p = 0; p < want.size(); ++p)
-    if (want[p] != got[p] && shown++ < 5) ADD_FAILURE() << "pattern " << p << " reference " << int(want[p]);
+    if (want[p] != got[p] && shown++ < 5)
+      ADD_FAILURE() << "pattern " << p << " reference " << int(want[p]);
   EXPECT_EQ(shown, 0);
 }
 
@@ -117,7 +119,7 @@ TEST(BallTableGrid, AxisValues) {
   EXPECT_EQ(v.front(), -60.0);
   EXPECT_EQ(v.back(), 60.0);
   EXPECT_EQ(rvk::ball::grid_axis(-180, 179, 1).size(), 360u);
-  EXPECT_EQ(rvk::ball::grid_axis(0, 1, 0.1).size(), 11u);  // 10.000000000000002 steps
+  EXPECT_EQ(rvk::ball::grid_axis(0, 1, 0.1).size(), 11u);   // 10.000000000000002 steps
   EXPECT_EQ(rvk::ball::grid_axis(0, 0.3, 0.1).size(), 4u);  // 0.3/0.1 = 2.9999999999999996
   EXPECT_EQ(rvk::ball::grid_axis(5, 5, 1).size(), 1u);
   for (size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i], -60.0 + 2.0 * static_cast<double>(i));
@@ -171,9 +173,18 @@ TEST(BallTableApprox, CellFloorAndMargin) {
   // cell() = floor(t) where t is farther than the margin from an integer, else "unsure";
   // negative, huge and NaN t are unsure. Around 0, 1, 2^k and 2^30.
   const double m = 1e-6;
-  std::vector<double> ts = {0.0, -0.0, 1e-300, 5e-7, 2e-6, 0.25, 0.5, 0.75, 1 - 2e-6, 1 - 5e-7, 1.0,
-                            1.5, 299.5, 300.0, 300 - 1e-9, 1048575.5, 1073741823.25, 1073741824.0,
-                            -1e-12, -1.0, std::nan(""), static_cast<double>(INFINITY), 1e300};
+  std::vector<double> ts = {0.0,           -0.0,
+                            1e-300,        5e-7,
+                            2e-6,          0.25,
+                            0.5,           0.75,
+                            1 - 2e-6,      1 - 5e-7,
+                            1.0,           1.5,
+                            299.5,         300.0,
+                            300 - 1e-9,    1048575.5,
+                            1073741823.25, 1073741824.0,
+                            -1e-12,        -1.0,
+                            std::nan(""),  static_cast<double>(INFINITY),
+                            1e300};
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> U(0, 1100);
   for (int i = 0; i < 100000; ++i) ts.push_back(U(rng));
@@ -183,8 +194,8 @@ TEST(BallTableApprox, CellFloorAndMargin) {
     const approx::VD fl = approx::Kernel::cell(t, m, &unsure);
     for (int l = 0; l < 4; ++l) {
       const double v = t[l];
-      const bool want_unsure = !(v >= 0 && v < 1073741824.0) || v - std::floor(v) < m ||
-                               std::floor(v) + 1 - v < m;
+      const bool want_unsure =
+          !(v >= 0 && v < 1073741824.0) || v - std::floor(v) < m || std::floor(v) + 1 - v < m;
       ASSERT_EQ(unsure[l] != 0, want_unsure) << v;
       if (!want_unsure) {
         ASSERT_EQ(fl[l], std::floor(v)) << v;
@@ -201,7 +212,9 @@ TEST_P(BallTableTexture, CoarseGridsEqualReference) {
   REQUIRE_TEXTURE();
   rvk_test::ScopedIsa scoped(isa());
   const rvk_ball_texture t = to_rvk(*tex);
-  auto white = [tex](double x, double y, double z) { return ball_ref::texture_white(*tex, x, y, z); };
+  auto white = [tex](double x, double y, double z) {
+    return ball_ref::texture_white(*tex, x, y, z);
+  };
   struct G {
     double mn, mx, step;
   };
@@ -224,7 +237,9 @@ TEST_P(BallTableTexture, SixDegreeGridExactCount) {
   rvk_test::ScopedIsa scoped(isa());
   const rvk_ball_texture t = to_rvk(*tex);
   const rvk_ball_grid g = uniform_grid(-180, 179, 6);
-  auto white = [tex](double x, double y, double z) { return ball_ref::texture_white(*tex, x, y, z); };
+  auto white = [tex](double x, double y, double z) {
+    return ball_ref::texture_white(*tex, x, y, z);
+  };
   const std::vector<uint8_t> want = ball_ref::generate(ref_grid(g), white, 2);
   // 2664: counted by the reference generator (tests/ball_table_reference.h) on this texture.
   EXPECT_EQ(ball_ref::count(want), 2664u);
@@ -241,7 +256,9 @@ TEST_P(BallTableTexture, BlurGridEqualsReference) {
   g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
   g.a_step_deg = g.b_step_deg = g.c_step_deg = 10;  // 13^3 rotations x 25 offsets
-  auto white = [tex](double x, double y, double z) { return ball_ref::texture_white(*tex, x, y, z); };
+  auto white = [tex](double x, double y, double z) {
+    return ball_ref::texture_white(*tex, x, y, z);
+  };
   expect_same_set(ball_ref::generate(ref_grid(g), white, 2), rvk_set(&t, g, 2));
 }
 
@@ -264,7 +281,9 @@ RVK_INSTANTIATE_FOR_ALL_ISAS(BallTableTexture, RVK_KERNEL_BALL_TABLE);
 TEST(BallTableSlow, DISABLED_FullGridsEqualReference) {
   REQUIRE_TEXTURE();
   const rvk_ball_texture t = to_rvk(*tex);
-  auto white = [tex](double x, double y, double z) { return ball_ref::texture_white(*tex, x, y, z); };
+  auto white = [tex](double x, double y, double z) {
+    return ball_ref::texture_white(*tex, x, y, z);
+  };
   for (int preset : {RVK_BALL_GRID_FULL_1DEG, RVK_BALL_GRID_BHUMAN2016}) {
     rvk_ball_grid g;
     g.struct_size = sizeof g;
@@ -310,12 +329,13 @@ TEST(BallTableProcedural, ModelMatchesIndependentConstruction) {
   EXPECT_GT(black, n / 10);
   EXPECT_LT(black, 2 * n / 5);
   const double phi = (1 + std::sqrt(5.0)) / 2, l = std::sqrt(1 + phi * phi);
-  EXPECT_FALSE(rvk::ball::procedural_white_exact(s, 0, 1 / l, phi / l));   // a vertex: black
+  EXPECT_FALSE(rvk::ball::procedural_white_exact(s, 0, 1 / l, phi / l));  // a vertex: black
   EXPECT_FALSE(rvk::ball::procedural_white_exact(s, -phi / l, 0, 1 / l));
-  EXPECT_TRUE(rvk::ball::procedural_white_exact(s, 0, 0, -1));            // an edge midpoint
-  EXPECT_FALSE(rvk::ball::procedural_white_exact(s, 0, -0.38268343236508984, -0.9238795325112867));  // sample 11
+  EXPECT_TRUE(rvk::ball::procedural_white_exact(s, 0, 0, -1));  // an edge midpoint
+  EXPECT_FALSE(rvk::ball::procedural_white_exact(s, 0, -0.38268343236508984,
+                                                 -0.9238795325112867));  // sample 11
   const double f = 1 / std::sqrt(3.0);
-  EXPECT_TRUE(rvk::ball::procedural_white_exact(s, f, f, f));             // a face centre
+  EXPECT_TRUE(rvk::ball::procedural_white_exact(s, f, f, f));  // a face centre
 }
 
 TEST(BallTableProcedural, FastEqualsStraightforward) {
@@ -333,7 +353,8 @@ TEST(BallTableProcedural, FastEqualsStraightforward) {
     job.exact_only = false;
     std::vector<rvk::ball::BallRowFn> rows = {approx::ball_pattern_row};  // per-lane sqrt
     for (int32_t isa : rvk_test::supported_isas())
-      if (rvk::ball::ball_row_table().get(isa)) rows.push_back(rvk::ball::ball_row_table().get(isa));
+      if (rvk::ball::ball_row_table().get(isa))
+        rows.push_back(rvk::ball::ball_row_table().get(isa));
     for (rvk::ball::BallRowFn row : rows)
       for (bool reuse : {true, false}) {  // blur rows stored and reused, or recomputed
         job.row = row;
@@ -372,7 +393,9 @@ TEST(BallTableProcedural, BlurredTableContainsOffGridRotations) {
   rvk_ball_grid g;
   g.struct_size = sizeof g;
   rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &g);
-  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &g, rvk_test::test_threads(0), nullptr, nullptr), RVK_OK);
+  ASSERT_EQ(
+      rvk_ball_table_generate(table, nullptr, &g, rvk_test::test_threads(0), nullptr, nullptr),
+      RVK_OK);
   const ball_ref::Procedural ref;
   auto white = [&](double x, double y, double z) { return ref.black(x, y, z) == 0; };
   auto in_table = [&](uint32_t p) {
@@ -423,11 +446,14 @@ TEST(BallTableGenerate, ProgressAndCancel) {
   const rvk_ball_grid g = uniform_grid(-180, 179, 5);
   ProgressLog log;
   log.caller = std::this_thread::get_id();
-  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &g, rvk_test::test_threads(2), progress_cb, &log), RVK_OK);
+  ASSERT_EQ(
+      rvk_ball_table_generate(table, nullptr, &g, rvk_test::test_threads(2), progress_cb, &log),
+      RVK_OK);
   ASSERT_GE(log.fractions.size(), 20u);
   EXPECT_EQ(log.fractions.front(), 0.0);
   EXPECT_EQ(log.fractions.back(), 1.0);
-  for (size_t i = 1; i < log.fractions.size(); ++i) EXPECT_GE(log.fractions[i], log.fractions[i - 1]);
+  for (size_t i = 1; i < log.fractions.size(); ++i)
+    EXPECT_GE(log.fractions[i], log.fractions[i - 1]);
   EXPECT_FALSE(log.wrong_thread);
   uint32_t before = 0, after = 0;
   rvk_ball_table_count(table, &before);
@@ -437,7 +463,9 @@ TEST(BallTableGenerate, ProgressAndCancel) {
   cancel.caller = std::this_thread::get_id();
   cancel.cancel_at = 0.3;
   const rvk_ball_grid g2 = uniform_grid(-180, 179, 7);
-  EXPECT_EQ(rvk_ball_table_generate(table, nullptr, &g2, rvk_test::test_threads(2), progress_cb, &cancel), RVK_ERR_CANCELLED);
+  EXPECT_EQ(
+      rvk_ball_table_generate(table, nullptr, &g2, rvk_test::test_threads(2), progress_cb, &cancel),
+      RVK_ERR_CANCELLED);
   EXPECT_LT(cancel.fractions.back(), 0.5);
   rvk_ball_table_count(table, &after);
   EXPECT_EQ(after, before);
@@ -450,7 +478,8 @@ TEST(BallTableGenerate, ProgressAndCancel) {
 }
 
 TEST(BallTableGenerate, ThreadCountsGiveTheSameSet) {
-  if (rvk_test::kEmulated) GTEST_SKIP() << "no threads under emulation (qemu-aarch64 hangs in pthread_create)";
+  if (rvk_test::kEmulated)
+    GTEST_SKIP() << "no threads under emulation (qemu-aarch64 hangs in pthread_create)";
   const rvk_ball_grid g = uniform_grid(-180, 179, 8);
   const std::vector<uint8_t> one = rvk_set(nullptr, g, 1);
   for (int t : {0, 2, 5, 16}) expect_same_set(one, rvk_set(nullptr, g, t));

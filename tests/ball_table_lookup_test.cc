@@ -45,12 +45,15 @@ TEST(BallTableLookup, SingleAndBatchMatchModel) {
     for (int i = 0; i < n; ++i) ASSERT_EQ(found[i], model.count(q[n + i]) ? 1 : 0);
     EXPECT_EQ(found[n], 9);  // nothing written past count
   }
-  ASSERT_EQ(rvk_ball_table_contains_batch(t, q.data(), static_cast<int32_t>(q.size()), found.data()), RVK_OK);
+  ASSERT_EQ(
+      rvk_ball_table_contains_batch(t, q.data(), static_cast<int32_t>(q.size()), found.data()),
+      RVK_OK);
   for (size_t i = 0; i < q.size(); ++i) ASSERT_EQ(found[i], model.count(q[i]) ? 1 : 0);
   // Bits export.
   std::vector<uint8_t> bits(131072);
   ASSERT_EQ(rvk_ball_table_bits(t, bits.data(), 131072), RVK_OK);
-  for (uint32_t p = 0; p < (1u << 20); p += 97) ASSERT_EQ((bits[p >> 3] >> (p & 7)) & 1, model.count(p) ? 1 : 0);
+  for (uint32_t p = 0; p < (1u << 20); p += 97)
+    ASSERT_EQ((bits[p >> 3] >> (p & 7)) & 1, model.count(p) ? 1 : 0);
   EXPECT_EQ(rvk_ball_table_bits(t, bits.data(), 131071), RVK_ERR_BUFFER_TOO_SMALL);
   // Clear.
   ASSERT_EQ(rvk_ball_table_clear(t), RVK_OK);
@@ -79,7 +82,8 @@ TEST(BallTableLookup, Errors) {
   EXPECT_EQ(rvk_ball_table_contains_batch(t, nullptr, 1, f), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(rvk_ball_table_contains_batch(t, q, 1, nullptr), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(rvk_ball_table_contains_batch(t, nullptr, 0, nullptr), RVK_OK);
-  EXPECT_EQ(rvk_ball_table_contains_batch(t, q, 1, reinterpret_cast<uint8_t*>(q) + 2), RVK_ERR_OVERLAP);
+  EXPECT_EQ(rvk_ball_table_contains_batch(t, q, 1, reinterpret_cast<uint8_t*>(q) + 2),
+            RVK_ERR_OVERLAP);
   EXPECT_EQ(rvk_ball_table_count(t, nullptr), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(rvk_ball_table_clear(nullptr), RVK_ERR_NULL_POINTER);
   rvk_ball_table_info info;
@@ -98,9 +102,10 @@ TEST(BallTableLookup, SamplePointsAreTheSpecs) {
   ASSERT_EQ(rvk_ball_sample_points(xyz), RVK_OK);
   for (int i = 0; i < 20; ++i) {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(xyz[3 * i + k], ball_ref::kS[i][k]) << i;
-    const double n = xyz[3 * i] * xyz[3 * i] + xyz[3 * i + 1] * xyz[3 * i + 1] + xyz[3 * i + 2] * xyz[3 * i + 2];
+    const double n =
+        xyz[3 * i] * xyz[3 * i] + xyz[3 * i + 1] * xyz[3 * i + 1] + xyz[3 * i + 2] * xyz[3 * i + 2];
     EXPECT_NEAR(n, 1.0, 1e-15);
-    EXPECT_LE(xyz[3 * i + 1], 0.5);   // SPEC: y <= 0.5 and z <= -0.5
+    EXPECT_LE(xyz[3 * i + 1], 0.5);  // SPEC: y <= 0.5 and z <= -0.5
     EXPECT_LE(xyz[3 * i + 2], -0.5);
   }
 }

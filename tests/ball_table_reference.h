@@ -84,9 +84,12 @@ inline double rad(double deg) { return deg * M_PI / 180.0; }
 // M = Rx(a)·Ry(b)·Rz(c), angles in degrees.
 inline void rotation(double a_deg, double b_deg, double c_deg, double M[3][3]) {
   const double a = rad(a_deg), b = rad(b_deg), c = rad(c_deg);
-  const double Rx[3][3] = {{1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}};
-  const double Ry[3][3] = {{std::cos(b), 0, std::sin(b)}, {0, 1, 0}, {-std::sin(b), 0, std::cos(b)}};
-  const double Rz[3][3] = {{std::cos(c), -std::sin(c), 0}, {std::sin(c), std::cos(c), 0}, {0, 0, 1}};
+  const double Rx[3][3] = {
+      {1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}};
+  const double Ry[3][3] = {
+      {std::cos(b), 0, std::sin(b)}, {0, 1, 0}, {-std::sin(b), 0, std::cos(b)}};
+  const double Rz[3][3] = {
+      {std::cos(c), -std::sin(c), 0}, {std::sin(c), std::cos(c), 0}, {0, 0, 1}};
   double RxRy[3][3];
   mat_mul(Rx, Ry, RxRy);
   mat_mul(RxRy, Rz, M);
@@ -140,15 +143,20 @@ struct Procedural {
       double u[3] = {corners[0][0], corners[0][1], corners[0][2]};
       const double d = u[0] * c[0] + u[1] * c[1] + u[2] * c[2];
       for (int k = 0; k < 3; ++k) u[k] -= d * c[k];
-      const double w[3] = {c[1] * u[2] - c[2] * u[1], c[2] * u[0] - c[0] * u[2], c[0] * u[1] - c[1] * u[0]};
-      std::sort(corners.begin(), corners.end(), [&](const std::array<double, 3>& p, const std::array<double, 3>& q) {
-        return std::atan2(p[0] * w[0] + p[1] * w[1] + p[2] * w[2], p[0] * u[0] + p[1] * u[1] + p[2] * u[2]) <
-               std::atan2(q[0] * w[0] + q[1] * w[1] + q[2] * w[2], q[0] * u[0] + q[1] * u[1] + q[2] * u[2]);
-      });
+      const double w[3] = {c[1] * u[2] - c[2] * u[1], c[2] * u[0] - c[0] * u[2],
+                           c[0] * u[1] - c[1] * u[0]};
+      std::sort(corners.begin(), corners.end(),
+                [&](const std::array<double, 3>& p, const std::array<double, 3>& q) {
+                  return std::atan2(p[0] * w[0] + p[1] * w[1] + p[2] * w[2],
+                                    p[0] * u[0] + p[1] * u[1] + p[2] * u[2]) <
+                         std::atan2(q[0] * w[0] + q[1] * w[1] + q[2] * w[2],
+                                    q[0] * u[0] + q[1] * u[1] + q[2] * u[2]);
+                });
       for (int e = 0; e < 5; ++e) {
         const auto& p = corners[e];
         const auto& q = corners[(e + 1) % 5];
-        double nrm[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+        double nrm[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2],
+                         p[0] * q[1] - p[1] * q[0]};
         if (nrm[0] * c[0] + nrm[1] * c[1] + nrm[2] * c[2] < 0)
           for (double& x : nrm) x = -x;
         for (int k = 0; k < 3; ++k) normal[i][e][k] = nrm[k];

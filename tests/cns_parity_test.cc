@@ -119,33 +119,34 @@ TEST_P(CnsParity, RowKernelChunkBoundariesGuarded) {
   for (int32_t n : lengths)
     for (int32_t x0 : {1, 2, 9, 200})
       for (int32_t extra : {0, 1, 15, 40})  // readable bytes beyond x1 + 1 (CnsRowParams::read_end)
-      for (bool at_end : {true, false}) {
-        if (extra != 0 && !at_end) continue;  // the guard page after the row is what counts
-        const int32_t x1 = x0 + n;
-        const size_t in_bytes = static_cast<size_t>(n) + 2 + extra, out_bytes = 2 * static_cast<size_t>(n);
-        rvk_test::GuardedRow a(in_bytes, at_end), b(in_bytes, at_end), d(in_bytes, at_end);
-        rvk_test::GuardedRow out(out_bytes, at_end);
-        for (size_t i = 0; i < in_bytes; ++i) {
-          // mostly smooth with noise and steps, so g covers its whole range
-          const int base = static_cast<int>((i * 7) % 256);
-          a.data()[i] = static_cast<uint8_t>(base + rng() % 5);
-          b.data()[i] = static_cast<uint8_t>((i / 13) % 2 ? 250 : rng() % 256);
-          d.data()[i] = static_cast<uint8_t>(rng() % 3 == 0 ? rng() : base);
+        for (bool at_end : {true, false}) {
+          if (extra != 0 && !at_end) continue;  // the guard page after the row is what counts
+          const int32_t x1 = x0 + n;
+          const size_t in_bytes = static_cast<size_t>(n) + 2 + extra,
+                       out_bytes = 2 * static_cast<size_t>(n);
+          rvk_test::GuardedRow a(in_bytes, at_end), b(in_bytes, at_end), d(in_bytes, at_end);
+          rvk_test::GuardedRow out(out_bytes, at_end);
+          for (size_t i = 0; i < in_bytes; ++i) {
+            // mostly smooth with noise and steps, so g covers its whole range
+            const int base = static_cast<int>((i * 7) % 256);
+            a.data()[i] = static_cast<uint8_t>(base + rng() % 5);
+            b.data()[i] = static_cast<uint8_t>((i / 13) % 2 ? 250 : rng() % 256);
+            d.data()[i] = static_cast<uint8_t>(rng() % 3 == 0 ? rng() : base);
+          }
+          // pixel 0 of each row lies before the accessible bytes (never dereferenced)
+          const uint8_t *r0 = a.data() - (x0 - 1), *r1 = b.data() - (x0 - 1),
+                        *r2 = d.data() - (x0 - 1);
+          for (int32_t bias : {0, 25600, 256 * 255 * 255}) {
+            const rvk::CnsRowParams p{bias, extra == 0 ? 0 : x1 + 1 + extra};
+            std::vector<uint8_t> want(2 * static_cast<size_t>(x1));
+            ref_fn(r0, r1, r2, x0, x1, p, want.data());
+            std::memset(out.data(), 0x77, out_bytes);
+            fn(r0, r1, r2, x0, x1, p, out.data() - 2 * x0);
+            ASSERT_EQ(0, std::memcmp(out.data(), want.data() + 2 * x0, out_bytes))
+                << "n=" << n << " x0=" << x0 << " bias=" << bias << " at_end=" << at_end
+                << " extra=" << extra;
+          }
         }
-        // pixel 0 of each row lies before the accessible bytes (never dereferenced)
-        const uint8_t *r0 = a.data() - (x0 - 1), *r1 = b.data() - (x0 - 1),
-                      *r2 = d.data() - (x0 - 1);
-        for (int32_t bias : {0, 25600, 256 * 255 * 255}) {
-          const rvk::CnsRowParams p{bias, extra == 0 ? 0 : x1 + 1 + extra};
-          std::vector<uint8_t> want(2 * static_cast<size_t>(x1));
-          ref_fn(r0, r1, r2, x0, x1, p, want.data());
-          std::memset(out.data(), 0x77, out_bytes);
-          fn(r0, r1, r2, x0, x1, p, out.data() - 2 * x0);
-          ASSERT_EQ(0, std::memcmp(out.data(), want.data() + 2 * x0, out_bytes))
-              << "n=" << n << " x0=" << x0 << " bias=" << bias << " at_end=" << at_end
-              << " extra=" << extra;
-        }
-      }
 }
 
 // The multi-row kernel directly (its rolling per-row sums), on random row and column ranges of
@@ -153,7 +154,8 @@ TEST_P(CnsParity, RowKernelChunkBoundariesGuarded) {
 // with read_end at the row's end or exactly x1 + 1: equal to the portable one, and no byte of
 // the output outside [2*x0, 2*x1) of rows [y0, y1) changes.
 TEST_P(CnsParity, RowsKernelRangesGuarded) {
-  const rvk::CnsRowsFn ref_fn = rvk::kRowsTable.get(RVK_ISA_PORTABLE), fn = rvk::kRowsTable.get(isa());
+  const rvk::CnsRowsFn ref_fn = rvk::kRowsTable.get(RVK_ISA_PORTABLE),
+                       fn = rvk::kRowsTable.get(isa());
   ASSERT_NE(fn, nullptr);
   const int32_t c = rvk::cns_math::kSimdChunk;
   std::mt19937 rng(29);
@@ -181,8 +183,8 @@ TEST_P(CnsParity, RowsKernelRangesGuarded) {
           for (int y = 0; y < h; ++y)
             ASSERT_EQ(0, std::memcmp(out.row(y), want.data() + 2 * static_cast<size_t>(w) * y,
                                      2 * static_cast<size_t>(w)))
-                << "w=" << w << " h=" << h << " rows " << y0 << ".." << y1 << " cols " << x0
-                << ".." << x1 << " bias=" << bias << " row " << y;
+                << "w=" << w << " h=" << h << " rows " << y0 << ".." << y1 << " cols " << x0 << ".."
+                << x1 << " bias=" << bias << " row " << y;
         }
       }
 }

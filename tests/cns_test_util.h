@@ -24,10 +24,8 @@ inline int spec_g(int64_t s, int64_t v) {
   while (hi - lo > 1) {
     const int64_t mid = (lo + hi) / 2;
     const __int128 lhs = static_cast<__int128>(2 * mid - 1) * (2 * mid - 1) * v;
-    if (lhs <= rhs)
-      lo = mid;
-    else
-      hi = mid;
+    if (lhs <= rhs) lo = mid;
+    else hi = mid;
   }
   const int64_t k = lo > 127 ? 127 : lo;
   return static_cast<int>(s < 0 ? -k : k);
@@ -87,26 +85,16 @@ inline const char* pattern_name(int p) {
 
 inline uint8_t pattern_pixel(int p, int x, int y, std::mt19937& rng) {
   switch (p) {
-    case kRandom:
-      return static_cast<uint8_t>(rng());
-    case kFlat0:
-      return 0;
-    case kFlat255:
-      return 255;
-    case kRampX:
-      return static_cast<uint8_t>(x * 3);
-    case kRampY:
-      return static_cast<uint8_t>(y * 5 + x);
-    case kStepX:
-      return (x % 11) < 5 ? 20 : 230;
-    case kStepY:
-      return (y % 3) ? 255 : 0;
-    case kChecker:
-      return ((x + y) & 1) ? 255 : 0;
-    case kExtremes:
-      return (rng() & 1) ? 255 : 0;
-    default:
-      return static_cast<uint8_t>(std::min(255, std::max(0, x * 2 + int(rng() % 7) - 3)));
+    case kRandom: return static_cast<uint8_t>(rng());
+    case kFlat0: return 0;
+    case kFlat255: return 255;
+    case kRampX: return static_cast<uint8_t>(x * 3);
+    case kRampY: return static_cast<uint8_t>(y * 5 + x);
+    case kStepX: return (x % 11) < 5 ? 20 : 230;
+    case kStepY: return (y % 3) ? 255 : 0;
+    case kChecker: return ((x + y) & 1) ? 255 : 0;
+    case kExtremes: return (rng() & 1) ? 255 : 0;
+    default: return static_cast<uint8_t>(std::min(255, std::max(0, x * 2 + int(rng() % 7) - 3)));
   }
 }
 

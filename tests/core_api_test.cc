@@ -15,7 +15,8 @@ TEST(CoreApi, Version) {
   EXPECT_STREQ(rvk_version_string(), RVK_VERSION_STRING);
   EXPECT_EQ(rvk_abi_version(), RVK_ABI_VERSION);
   char expect[64];
-  std::snprintf(expect, sizeof expect, "%d.%d.%d", RVK_VERSION_MAJOR, RVK_VERSION_MINOR, RVK_VERSION_PATCH);
+  std::snprintf(expect, sizeof expect, "%d.%d.%d", RVK_VERSION_MAJOR, RVK_VERSION_MINOR,
+                RVK_VERSION_PATCH);
   EXPECT_STREQ(rvk_version_string(), expect);
 }
 
@@ -49,7 +50,8 @@ TEST(CoreApi, SupportedIsASubsetOfCompiledAndHasPortable) {
   EXPECT_TRUE(s & RVK_ISA_PORTABLE);
   EXPECT_EQ(s & ~c, 0u);
   EXPECT_EQ(c & ~uint32_t(RVK_ISA_PORTABLE | RVK_ISA_SSSE3 | RVK_ISA_AVX2 | RVK_ISA_NEON |
-                          RVK_ISA_AVX512), 0u);
+                          RVK_ISA_AVX512),
+            0u);
 #if defined(__x86_64__)
   EXPECT_FALSE(c & RVK_ISA_NEON);
 #else
@@ -69,8 +71,8 @@ int32_t expected_path(int32_t kernel, int32_t limit) {
   };
   int32_t best = RVK_ISA_PORTABLE;
   for (int32_t isa : {RVK_ISA_SSSE3, RVK_ISA_NEON, RVK_ISA_AVX2, RVK_ISA_AVX512})
-    if ((paths & static_cast<uint32_t>(isa)) && (limit == RVK_ISA_AUTO || rank(isa) <= rank(limit)) &&
-        rank(isa) > rank(best))
+    if ((paths & static_cast<uint32_t>(isa)) &&
+        (limit == RVK_ISA_AUTO || rank(isa) <= rank(limit)) && rank(isa) > rank(best))
       best = isa;
   return best;
 }
@@ -98,7 +100,8 @@ TEST(CoreApi, EveryKernelFollowsTheRestriction) {
   for (int32_t limit : supported_isas()) {
     ASSERT_EQ(rvk_set_isa(limit), RVK_OK);
     for (int32_t k = RVK_KERNEL_SPLIT; k <= RVK_KERNEL_BALL_FIT; ++k)
-      EXPECT_EQ(rvk_selected_isa(k), expected_path(k, limit)) << rvk_isa_name(limit) << " kernel " << k;
+      EXPECT_EQ(rvk_selected_isa(k), expected_path(k, limit))
+          << rvk_isa_name(limit) << " kernel " << k;
   }
   rvk_set_isa(saved);
 }
@@ -134,7 +137,8 @@ TEST(CoreApi, EnvironmentRestriction) {
   if (!env) GTEST_SKIP() << "RVK_ISA not set (ctest runs this with it set)";
   int32_t want = RVK_ISA_AUTO;
   for (int32_t isa : {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON, RVK_ISA_AVX512})
-    if (!std::strcmp(env, rvk_isa_name(isa)) && (rvk_isas_supported() & static_cast<uint32_t>(isa))) want = isa;
+    if (!std::strcmp(env, rvk_isa_name(isa)) && (rvk_isas_supported() & static_cast<uint32_t>(isa)))
+      want = isa;
   EXPECT_EQ(rvk_get_isa(), want);
   if (want != RVK_ISA_AUTO) {
     EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_SPLIT), expected_path(RVK_KERNEL_SPLIT, want));

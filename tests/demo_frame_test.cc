@@ -31,8 +31,8 @@ struct ClassShares {
 
 ClassShares class_shares(const std::vector<uint8_t>& yuyv, int32_t w, int32_t h) {
   std::vector<uint8_t> cls(static_cast<size_t>(w) * h, 0xEE);
-  EXPECT_EQ(rvk_yuv422_split(yuyv.data(), 2 * static_cast<int64_t>(w), w, h, RVK_FORMAT_YUYV, nullptr,
-                             nullptr, 0, cls.data(), w, nullptr, 0, nullptr, 0),
+  EXPECT_EQ(rvk_yuv422_split(yuyv.data(), 2 * static_cast<int64_t>(w), w, h, RVK_FORMAT_YUYV,
+                             nullptr, nullptr, 0, cls.data(), w, nullptr, 0, nullptr, 0),
             RVK_OK);
   double count[4] = {0, 0, 0, 0};
   for (uint8_t c : cls) {
@@ -60,9 +60,9 @@ TEST(DemoFrame, BadArgumentsAreRefusedWithoutWriting) {
   EXPECT_EQ(rvk_render_demo_frame(64, 0, d, 128), RVK_ERR_BAD_SIZE);
   EXPECT_EQ(rvk_render_demo_frame(-64, 64, d, 128), RVK_ERR_BAD_SIZE);
   EXPECT_EQ(rvk_render_demo_frame(64, -1, d, 128), RVK_ERR_BAD_SIZE);
-  EXPECT_EQ(rvk_render_demo_frame(14, 64, d, 128), RVK_ERR_BAD_SIZE);   // below the 16 minimum
+  EXPECT_EQ(rvk_render_demo_frame(14, 64, d, 128), RVK_ERR_BAD_SIZE);  // below the 16 minimum
   EXPECT_EQ(rvk_render_demo_frame(64, 15, d, 128), RVK_ERR_BAD_SIZE);
-  EXPECT_EQ(rvk_render_demo_frame(15, 64, d, 128), RVK_ERR_BAD_SIZE);   // sizes before parity
+  EXPECT_EQ(rvk_render_demo_frame(15, 64, d, 128), RVK_ERR_BAD_SIZE);  // sizes before parity
   EXPECT_EQ(rvk_render_demo_frame(17, 16, d, 128), RVK_ERR_ODD_WIDTH);
   EXPECT_EQ(rvk_render_demo_frame(63, 16, d, 128), RVK_ERR_ODD_WIDTH);
   EXPECT_EQ(rvk_render_demo_frame(64, 16, d, 127), RVK_ERR_STRIDE_TOO_SMALL);
@@ -85,7 +85,8 @@ TEST(DemoFrame, PaddedStrideWritesOnlyTheRows) {
     const std::vector<uint8_t> tight = render(w, h);
     for (int32_t y = 0; y < h; ++y) {
       const uint8_t* row = buf.data() + y * stride;
-      EXPECT_EQ(std::memcmp(row, tight.data() + 2 * static_cast<size_t>(w) * y, 2 * w), 0) << w << " row " << y;
+      EXPECT_EQ(std::memcmp(row, tight.data() + 2 * static_cast<size_t>(w) * y, 2 * w), 0)
+          << w << " row " << y;
       for (int64_t i = 2 * w; i < stride && y * stride + i < static_cast<int64_t>(buf.size()); ++i)
         ASSERT_EQ(row[i], 0xC3) << "padding written, width " << w << " row " << y;
     }
@@ -108,8 +109,12 @@ TEST(DemoFrame, RowsBorderedByGuardPages) {
 }
 
 TEST(DemoFrame, WritesEveryByteAtManySizes) {
-  for (auto [w, h] : {std::pair<int32_t, int32_t>{16, 16}, {18, 17}, {100, 3000}, {2000, 16},
-                      {320, 240}, {1280, 960}}) {
+  for (auto [w, h] : {std::pair<int32_t, int32_t>{16, 16},
+                      {18, 17},
+                      {100, 3000},
+                      {2000, 16},
+                      {320, 240},
+                      {1280, 960}}) {
     // Two renders into buffers prefilled differently are equal only if every byte is written.
     std::vector<uint8_t> zeros(2 * static_cast<size_t>(w) * h, 0x00);
     std::vector<uint8_t> ones(zeros.size(), 0xFF);
@@ -152,12 +157,13 @@ TEST(DemoFrame, BallPassesTheBallCheck) {
   rvk_ball_grid grid;
   grid.struct_size = sizeof grid;
   ASSERT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid), RVK_OK);
-  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &grid, test_threads(0), nullptr, nullptr), RVK_OK);
+  ASSERT_EQ(rvk_ball_table_generate(table, nullptr, &grid, test_threads(0), nullptr, nullptr),
+            RVK_OK);
   for (auto [w, h] : {std::pair<int32_t, int32_t>{640, 480}, {320, 240}, {1280, 960}, {960, 720}}) {
     const std::vector<uint8_t> f = render(w, h);
     std::vector<uint8_t> gray(static_cast<size_t>(w) * h);
-    ASSERT_EQ(rvk_yuv422_split(f.data(), 2 * static_cast<int64_t>(w), w, h, RVK_FORMAT_YUYV, nullptr,
-                               gray.data(), w, nullptr, 0, nullptr, 0, nullptr, 0),
+    ASSERT_EQ(rvk_yuv422_split(f.data(), 2 * static_cast<int64_t>(w), w, h, RVK_FORMAT_YUYV,
+                               nullptr, gray.data(), w, nullptr, 0, nullptr, 0, nullptr, 0),
               RVK_OK);
     // Canvas centre (130, 420), radius 40; pixel (x, y) samples the canvas at its centre.
     const double sx = w / 640.0, sy = h / 480.0;

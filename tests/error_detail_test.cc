@@ -17,33 +17,35 @@ std::string detail() { return rvk_last_error_detail(); }
 
 TEST(ErrorDetail, SplitNamesArgumentValueAndRange) {
   std::vector<uint8_t> frame(64 * 8 * 2), gray(64 * 8);
-  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 63, 8, RVK_FORMAT_YUYV, nullptr, gray.data(), 64, nullptr, 0,
-                             nullptr, 0, nullptr, 0),
+  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 63, 8, RVK_FORMAT_YUYV, nullptr, gray.data(), 64,
+                             nullptr, 0, nullptr, 0, nullptr, 0),
             RVK_ERR_ODD_WIDTH);
-  EXPECT_EQ(detail(), "rvk_yuv422_split: width = 63 is odd, allowed: even widths >= 2 (4:2:2 pixel pairs)");
-  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, nullptr, gray.data(), 60, nullptr, 0,
-                             nullptr, 0, nullptr, 0),
+  EXPECT_EQ(detail(),
+            "rvk_yuv422_split: width = 63 is odd, allowed: even widths >= 2 (4:2:2 pixel pairs)");
+  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, nullptr, gray.data(), 60,
+                             nullptr, 0, nullptr, 0, nullptr, 0),
             RVK_ERR_STRIDE_TOO_SMALL);
-  EXPECT_EQ(detail(), "rvk_yuv422_split: gray_stride = 60, allowed >= width * 1 = 64 (one row of gray)");
+  EXPECT_EQ(detail(),
+            "rvk_yuv422_split: gray_stride = 60, allowed >= width * 1 = 64 (one row of gray)");
   rvk_split_params p;
   p.struct_size = sizeof p;
   ASSERT_EQ(rvk_split_params_default(&p), RVK_OK);
   p.field_hue_max = 300;
-  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, &p, gray.data(), 64, nullptr, 0, nullptr,
-                             0, nullptr, 0),
+  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, &p, gray.data(), 64,
+                             nullptr, 0, nullptr, 0, nullptr, 0),
             RVK_ERR_BAD_PARAM);
   EXPECT_EQ(detail(), "rvk_yuv422_split: params->field_hue_max = 300, allowed 0 ... 255");
-  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, 7, nullptr, gray.data(), 64, nullptr, 0, nullptr, 0,
-                             nullptr, 0),
+  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, 7, nullptr, gray.data(), 64, nullptr, 0,
+                             nullptr, 0, nullptr, 0),
             RVK_ERR_BAD_FORMAT);
   EXPECT_NE(detail().find("format = 7"), std::string::npos);
-  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, nullptr, frame.data() + 8, 64, nullptr, 0,
-                             nullptr, 0, nullptr, 0),
+  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, nullptr, frame.data() + 8,
+                             64, nullptr, 0, nullptr, 0, nullptr, 0),
             RVK_ERR_OVERLAP);
   EXPECT_EQ(detail().rfind("rvk_yuv422_split: src (", 0), 0u) << detail();
   // A successful call of a recording entry point clears it.
-  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, nullptr, gray.data(), 64, nullptr, 0,
-                             nullptr, 0, nullptr, 0),
+  EXPECT_EQ(rvk_yuv422_split(frame.data(), 128, 64, 8, RVK_FORMAT_YUYV, nullptr, gray.data(), 64,
+                             nullptr, 0, nullptr, 0, nullptr, 0),
             RVK_OK);
   EXPECT_EQ(detail(), "");
 }
@@ -59,10 +61,14 @@ TEST(ErrorDetail, OtherFamilies) {
   uint32_t hist[256];
   const rvk_rect r = {30, 0, 4, 4};
   EXPECT_EQ(rvk_histogram(gray.data(), 32, 32, 8, &r, hist), RVK_ERR_BAD_PARAM);
-  EXPECT_NE(detail().find("rvk_histogram: rect = {x 30, y 0, width 4, height 4}"), std::string::npos) << detail();
+  EXPECT_NE(detail().find("rvk_histogram: rect = {x 30, y 0, width 4, height 4}"),
+            std::string::npos)
+      << detail();
   int64_t bytes = 0;
   EXPECT_EQ(rvk_hcl_table_size(9, 8, 8, &bytes), RVK_ERR_BAD_PARAM);
-  EXPECT_EQ(detail(), "rvk_hcl_table_size: bits_y = 9, bits_u = 8, bits_v = 8, allowed 1 ... 8 each and a sum <= 24");
+  EXPECT_EQ(detail(),
+            "rvk_hcl_table_size: bits_y = 9, bits_u = 8, bits_v = 8, allowed 1 ... 8 each and a "
+            "sum <= 24");
   rvk_ball_table* t = nullptr;
   ASSERT_EQ(rvk_ball_table_create(&t), RVK_OK);
   EXPECT_EQ(rvk_ball_table_generate(t, nullptr, nullptr, 999, nullptr, nullptr), RVK_ERR_BAD_PARAM);
@@ -83,11 +89,14 @@ TEST(ErrorDetail, FileErrorsNameThePathAndErrno) {
   rvk_ball_table* t = nullptr;
   ASSERT_EQ(rvk_ball_table_create(&t), RVK_OK);
   EXPECT_EQ(rvk_ball_table_load_file(t, "/nonexistent-rvk-dir/t.rvkball"), RVK_ERR_IO);
-  EXPECT_EQ(detail(), "rvk_ball_table_load_file: cannot open \"/nonexistent-rvk-dir/t.rvkball\": No such file or directory");
+  EXPECT_EQ(detail(),
+            "rvk_ball_table_load_file: cannot open \"/nonexistent-rvk-dir/t.rvkball\": No such "
+            "file or directory");
   EXPECT_EQ(rvk_ball_table_save_file(t, "/nonexistent-rvk-dir/t.rvkball"), RVK_ERR_IO);
   // the temporary's name is unique (kernels/api/file_io.h); the detail names the target
-  EXPECT_EQ(detail(), "rvk_ball_table_save_file: cannot create a temporary beside "
-                      "\"/nonexistent-rvk-dir/t.rvkball\": No such file or directory");
+  EXPECT_EQ(detail(),
+            "rvk_ball_table_save_file: cannot create a temporary beside "
+            "\"/nonexistent-rvk-dir/t.rvkball\": No such file or directory");
   EXPECT_EQ(rvk_ball_table_load_file(t, "/"), RVK_ERR_IO);
   EXPECT_EQ(detail(), "rvk_ball_table_load_file: \"/\" is not a regular file");
   rvk_ball_table_destroy(t);
@@ -97,14 +106,18 @@ TEST(ErrorDetail, DefaultsFillers) {
   rvk_split_params p;
   p.struct_size = 6;  // ends inside a field
   EXPECT_EQ(rvk_split_params_default(&p), RVK_ERR_BAD_STRUCT_SIZE);
-  EXPECT_EQ(detail(), "rvk_split_params_default: params->struct_size = 6, allowed 4 or a multiple of 4 up to 20 "
-                      "(sizeof in this library)");
+  EXPECT_EQ(
+      detail(),
+      "rvk_split_params_default: params->struct_size = 6, allowed 4 or a multiple of 4 up to 20 "
+      "(sizeof in this library)");
   EXPECT_EQ(rvk_cns_params_default(nullptr), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(detail(), "rvk_cns_params_default: params is NULL");
   rvk_ball_check_params b;
   b.struct_size = 12;  // not a multiple of 8 (the struct holds doubles)
   EXPECT_EQ(rvk_ball_check_params_default(&b), RVK_ERR_BAD_STRUCT_SIZE);
-  EXPECT_NE(detail().find("params->struct_size = 12, allowed 4 or a multiple of 8"), std::string::npos) << detail();
+  EXPECT_NE(detail().find("params->struct_size = 12, allowed 4 or a multiple of 8"),
+            std::string::npos)
+      << detail();
 }
 
 TEST(ErrorDetail, SetIsa) {
@@ -144,20 +157,22 @@ TEST(ErrorDetail, BallTableCalls) {
   rvk_ball_table_info info;
   info.struct_size = 6;
   EXPECT_EQ(rvk_ball_table_info_get(t, &info), RVK_ERR_BAD_STRUCT_SIZE);
-  EXPECT_EQ(detail(), "rvk_ball_table_info_get: info->struct_size = 6, allowed 4 or a multiple of 8 up to " +
-                          std::to_string(sizeof(rvk_ball_table_info)) + " (sizeof in this library)");
+  EXPECT_EQ(detail(),
+            "rvk_ball_table_info_get: info->struct_size = 6, allowed 4 or a multiple of 8 up to " +
+                std::to_string(sizeof(rvk_ball_table_info)) + " (sizeof in this library)");
   rvk_ball_grid grid;
   grid.struct_size = sizeof grid;
   EXPECT_EQ(rvk_ball_grid_preset(99, &grid), RVK_ERR_BAD_PARAM);
-  EXPECT_EQ(detail(), "rvk_ball_grid_preset: preset = 99, allowed RVK_BALL_GRID_FULL_1DEG (1) or "
-                      "RVK_BALL_GRID_BHUMAN2016 (2)");
+  EXPECT_EQ(detail(),
+            "rvk_ball_grid_preset: preset = 99, allowed RVK_BALL_GRID_FULL_1DEG (1) or "
+            "RVK_BALL_GRID_BHUMAN2016 (2)");
   int64_t need = 0;
   ASSERT_EQ(rvk_ball_table_save(t, nullptr, 0, &need), RVK_OK);
   std::vector<uint8_t> buf(static_cast<size_t>(need));
   int64_t written = 0;
   EXPECT_EQ(rvk_ball_table_save(t, buf.data(), need - 1, &written), RVK_ERR_BUFFER_TOO_SMALL);
-  EXPECT_EQ(detail(), "rvk_ball_table_save: buf_bytes = " + std::to_string(need - 1) + ", allowed >= " +
-                          std::to_string(need) + " (the table's size)");
+  EXPECT_EQ(detail(), "rvk_ball_table_save: buf_bytes = " + std::to_string(need - 1) +
+                          ", allowed >= " + std::to_string(need) + " (the table's size)");
   ASSERT_EQ(rvk_ball_table_save(t, buf.data(), need, &written), RVK_OK);
   EXPECT_EQ(detail(), "");
   std::vector<uint8_t> bad = buf;
@@ -169,8 +184,8 @@ TEST(ErrorDetail, BallTableCalls) {
   EXPECT_EQ(rvk_ball_table_load(t, bad.data(), need), RVK_ERR_INCOMPATIBLE_DATA);
   EXPECT_EQ(detail(), "rvk_ball_table_load: buf: format version 3, this library reads 1");
   EXPECT_EQ(rvk_ball_table_load(t, buf.data(), need - 1), RVK_ERR_CORRUPT_DATA);
-  EXPECT_EQ(detail(), "rvk_ball_table_load: buf: " + std::to_string(need - 1) + " bytes, a table has exactly " +
-                          std::to_string(need));
+  EXPECT_EQ(detail(), "rvk_ball_table_load: buf: " + std::to_string(need - 1) +
+                          " bytes, a table has exactly " + std::to_string(need));
   EXPECT_EQ(rvk_ball_table_load(t, buf.data(), need), RVK_OK);
   EXPECT_EQ(detail(), "");
   rvk_ball_table_destroy(t);
@@ -180,31 +195,38 @@ TEST(ErrorDetail, HclTableFormatAndDefaults) {
   std::vector<uint8_t> table(8, 0);
   table[3] = 16;
   int64_t written = 0;
-  EXPECT_EQ(rvk_hcl_table_save(nullptr, 1, 1, 1, table.data(), 8, nullptr, 0, &written), RVK_ERR_BAD_PARAM);
+  EXPECT_EQ(rvk_hcl_table_save(nullptr, 1, 1, 1, table.data(), 8, nullptr, 0, &written),
+            RVK_ERR_BAD_PARAM);
   EXPECT_EQ(detail(), "rvk_hcl_table_save: table[3] = 16, allowed 0 ... 15 (class ids)");
   table[3] = 1;
   std::vector<uint8_t> buf(136);
-  ASSERT_EQ(rvk_hcl_table_save(nullptr, 1, 1, 1, table.data(), 8, buf.data(), 136, &written), RVK_OK);
+  ASSERT_EQ(rvk_hcl_table_save(nullptr, 1, 1, 1, table.data(), 8, buf.data(), 136, &written),
+            RVK_OK);
   ASSERT_EQ(written, 136);
   std::vector<uint8_t> bad = buf;
   bad[124] ^= 2;  // a cell: only the checksum notices
   int32_t by = 0, bu = 0, bv = 0;
-  EXPECT_EQ(rvk_hcl_table_load(bad.data(), 136, nullptr, &by, &bu, &bv, nullptr, 0), RVK_ERR_CORRUPT_DATA);
+  EXPECT_EQ(rvk_hcl_table_load(bad.data(), 136, nullptr, &by, &bu, &bv, nullptr, 0),
+            RVK_ERR_CORRUPT_DATA);
   EXPECT_EQ(detail(), "rvk_hcl_table_load: buf: checksum mismatch");
   bad = buf;
   bad[6] = 3;
-  EXPECT_EQ(rvk_hcl_table_load(bad.data(), 136, nullptr, &by, &bu, &bv, nullptr, 0), RVK_ERR_INCOMPATIBLE_DATA);
+  EXPECT_EQ(rvk_hcl_table_load(bad.data(), 136, nullptr, &by, &bu, &bv, nullptr, 0),
+            RVK_ERR_INCOMPATIBLE_DATA);
   EXPECT_EQ(detail(), "rvk_hcl_table_load: buf: format version 3, this library reads 1");
-  EXPECT_EQ(rvk_hcl_table_load(buf.data(), 136, nullptr, &by, &bu, &bv, table.data(), 7), RVK_ERR_BUFFER_TOO_SMALL);
-  EXPECT_EQ(detail(), "rvk_hcl_table_load: table_bytes = 7, allowed >= 8 (the stored table's cells)");
+  EXPECT_EQ(rvk_hcl_table_load(buf.data(), 136, nullptr, &by, &bu, &bv, table.data(), 7),
+            RVK_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(detail(),
+            "rvk_hcl_table_load: table_bytes = 7, allowed >= 8 (the stored table's cells)");
   EXPECT_EQ(rvk_hcl_table_load(buf.data(), 136, nullptr, &by, &bu, &bv, table.data(), 8), RVK_OK);
   EXPECT_EQ(detail(), "");
   rvk_hcl_classes cs;
   cs.struct_size = 12;  // too small for the five default classes
   EXPECT_EQ(rvk_hcl_classes_default(&cs), RVK_ERR_BAD_STRUCT_SIZE);
-  EXPECT_EQ(detail(), "rvk_hcl_classes_default: classes->struct_size = 12, allowed a multiple of 4 from " +
-                          std::to_string(offsetof(rvk_hcl_classes, classes) + 5 * sizeof(rvk_hcl_class)) +
-                          " (the 5 default classes) up to " + std::to_string(sizeof(rvk_hcl_classes)));
+  EXPECT_EQ(detail(),
+            "rvk_hcl_classes_default: classes->struct_size = 12, allowed a multiple of 4 from " +
+                std::to_string(offsetof(rvk_hcl_classes, classes) + 5 * sizeof(rvk_hcl_class)) +
+                " (the 5 default classes) up to " + std::to_string(sizeof(rvk_hcl_classes)));
 }
 
 TEST(ErrorDetail, DemoFrameAndSelectedIsa) {
@@ -212,11 +234,14 @@ TEST(ErrorDetail, DemoFrameAndSelectedIsa) {
   EXPECT_EQ(rvk_render_demo_frame(8, 16, frame.data(), 64), RVK_ERR_BAD_SIZE);
   EXPECT_EQ(detail(), "rvk_render_demo_frame: width = 8, height = 16, allowed: both >= 16");
   EXPECT_EQ(rvk_render_demo_frame(32, 16, frame.data(), 60), RVK_ERR_STRIDE_TOO_SMALL);
-  EXPECT_EQ(detail(), "rvk_render_demo_frame: dst_stride = 60, allowed >= width * 2 = 64 (one row of dst)");
+  EXPECT_EQ(detail(),
+            "rvk_render_demo_frame: dst_stride = 60, allowed >= width * 2 = 64 (one row of dst)");
   EXPECT_EQ(rvk_render_demo_frame(32, 16, frame.data(), 64), RVK_OK);
   EXPECT_EQ(detail(), "");
   EXPECT_EQ(rvk_selected_isa(0), RVK_ERR_BAD_PARAM);
-  EXPECT_EQ(detail(), "rvk_selected_isa: kernel = 0, allowed RVK_KERNEL_SPLIT (1) ... RVK_KERNEL_BALL_FIT (9)");
+  EXPECT_EQ(
+      detail(),
+      "rvk_selected_isa: kernel = 0, allowed RVK_KERNEL_SPLIT (1) ... RVK_KERNEL_BALL_FIT (9)");
   EXPECT_GT(rvk_selected_isa(RVK_KERNEL_CNS), 0);
   EXPECT_EQ(detail(), "");
 }
@@ -226,29 +251,36 @@ TEST(ErrorDetail, BallFitAndDetect) {
   rvk_ball_fit_candidate fc = {16, 8, 3, 600, 2};  // radius_max above 512
   int64_t n = 0;
   EXPECT_EQ(rvk_ball_fit_grid_count(&fc, &n), RVK_ERR_BAD_PARAM);
-  EXPECT_EQ(detail(), "rvk_ball_fit_grid_count: *candidate = {x 16, y 8, radius 3 ... 600, half_window 2}, allowed "
-                      "x, y -16777216 ... 16777216, radius_min 2 ... radius_max <= 512, half_window 0 ... 255");
+  EXPECT_EQ(
+      detail(),
+      "rvk_ball_fit_grid_count: *candidate = {x 16, y 8, radius 3 ... 600, half_window 2}, allowed "
+      "x, y -16777216 ... 16777216, radius_min 2 ... radius_max <= 512, half_window 0 ... 255");
   fc.radius_max = 4;
   rvk_ball_fit_result fr;
   fr.struct_size = 2;
   EXPECT_EQ(rvk_ball_fit(cns.data(), 64, 32, 16, &fc, &fr, nullptr, 0), RVK_ERR_BAD_STRUCT_SIZE);
-  EXPECT_EQ(detail(), "rvk_ball_fit: result->struct_size = 2, allowed a multiple of 4 from 4 up to " +
-                          std::to_string(sizeof(rvk_ball_fit_result)));
+  EXPECT_EQ(detail(),
+            "rvk_ball_fit: result->struct_size = 2, allowed a multiple of 4 from 4 up to " +
+                std::to_string(sizeof(rvk_ball_fit_result)));
   fr.struct_size = sizeof fr;
   EXPECT_EQ(rvk_ball_fit_batch(cns.data(), 63, 32, 16, &fc, 1, &fr), RVK_ERR_STRIDE_TOO_SMALL);
-  EXPECT_EQ(detail(), "rvk_ball_fit_batch: cns_stride = 63, allowed >= width * 2 = 64 (one row of cns)");
+  EXPECT_EQ(detail(),
+            "rvk_ball_fit_batch: cns_stride = 63, allowed >= width * 2 = 64 (one row of cns)");
   const int16_t offs[2] = {0, 0};
   const int8_t norms[2] = {100, 100};
-  EXPECT_EQ(rvk_contour_fit(cns.data(), 64, 32, 16, offs, norms, 1, 16, 8, 2, &fr, nullptr, 0), RVK_ERR_BAD_PARAM);
+  EXPECT_EQ(rvk_contour_fit(cns.data(), 64, 32, 16, offs, norms, 1, 16, 8, 2, &fr, nullptr, 0),
+            RVK_ERR_BAD_PARAM);
   EXPECT_EQ(detail(), "rvk_contour_fit: normals[0] = (100, 100), allowed |x| + |y| <= 128");
   EXPECT_EQ(rvk_ball_fit_camera_params_default(nullptr), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(detail(), "rvk_ball_fit_camera_params_default: params is NULL");
   rvk_camera cam;
   cam.struct_size = 8;
   const rvk_ball_candidate_3d c3 = {0, 0, 2, 0.05};
-  EXPECT_EQ(rvk_ball_fit_camera(cns.data(), 64, 32, 16, &cam, &c3, nullptr, &fr, nullptr, 0), RVK_ERR_BAD_STRUCT_SIZE);
-  EXPECT_EQ(detail(), "rvk_ball_fit_camera: camera->struct_size = 8, allowed exactly sizeof(rvk_camera) = " +
-                          std::to_string(sizeof(rvk_camera)));
+  EXPECT_EQ(rvk_ball_fit_camera(cns.data(), 64, 32, 16, &cam, &c3, nullptr, &fr, nullptr, 0),
+            RVK_ERR_BAD_STRUCT_SIZE);
+  EXPECT_EQ(detail(),
+            "rvk_ball_fit_camera: camera->struct_size = 8, allowed exactly sizeof(rvk_camera) = " +
+                std::to_string(sizeof(rvk_camera)));
   EXPECT_EQ(rvk_ball_detect_params_default(nullptr), RVK_ERR_NULL_POINTER);
   EXPECT_EQ(detail(), "rvk_ball_detect_params_default: params is NULL");
   const rvk_ball_candidate bc = {16, 8, 4};
@@ -263,15 +295,18 @@ TEST(ErrorDetail, BallFitAndDetect) {
   EXPECT_EQ(rvk_ball_detect(gray.data(), 32, 32, 16, t, &bc, nullptr, scratch.data(), 100, &dr),
             RVK_ERR_BUFFER_TOO_SMALL);
   EXPECT_EQ(detail(), "rvk_ball_detect: scratch_bytes = 100, allowed >= 2 * width * height = 1024");
-  EXPECT_EQ(rvk_ball_detect_batch(gray.data(), 32, 32, 16, t, &bc, -2, nullptr, scratch.data(), 1024, &dr),
+  EXPECT_EQ(rvk_ball_detect_batch(gray.data(), 32, 32, 16, t, &bc, -2, nullptr, scratch.data(),
+                                  1024, &dr),
             RVK_ERR_BAD_SIZE);
   EXPECT_EQ(detail(), "rvk_ball_detect_batch: count = -2, allowed >= 0");
-  EXPECT_EQ(rvk_ball_detect(gray.data(), 32, 32, 16, t, &bc, nullptr, scratch.data(), 1024, &dr), RVK_OK);
+  EXPECT_EQ(rvk_ball_detect(gray.data(), 32, 32, 16, t, &bc, nullptr, scratch.data(), 1024, &dr),
+            RVK_OK);
   rvk_ball_check_result cr;
   cr.struct_size = 2;
   EXPECT_EQ(rvk_ball_check(gray.data(), 32, 32, 16, t, &bc, nullptr, &cr), RVK_ERR_BAD_STRUCT_SIZE);
-  EXPECT_EQ(detail(), "rvk_ball_check: result->struct_size = 2, allowed a multiple of 4 from 4 up to " +
-                          std::to_string(sizeof(rvk_ball_check_result)));
+  EXPECT_EQ(detail(),
+            "rvk_ball_check: result->struct_size = 2, allowed a multiple of 4 from 4 up to " +
+                std::to_string(sizeof(rvk_ball_check_result)));
   rvk_ball_table_destroy(t);
 }
 
@@ -302,11 +337,14 @@ TEST(ErrorDetail, EveryFunctionNamesItself) {
       {"rvk_ball_table_insert", [&] { return rvk_ball_table_insert(t, 1u << 20); }},
       {"rvk_ball_table_count", [&] { return rvk_ball_table_count(nullptr, &u32); }},
       {"rvk_ball_table_contains", [&] { return rvk_ball_table_contains(t, 0, nullptr); }},
-      {"rvk_ball_table_contains_batch", [&] { return rvk_ball_table_contains_batch(nullptr, &u32, 1, b); }},
+      {"rvk_ball_table_contains_batch",
+       [&] { return rvk_ball_table_contains_batch(nullptr, &u32, 1, b); }},
       {"rvk_ball_table_bits", [&] { return rvk_ball_table_bits(t, b, sizeof b); }},
       {"rvk_ball_table_info_get", [&] { return rvk_ball_table_info_get(t, &info); }},
-      {"rvk_ball_grid_preset", [&] { return rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &grid); }},
-      {"rvk_ball_table_generate", [&] { return rvk_ball_table_generate(t, nullptr, &grid, 1, nullptr, nullptr); }},
+      {"rvk_ball_grid_preset",
+       [&] { return rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &grid); }},
+      {"rvk_ball_table_generate",
+       [&] { return rvk_ball_table_generate(t, nullptr, &grid, 1, nullptr, nullptr); }},
       {"rvk_ball_table_save", [&] { return rvk_ball_table_save(t, b, sizeof b, nullptr); }},
       {"rvk_ball_table_load", [&] { return rvk_ball_table_load(t, b, sizeof b); }},
       {"rvk_ball_table_save_file", [&] { return rvk_ball_table_save_file(t, nullptr); }},
@@ -314,22 +352,34 @@ TEST(ErrorDetail, EveryFunctionNamesItself) {
       {"rvk_hcl_classes_default", [&] { return rvk_hcl_classes_default(&cs); }},
       {"rvk_hcl_table_size", [&] { return rvk_hcl_table_size(0, 1, 1, &i64); }},
       {"rvk_hcl_table_build", [&] { return rvk_hcl_table_build(nullptr, 1, 1, 1, 0, b, 4); }},
-      {"rvk_hcl_table_save", [&] { return rvk_hcl_table_save(nullptr, 1, 1, 9, b, 8, nullptr, 0, &i64); }},
-      {"rvk_hcl_table_load", [&] { return rvk_hcl_table_load(b, sizeof b, nullptr, &i32, nullptr, nullptr, nullptr, 0); }},
+      {"rvk_hcl_table_save",
+       [&] { return rvk_hcl_table_save(nullptr, 1, 1, 9, b, 8, nullptr, 0, &i64); }},
+      {"rvk_hcl_table_load",
+       [&] {
+         return rvk_hcl_table_load(b, sizeof b, nullptr, &i32, nullptr, nullptr, nullptr, 0);
+       }},
       {"rvk_render_demo_frame", [&] { return rvk_render_demo_frame(17, 16, b, 64); }},
       {"rvk_selected_isa", [] { return rvk_selected_isa(-1); }},
       {"rvk_set_isa", [] { return rvk_set_isa(-5); }},
       {"rvk_ball_fit_grid_count", [&] { return rvk_ball_fit_grid_count(&fc, nullptr); }},
       {"rvk_ball_fit", [&] { return rvk_ball_fit(b, 4, 2, 2, &fc, nullptr, nullptr, 0); }},
       {"rvk_ball_fit_batch", [&] { return rvk_ball_fit_batch(b, 4, 2, 2, &fc, -1, nullptr); }},
-      {"rvk_contour_fit", [&] { return rvk_contour_fit(b, 4, 2, 2, offs, norms, 0, 0, 0, 0, &fr, nullptr, 0); }},
-      {"rvk_ball_fit_camera_params_default", [] { return rvk_ball_fit_camera_params_default(nullptr); }},
-      {"rvk_ball_fit_camera", [&] { return rvk_ball_fit_camera(b, 4, 2, 2, nullptr, nullptr, nullptr, &fr, nullptr, 0); }},
+      {"rvk_contour_fit",
+       [&] { return rvk_contour_fit(b, 4, 2, 2, offs, norms, 0, 0, 0, 0, &fr, nullptr, 0); }},
+      {"rvk_ball_fit_camera_params_default",
+       [] { return rvk_ball_fit_camera_params_default(nullptr); }},
+      {"rvk_ball_fit_camera",
+       [&] { return rvk_ball_fit_camera(b, 4, 2, 2, nullptr, nullptr, nullptr, &fr, nullptr, 0); }},
       {"rvk_ball_detect_params_default", [] { return rvk_ball_detect_params_default(nullptr); }},
-      {"rvk_ball_detect_plan", [&] { return rvk_ball_detect_plan(nullptr, nullptr, &fc, nullptr); }},
+      {"rvk_ball_detect_plan",
+       [&] { return rvk_ball_detect_plan(nullptr, nullptr, &fc, nullptr); }},
       {"rvk_ball_detect_scratch_bytes", [&] { return rvk_ball_detect_scratch_bytes(4, -1, &i64); }},
-      {"rvk_ball_detect", [&] { return rvk_ball_detect(b, 4, 4, 4, t, nullptr, nullptr, b, 64, nullptr); }},
-      {"rvk_ball_detect_batch", [&] { return rvk_ball_detect_batch(b, 4, 4, 4, nullptr, nullptr, 0, nullptr, b, 64, nullptr); }},
+      {"rvk_ball_detect",
+       [&] { return rvk_ball_detect(b, 4, 4, 4, t, nullptr, nullptr, b, 64, nullptr); }},
+      {"rvk_ball_detect_batch",
+       [&] {
+         return rvk_ball_detect_batch(b, 4, 4, 4, nullptr, nullptr, 0, nullptr, b, 64, nullptr);
+       }},
   };
   for (const auto& c : calls) {
     const int32_t st = c.second();
@@ -341,7 +391,8 @@ TEST(ErrorDetail, EveryFunctionNamesItself) {
 }
 
 TEST(ErrorDetail, PerThread) {
-  if (rvk_test::kEmulated) GTEST_SKIP() << "no threads under emulation (qemu-aarch64 hangs in pthread_create)";
+  if (rvk_test::kEmulated)
+    GTEST_SKIP() << "no threads under emulation (qemu-aarch64 hangs in pthread_create)";
   std::vector<uint8_t> gray(16 * 4), grad(16 * 4 * 2);
   EXPECT_EQ(rvk_cns(gray.data(), 16, 16, 0, nullptr, grad.data(), 32), RVK_ERR_BAD_SIZE);
   const std::string mine = detail();

@@ -78,8 +78,8 @@ Inputs make_inputs() {
   in.gray.resize(kW * kH);
   for (size_t i = 0; i < in.gray.size(); ++i) in.gray[i] = in.yuyv[2 * i];
   std::mt19937_64 rng(16);
-  std::uniform_real_distribution<double> ux(-20.0, kW + 20.0), uy(-20.0, kH + 20.0),
-      ur(1.0, 60.0), tx(-2.0, 2.0), ty(-1.0, 1.5), tz(0.3, 6.0), tr(0.04, 0.2);
+  std::uniform_real_distribution<double> ux(-20.0, kW + 20.0), uy(-20.0, kH + 20.0), ur(1.0, 60.0),
+      tx(-2.0, 2.0), ty(-1.0, 1.5), tz(0.3, 6.0), tr(0.04, 0.2);
   // 20 000 candidates of each model natively (the probe's count); fewer under emulation.
   for (int i = 0; i < (rvk_test::kEmulated ? 2000 : 20000); ++i) {
     rvk_ball_candidate c;
@@ -215,10 +215,10 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> run_all(const Inputs& 
                                    static_cast<int32_t>(in.cands.size()), nullptr, r.data()),
               RVK_OK);
     append(&add("ball check (image model)"), r.data(), r.size());
-    EXPECT_EQ(rvk_ball_check_camera_batch(in.gray.data(), kW, kW, kH, t, &in.cam, in.cands3.data(),
-                                          static_cast<int32_t>(in.cands3.size()), nullptr,
-                                          r.data()),
-              RVK_OK);
+    EXPECT_EQ(
+        rvk_ball_check_camera_batch(in.gray.data(), kW, kW, kH, t, &in.cam, in.cands3.data(),
+                                    static_cast<int32_t>(in.cands3.size()), nullptr, r.data()),
+        RVK_OK);
     append(&add("ball check (camera model)"), r.data(), r.size());
   }
   rvk_ball_table_destroy(t);
@@ -262,8 +262,8 @@ TEST(FloatEnv, EveryFamilyIgnoresTheCallersRoundingModeAndFtz) {
       ASSERT_EQ(got.size(), want.size());
       for (size_t k = 0; k < want.size(); ++k) {
         const size_t rec = want[k].first.rfind("ball check", 0) == 0 ? sizeof(rvk_ball_check_result)
-                           : want[k].first == "histogram+otsu"      ? sizeof(rvk_otsu_result)
-                                                                    : 64;
+                           : want[k].first == "histogram+otsu"       ? sizeof(rvk_otsu_result)
+                                                                     : 64;
         EXPECT_TRUE(got[k].second == want[k].second)
             << want[k].first << " under " << names[m] << (ftz ? " + FTZ/DAZ" : "") << ": "
             << differing(got[k].second, want[k].second, rec) << " records of " << rec

@@ -22,8 +22,7 @@ TEST(HclApi, TableSize) {
   EXPECT_EQ(n, 4096);
   n = -1;
   static const int kBad[][3] = {{0, 8, 8}, {9, 1, 1}, {8, -1, 8}, {8, 8, 9}};
-  for (const int* b : kBad)
-    EXPECT_EQ(rvk_hcl_table_size(b[0], b[1], b[2], &n), RVK_ERR_BAD_PARAM);
+  for (const int* b : kBad) EXPECT_EQ(rvk_hcl_table_size(b[0], b[1], b[2], &n), RVK_ERR_BAD_PARAM);
   EXPECT_EQ(n, -1);
   EXPECT_EQ(rvk_hcl_table_size(8, 8, 8, nullptr), RVK_ERR_NULL_POINTER);
 }
@@ -87,7 +86,8 @@ TEST(HclApi, BuildErrors) {
       const bool ok = c.id >= 1 && c.id <= 15 && c.h_min >= 0 && c.h_min <= 255 && c.h_max >= 0 &&
                       c.h_max <= 255 && c.c_min >= 0 && c.c_min <= c.c_max && c.c_max <= 255 &&
                       c.l_min >= 0 && c.l_min <= c.l_max && c.l_max <= 255;
-      EXPECT_EQ(build(&bad, 4, 4, 4, 1, 4096), ok ? RVK_OK : RVK_ERR_BAD_PARAM) << f << " " << value;
+      EXPECT_EQ(build(&bad, 4, 4, 4, 1, 4096), ok ? RVK_OK : RVK_ERR_BAD_PARAM)
+          << f << " " << value;
     }
   }
   std::vector<uint8_t> before = t;
@@ -103,8 +103,8 @@ TEST(HclApi, BuildErrors) {
   // The class set inside the table buffer.
   std::vector<uint8_t> big(8192);
   std::memcpy(big.data() + 100, &cs, sizeof cs);
-  EXPECT_EQ(rvk_hcl_table_build(reinterpret_cast<const rvk_hcl_classes*>(big.data() + 100), 4, 4,
-                                4, 1, big.data(), 4096),
+  EXPECT_EQ(rvk_hcl_table_build(reinterpret_cast<const rvk_hcl_classes*>(big.data() + 100), 4, 4, 4,
+                                1, big.data(), 4096),
             RVK_ERR_OVERLAP);
 }
 
@@ -121,13 +121,16 @@ TEST(HclApi, ApplyAndPlanesErrors) {
   EXPECT_EQ(apply(src.data(), 16, 0, 4, Y, t.data(), 4096, 4, dst.data(), 8), RVK_ERR_BAD_SIZE);
   EXPECT_EQ(apply(src.data(), 16, 8, -1, Y, t.data(), 4096, 4, dst.data(), 8), RVK_ERR_BAD_SIZE);
   EXPECT_EQ(apply(src.data(), 16, 7, 4, Y, t.data(), 4096, 4, dst.data(), 8), RVK_ERR_ODD_WIDTH);
-  EXPECT_EQ(apply(src.data(), 15, 8, 4, Y, t.data(), 4096, 4, dst.data(), 8), RVK_ERR_STRIDE_TOO_SMALL);
-  EXPECT_EQ(apply(src.data(), 16, 8, 4, Y, t.data(), 4096, 4, dst.data(), 7), RVK_ERR_STRIDE_TOO_SMALL);
+  EXPECT_EQ(apply(src.data(), 15, 8, 4, Y, t.data(), 4096, 4, dst.data(), 8),
+            RVK_ERR_STRIDE_TOO_SMALL);
+  EXPECT_EQ(apply(src.data(), 16, 8, 4, Y, t.data(), 4096, 4, dst.data(), 7),
+            RVK_ERR_STRIDE_TOO_SMALL);
   EXPECT_EQ(apply(src.data(), INT64_MAX / 2, 8, 4, Y, t.data(), 4096, 4, dst.data(), 8),
             RVK_ERR_SIZE_OVERFLOW);
   EXPECT_EQ(apply(src.data(), 16, 8, 4, 3, t.data(), 4096, 4, dst.data(), 8), RVK_ERR_BAD_FORMAT);
   EXPECT_EQ(apply(src.data(), 16, 8, 4, Y, t.data(), 4096, 0, dst.data(), 8), RVK_ERR_BAD_PARAM);
-  EXPECT_EQ(apply(src.data(), 16, 8, 4, Y, t.data(), 4095, 4, dst.data(), 8), RVK_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(apply(src.data(), 16, 8, 4, Y, t.data(), 4095, 4, dst.data(), 8),
+            RVK_ERR_BUFFER_TOO_SMALL);
   EXPECT_EQ(apply(src.data(), 16, 8, 4, Y, t.data(), 4096, 4, src.data() + 8, 8), RVK_ERR_OVERLAP);
   EXPECT_EQ(apply(src.data(), 16, 8, 4, Y, t.data(), 4096, 4, t.data() + 100, 8), RVK_ERR_OVERLAP);
   EXPECT_TRUE(dst == before);
@@ -135,16 +138,25 @@ TEST(HclApi, ApplyAndPlanesErrors) {
   EXPECT_EQ(dst, std::vector<uint8_t>(dst.size(), 3));
 
   std::vector<uint8_t> h(32, 0x77), c(32, 0x77), l(32, 0x77);
-  EXPECT_EQ(rvk_hcl_planes(nullptr, 16, 8, 4, Y, h.data(), 8, c.data(), 8, l.data(), 8), RVK_ERR_NULL_POINTER);
-  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, Y, nullptr, 8, nullptr, 8, nullptr, 8), RVK_ERR_NO_OUTPUT);
-  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 0, Y, h.data(), 8, nullptr, 8, nullptr, 8), RVK_ERR_BAD_SIZE);
-  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 5, 4, Y, h.data(), 8, nullptr, 8, nullptr, 8), RVK_ERR_ODD_WIDTH);
-  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, Y, h.data(), 8, c.data(), 7, nullptr, 8), RVK_ERR_STRIDE_TOO_SMALL);
-  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, 0, h.data(), 8, nullptr, 8, nullptr, 8), RVK_ERR_BAD_FORMAT);
-  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, Y, h.data(), 8, h.data() + 4, 8, nullptr, 8), RVK_ERR_OVERLAP);
+  EXPECT_EQ(rvk_hcl_planes(nullptr, 16, 8, 4, Y, h.data(), 8, c.data(), 8, l.data(), 8),
+            RVK_ERR_NULL_POINTER);
+  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, Y, nullptr, 8, nullptr, 8, nullptr, 8),
+            RVK_ERR_NO_OUTPUT);
+  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 0, Y, h.data(), 8, nullptr, 8, nullptr, 8),
+            RVK_ERR_BAD_SIZE);
+  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 5, 4, Y, h.data(), 8, nullptr, 8, nullptr, 8),
+            RVK_ERR_ODD_WIDTH);
+  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, Y, h.data(), 8, c.data(), 7, nullptr, 8),
+            RVK_ERR_STRIDE_TOO_SMALL);
+  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, 0, h.data(), 8, nullptr, 8, nullptr, 8),
+            RVK_ERR_BAD_FORMAT);
+  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, Y, h.data(), 8, h.data() + 4, 8, nullptr, 8),
+            RVK_ERR_OVERLAP);
   EXPECT_EQ(h, std::vector<uint8_t>(32, 0x77));
   // Grey input (U = V = 128, Y = 128): H = C = 0, L = 128; only the given planes are written.
-  EXPECT_EQ(rvk_hcl_planes(src.data(), 16, 8, 4, RVK_FORMAT_UYVY, nullptr, 8, c.data(), 8, l.data(), 8), RVK_OK);
+  EXPECT_EQ(
+      rvk_hcl_planes(src.data(), 16, 8, 4, RVK_FORMAT_UYVY, nullptr, 8, c.data(), 8, l.data(), 8),
+      RVK_OK);
   EXPECT_EQ(c, std::vector<uint8_t>(32, 0));
   EXPECT_EQ(l, std::vector<uint8_t>(32, 128));
   EXPECT_EQ(h, std::vector<uint8_t>(32, 0x77));
@@ -161,7 +173,7 @@ TEST(HclApi, SelectedIsa) {
   if (rvk_get_isa() == RVK_ISA_AUTO) {  // the widest x86 path the CPU has
     const int32_t widest = (supported & RVK_ISA_AVX512) ? RVK_ISA_AVX512
                            : (supported & RVK_ISA_AVX2) ? RVK_ISA_AVX2
-                                                         : 0;
+                                                        : 0;
     if (widest != 0) {
       EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_HCL_BUILD), widest);
       EXPECT_EQ(rvk_selected_isa(RVK_KERNEL_HCL_APPLY), widest);

@@ -48,7 +48,8 @@ void expected_row(const uint8_t* src, int w, int format, const uint8_t* table, c
     const int U = format == RVK_FORMAT_YUYV ? q[1] : q[0];
     const int V = format == RVK_FORMAT_YUYV ? q[3] : q[2];
     const size_t i = (static_cast<size_t>(Y >> (8 - b.y)) << (b.u + b.v)) |
-                     (static_cast<size_t>(U >> (8 - b.u)) << b.v) | static_cast<size_t>(V >> (8 - b.v));
+                     (static_cast<size_t>(U >> (8 - b.u)) << b.v) |
+                     static_cast<size_t>(V >> (8 - b.v));
     out[x] = table[i];
   }
 }
@@ -83,11 +84,11 @@ TEST_P(HclApply, SizesStridesAlignment) {
           fill(src, n % 5, rng);
           for (int y = 0; y < h; ++y)
             expected_row(&src[off + y * ss], w, format, table.data(), b, &want[doff + y * ds]);
-          ASSERT_EQ(rvk_hcl_apply(&src[off], ss, w, h, format, table.data(), table.size(), b.y,
-                                  b.u, b.v, &dst[doff], ds),
+          ASSERT_EQ(rvk_hcl_apply(&src[off], ss, w, h, format, table.data(), table.size(), b.y, b.u,
+                                  b.v, &dst[doff], ds),
                     RVK_OK);
-          ASSERT_TRUE(dst == want) << "w " << w << " h " << h << " bits " << b.y << b.u << b.v
-                                   << " format " << format;
+          ASSERT_TRUE(dst == want)
+              << "w " << w << " h " << h << " bits " << b.y << b.u << b.v << " format " << format;
         }
       }
     }
@@ -141,12 +142,12 @@ TEST_P(HclApply, MisalignedTable) {
         std::vector<uint8_t> src(2 * w), dst(w), want(w);
         for (uint8_t& v : src) v = static_cast<uint8_t>(rng());
         for (int format : {RVK_FORMAT_YUYV, RVK_FORMAT_UYVY}) {
-          ASSERT_EQ(rvk_hcl_apply(src.data(), 2 * w, w, 1, format, table, static_cast<int64_t>(t.size()),
-                                  b.y, b.u, b.v, dst.data(), w),
+          ASSERT_EQ(rvk_hcl_apply(src.data(), 2 * w, w, 1, format, table,
+                                  static_cast<int64_t>(t.size()), b.y, b.u, b.v, dst.data(), w),
                     RVK_OK);
           expected_row(src.data(), w, format, t.data(), b, want.data());
-          ASSERT_TRUE(dst == want) << "w " << w << " table address mod 4 "
-                                   << (reinterpret_cast<uintptr_t>(table) & 3);
+          ASSERT_TRUE(dst == want)
+              << "w " << w << " table address mod 4 " << (reinterpret_cast<uintptr_t>(table) & 3);
         }
       }
     }

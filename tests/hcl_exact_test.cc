@@ -52,7 +52,8 @@ TEST(HclExhaustive, HclOfEveryRgbTriple) {
         const rvk::hcl_math::Hcl x = rvk::hcl_math::hcl_from_rgb(R, G, B);
         ASSERT_TRUE(x.h == e.h && x.c == e.c && x.l == e.l) << R << " " << G << " " << B;
         const double m = (R + G + B) / 3.0;
-        const double s = std::sqrt(1.5 * ((R - m) * (R - m) + (G - m) * (G - m) + (B - m) * (B - m)));
+        const double s =
+            std::sqrt(1.5 * ((R - m) * (R - m) + (G - m) * (G - m) + (B - m) * (B - m)));
         ASSERT_EQ(static_cast<int>(std::floor(s + 0.5)), e.c) << R << " " << G << " " << B;
       }
   EXPECT_EQ(hcl_ref::hcl(255, 0, 0).c, 255);
@@ -182,7 +183,7 @@ std::vector<rvk_hcl_classes> class_sets() {
   sets.push_back(empty);  // everything 0
   rvk_hcl_classes wrap = empty;
   wrap.count = 2;
-  wrap.classes[0] = {9, 250, 3, 0, 255, 0, 255};  // hue wraps through 0
+  wrap.classes[0] = {9, 250, 3, 0, 255, 0, 255};   // hue wraps through 0
   wrap.classes[1] = {15, 0, 255, 0, 255, 0, 255};  // everything else
   sets.push_back(wrap);
   return sets;
@@ -212,7 +213,8 @@ TEST_P(HclBuildExhaustive, TablesEqualRestatement) {
                   RVK_OK);
         ASSERT_TRUE(std::equal(want.begin(), want.end(), got.begin()))
             << b[0] << "/" << b[1] << "/" << b[2] << " set " << s << " threads " << threads;
-        for (size_t i = want.size(); i < got.size(); ++i) ASSERT_EQ(got[i], 0xEE) << "wrote past the table";
+        for (size_t i = want.size(); i < got.size(); ++i)
+          ASSERT_EQ(got[i], 0xEE) << "wrote past the table";
         if (threads == 0 && b[0] + b[1] + b[2] > 12) break;  // thread counts: small tables only
       }
     }
@@ -235,7 +237,8 @@ TEST_P(HclBuildParity, ExhaustiveEqualsPortable) {
   const int32_t threads = 1;
 #else
   const int32_t threads = 0;
-  const int shapes[][3] = {{8, 8, 8}, {8, 8, 8}, {8, 8, 8}, {8, 3, 5}, {8, 1, 2}, {4, 7, 8}, {1, 1, 1}};
+  const int shapes[][3] = {{8, 8, 8}, {8, 8, 8}, {8, 8, 8}, {8, 3, 5},
+                           {8, 1, 2}, {4, 7, 8}, {1, 1, 1}};
 #endif
   int round = 0;
   for (const auto& b : shapes) {
@@ -244,11 +247,16 @@ TEST_P(HclBuildParity, ExhaustiveEqualsPortable) {
     std::vector<uint8_t> want(n), got(n + 64, 0xEE);
     {
       ScopedIsa scope(RVK_ISA_PORTABLE);
-      ASSERT_EQ(rvk_hcl_table_build(&cs, b[0], b[1], b[2], threads, want.data(), static_cast<int64_t>(n)), RVK_OK);
+      ASSERT_EQ(
+          rvk_hcl_table_build(&cs, b[0], b[1], b[2], threads, want.data(), static_cast<int64_t>(n)),
+          RVK_OK);
     }
     ScopedIsa scope(isa());
-    ASSERT_EQ(rvk_hcl_table_build(&cs, b[0], b[1], b[2], threads, got.data(), static_cast<int64_t>(n)), RVK_OK);
-    ASSERT_TRUE(std::equal(want.begin(), want.end(), got.begin())) << b[0] << "/" << b[1] << "/" << b[2];
+    ASSERT_EQ(
+        rvk_hcl_table_build(&cs, b[0], b[1], b[2], threads, got.data(), static_cast<int64_t>(n)),
+        RVK_OK);
+    ASSERT_TRUE(std::equal(want.begin(), want.end(), got.begin()))
+        << b[0] << "/" << b[1] << "/" << b[2];
     for (size_t i = n; i < got.size(); ++i) ASSERT_EQ(got[i], 0xEE) << "wrote past the table";
   }
 }

@@ -36,13 +36,14 @@ Saved make_saved(int by, int bu, int bv) {
   s.table.resize(n);
   EXPECT_EQ(rvk_hcl_table_build(&s.classes, by, bu, bv, 1, s.table.data(), n), RVK_OK);
   int64_t need = 0;
-  EXPECT_EQ(rvk_hcl_table_save(&s.classes, by, bu, bv, s.table.data(), n, nullptr, 0, &need), RVK_OK);
+  EXPECT_EQ(rvk_hcl_table_save(&s.classes, by, bu, bv, s.table.data(), n, nullptr, 0, &need),
+            RVK_OK);
   EXPECT_EQ(need, 128 + n);
   s.bytes.resize(need);
   int64_t written = 0;
-  EXPECT_EQ(rvk_hcl_table_save(&s.classes, by, bu, bv, s.table.data(), n, s.bytes.data(), need,
-                               &written),
-            RVK_OK);
+  EXPECT_EQ(
+      rvk_hcl_table_save(&s.classes, by, bu, bv, s.table.data(), n, s.bytes.data(), need, &written),
+      RVK_OK);
   EXPECT_EQ(written, need);
   return s;
 }
@@ -75,7 +76,8 @@ TEST(HclFormat, LayoutAsDocumented) {
   EXPECT_EQ(b[120] | b[121] << 8 | b[122] << 16 | static_cast<uint32_t>(b[123]) << 24, 4096u);
   EXPECT_EQ(0, std::memcmp(&b[124], s.table.data(), 4096));
   const size_t e = 124 + 4096;
-  const uint32_t stored = b[e] | b[e + 1] << 8 | b[e + 2] << 16 | static_cast<uint32_t>(b[e + 3]) << 24;
+  const uint32_t stored =
+      b[e] | b[e + 1] << 8 | b[e + 2] << 16 | static_cast<uint32_t>(b[e + 3]) << 24;
   EXPECT_EQ(stored, crc32_bitwise(b.data(), e));
   EXPECT_EQ(crc32_bitwise(reinterpret_cast<const uint8_t*>("123456789"), 9), 0xCBF43926u);
 }
@@ -89,7 +91,8 @@ TEST(HclFormat, RoundTrip) {
     std::memset(&cs, 0x5A, sizeof cs);
     cs.struct_size = sizeof cs;
     // Query (table NULL), then load.
-    ASSERT_EQ(rvk_hcl_table_load(s.bytes.data(), s.bytes.size(), &cs, &by, &bu, &bv, nullptr, 0), RVK_OK);
+    ASSERT_EQ(rvk_hcl_table_load(s.bytes.data(), s.bytes.size(), &cs, &by, &bu, &bv, nullptr, 0),
+              RVK_OK);
     EXPECT_EQ(by, bits[0]);
     EXPECT_EQ(bu, bits[1]);
     EXPECT_EQ(bv, bits[2]);
@@ -103,8 +106,8 @@ TEST(HclFormat, RoundTrip) {
     EXPECT_TRUE(std::equal(s.table.begin(), s.table.end(), t.begin()));
     EXPECT_EQ(t[n], 0xEE);
     // Verify-only mode.
-    EXPECT_EQ(rvk_hcl_table_load(s.bytes.data(), s.bytes.size(), nullptr, nullptr, nullptr,
-                                 nullptr, nullptr, 0),
+    EXPECT_EQ(rvk_hcl_table_load(s.bytes.data(), s.bytes.size(), nullptr, nullptr, nullptr, nullptr,
+                                 nullptr, 0),
               RVK_OK);
   }
 }
@@ -115,8 +118,8 @@ TEST(HclFormat, EveryFlippedByteIsDetected) {
   for (size_t i = 0; i < b.size(); ++i) {
     for (uint8_t x : {0x01, 0x80, 0xFF, 0x10}) {
       b[i] ^= x;
-      const int32_t st = rvk_hcl_table_load(b.data(), b.size(), nullptr, nullptr, nullptr,
-                                            nullptr, t.data(), t.size());
+      const int32_t st = rvk_hcl_table_load(b.data(), b.size(), nullptr, nullptr, nullptr, nullptr,
+                                            t.data(), t.size());
       ASSERT_TRUE(is_load_error(st)) << "byte " << i << " xor " << int(x) << " status " << st;
       b[i] ^= x;
     }
@@ -127,8 +130,8 @@ TEST(HclFormat, EveryTruncationIsDetected) {
   const Saved s = make_saved(4, 4, 4);
   std::vector<uint8_t> t(4096);
   for (size_t n = 0; n < s.bytes.size(); ++n) {
-    const int32_t st =
-        rvk_hcl_table_load(s.bytes.data(), n, nullptr, nullptr, nullptr, nullptr, t.data(), t.size());
+    const int32_t st = rvk_hcl_table_load(s.bytes.data(), n, nullptr, nullptr, nullptr, nullptr,
+                                          t.data(), t.size());
     ASSERT_TRUE(is_load_error(st)) << "length " << n << " status " << st;
   }
   std::vector<uint8_t> longer = s.bytes;
@@ -148,8 +151,8 @@ TEST(HclFormat, DamagedBuffersAtPageEnd) {
     GuardedRow row(n);
     std::memcpy(row.data(), s.bytes.data(), n);
     if (n == s.bytes.size()) row.data()[n / 2] ^= 0x40;  // full length, damaged cell
-    const int32_t st = rvk_hcl_table_load(row.data(), n, nullptr, nullptr, nullptr, nullptr,
-                                          t.data(), t.size());
+    const int32_t st =
+        rvk_hcl_table_load(row.data(), n, nullptr, nullptr, nullptr, nullptr, t.data(), t.size());
     EXPECT_TRUE(is_load_error(st)) << n;
   }
   // A header that claims 8/8/8 bits in a short buffer.
@@ -157,16 +160,18 @@ TEST(HclFormat, DamagedBuffersAtPageEnd) {
   lie[8] = lie[9] = lie[10] = 8;
   GuardedRow row(lie.size());
   std::memcpy(row.data(), lie.data(), lie.size());
-  EXPECT_EQ(rvk_hcl_table_load(row.data(), lie.size(), nullptr, nullptr, nullptr, nullptr, nullptr, 0),
-            RVK_ERR_CORRUPT_DATA);
+  EXPECT_EQ(
+      rvk_hcl_table_load(row.data(), lie.size(), nullptr, nullptr, nullptr, nullptr, nullptr, 0),
+      RVK_ERR_CORRUPT_DATA);
 }
 
 TEST(HclFormat, ForeignAndOtherVersions) {
   std::mt19937 rng(9);
   std::vector<uint8_t> junk(5000);
   for (auto& x : junk) x = static_cast<uint8_t>(rng());
-  EXPECT_EQ(rvk_hcl_table_load(junk.data(), junk.size(), nullptr, nullptr, nullptr, nullptr, nullptr, 0),
-            RVK_ERR_INCOMPATIBLE_DATA);
+  EXPECT_EQ(
+      rvk_hcl_table_load(junk.data(), junk.size(), nullptr, nullptr, nullptr, nullptr, nullptr, 0),
+      RVK_ERR_INCOMPATIBLE_DATA);
   Saved s = make_saved(3, 3, 3);
   s.bytes[6] = 2;  // version 2
   EXPECT_EQ(rvk_hcl_table_load(s.bytes.data(), s.bytes.size(), nullptr, nullptr, nullptr, nullptr,
@@ -215,8 +220,9 @@ TEST(HclFormat, NoWriteOnError) {
   std::vector<uint8_t> bad = s.table;
   bad[17] = 16;
   std::vector<uint8_t> out(s.bytes.size());
-  EXPECT_EQ(rvk_hcl_table_save(&s.classes, 4, 4, 4, bad.data(), 4096, out.data(), out.size(), &written),
-            RVK_ERR_BAD_PARAM);
+  EXPECT_EQ(
+      rvk_hcl_table_save(&s.classes, 4, 4, 4, bad.data(), 4096, out.data(), out.size(), &written),
+      RVK_ERR_BAD_PARAM);
   // Overlap of the save buffer and the table.
   std::vector<uint8_t> both(s.bytes.size() + 4096);
   std::memcpy(both.data(), s.table.data(), 4096);

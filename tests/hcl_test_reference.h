@@ -68,7 +68,9 @@ inline Hcl hcl(int R, int G, int B) {
   return o;
 }
 
-inline bool in_hue(int h, int lo, int hi) { return lo <= hi ? (h >= lo && h <= hi) : (h >= lo || h <= hi); }
+inline bool in_hue(int h, int lo, int hi) {
+  return lo <= hi ? (h >= lo && h <= hi) : (h >= lo || h <= hi);
+}
 inline int classify(const rvk_hcl_classes& cs, const Hcl& x) {
   for (int k = 0; k < cs.count; ++k) {
     const rvk_hcl_class& c = cs.classes[k];
@@ -110,9 +112,11 @@ inline std::vector<uint8_t> table(const rvk_hcl_classes& cs, int by, int bu, int
   const AllHcl& a = all_hcl();
   std::vector<uint8_t> t(size_t{1} << (by + bu + bv));
   for (size_t i = 0; i < t.size(); ++i) {
-    const int yi = static_cast<int>(i >> (bu + bv)), ui = static_cast<int>((i >> bv) & ((1u << bu) - 1)),
+    const int yi = static_cast<int>(i >> (bu + bv)),
+              ui = static_cast<int>((i >> bv) & ((1u << bu) - 1)),
               vi = static_cast<int>(i & ((1u << bv) - 1));
-    const size_t k = (static_cast<size_t>(centre(yi, by)) << 16) | (centre(ui, bu) << 8) | centre(vi, bv);
+    const size_t k =
+        (static_cast<size_t>(centre(yi, by)) << 16) | (centre(ui, bu) << 8) | centre(vi, bv);
     t[i] = static_cast<uint8_t>(classify(cs, {a.h[k], a.c[k], a.l[k]}));
   }
   return t;

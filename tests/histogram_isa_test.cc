@@ -113,9 +113,9 @@ TEST(HistogramApi, Errors) {
   EXPECT_EQ(rvk_histogram(img, 7, 8, 8, nullptr, hist), RVK_ERR_STRIDE_TOO_SMALL);
   EXPECT_EQ(rvk_histogram(img, -8, 8, 8, nullptr, hist), RVK_ERR_STRIDE_TOO_SMALL);
   EXPECT_EQ(rvk_histogram(img, INT64_MAX / 2, 8, 8, nullptr, hist), RVK_ERR_SIZE_OVERFLOW);
-  const rvk_rect bad[] = {{-1, 0, 2, 2}, {0, -1, 2, 2}, {0, 0, -1, 2}, {0, 0, 2, -1},
-                          {7, 0, 2, 2},  {0, 7, 2, 2},  {0, 0, 9, 1},  {INT32_MAX, 0, 1, 1},
-                          {1, 1, INT32_MAX, 1}};
+  const rvk_rect bad[] = {{-1, 0, 2, 2}, {0, -1, 2, 2},        {0, 0, -1, 2},
+                          {0, 0, 2, -1}, {7, 0, 2, 2},         {0, 7, 2, 2},
+                          {0, 0, 9, 1},  {INT32_MAX, 0, 1, 1}, {1, 1, INT32_MAX, 1}};
   for (const rvk_rect& r : bad) EXPECT_EQ(rvk_histogram(img, 8, 8, 8, &r, hist), RVK_ERR_BAD_PARAM);
   // hist inside the plane.
   alignas(4) uint8_t big[4096] = {};

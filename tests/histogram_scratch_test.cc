@@ -154,8 +154,7 @@ TEST_P(HistogramScratchIsa, RectanglesAndOtsu) {
     a.struct_size = b.struct_size = sizeof a;
     Scratch s(iter % 64, static_cast<uint8_t>(iter));
     ASSERT_EQ(rvk_otsu_plane(buf.data(), w, w, h, &r, &a), RVK_OK);
-    ASSERT_EQ(rvk_otsu_plane_with_scratch(buf.data(), w, w, h, &r, &b, s.data(), s.size()),
-              RVK_OK);
+    ASSERT_EQ(rvk_otsu_plane_with_scratch(buf.data(), w, w, h, &r, &b, s.data(), s.size()), RVK_OK);
     EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << iter;
     ASSERT_EQ(rvk_otsu_plane_with_scratch(buf.data(), w, w, h, nullptr, &b, s.data(), s.size()),
               RVK_OK);
@@ -207,12 +206,10 @@ TEST(HistogramScratchApi, Errors) {
                                        big.data() + 1024 * 99 + 1000, n),
             RVK_ERR_OVERLAP);
   EXPECT_EQ(rvk_histogram_with_scratch(p, 640, 640, 480, nullptr,
-                                       reinterpret_cast<uint32_t*>(big.data() + 64), big.data(),
-                                       n),
+                                       reinterpret_cast<uint32_t*>(big.data() + 64), big.data(), n),
             RVK_ERR_OVERLAP);
   EXPECT_EQ(rvk_histogram_with_scratch(big.data(), 1024, 1024, 4, nullptr,
-                                       reinterpret_cast<uint32_t*>(big.data() + 2048),
-                                       s.data(), n),
+                                       reinterpret_cast<uint32_t*>(big.data() + 2048), s.data(), n),
             RVK_ERR_OVERLAP);
   // Just clear of each other: fine (scratch right after the plane, hist right after scratch).
   uint8_t* after = big.data() + 1024 * 100;
@@ -247,9 +244,9 @@ TEST(HistogramScratchApi, Errors) {
   inside->struct_size = sizeof(rvk_otsu_result);
   EXPECT_EQ(rvk_otsu_plane_with_scratch(p, 640, 640, 480, nullptr, inside, big.data(), n),
             RVK_ERR_OVERLAP);
-  EXPECT_EQ(rvk_otsu_plane_with_scratch(big.data(), 1024, 1024, 100, nullptr, &res,
-                                        big.data() + 5000, n),
-            RVK_ERR_OVERLAP);
+  EXPECT_EQ(
+      rvk_otsu_plane_with_scratch(big.data(), 1024, 1024, 100, nullptr, &res, big.data() + 5000, n),
+      RVK_ERR_OVERLAP);
   EXPECT_EQ(res.found, 0);  // nothing written on the errors
   EXPECT_EQ(rvk_otsu_plane_with_scratch(p, 640, 640, 480, nullptr, &res, s.data(), n), RVK_OK);
   EXPECT_EQ(res.found, 0);

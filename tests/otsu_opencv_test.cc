@@ -110,23 +110,25 @@ TEST(OtsuOpenCV, RandomImages) {
     for (auto& v : y) {
       double x;
       switch (kind) {
-        case 0: x = static_cast<double>(rng() % 256); break;                 // uniform
-        case 1: x = rng() % 3 ? dark(rng) : bright(rng); break;              // bimodal
+        case 0: x = static_cast<double>(rng() % 256); break;                      // uniform
+        case 1: x = rng() % 3 ? dark(rng) : bright(rng); break;                   // bimodal
         case 2: x = static_cast<double>(rng() % levels * (255 / levels)); break;  // few levels
-        case 3: x = static_cast<double>(100 + rng() % 8); break;             // narrow
+        case 3: x = static_cast<double>(100 + rng() % 8); break;                  // narrow
         default: x = rng() % 50 == 0 ? 255.0 : static_cast<double>(rng() % 30); break;  // sparse
       }
       v = static_cast<uint8_t>(x < 0 ? 0 : x > 255 ? 255 : x);
     }
-    const Outcome o = compare(y, w, h, "random kind " + std::to_string(kind) + " " +
-                                           std::to_string(w) + "x" + std::to_string(h));
+    const Outcome o = compare(
+        y, w, h,
+        "random kind " + std::to_string(kind) + " " + std::to_string(w) + "x" + std::to_string(h));
     same_t += o.same_t;
     ties += o.opencv_tie_break;
     ++n;
   }
-  std::printf("[ info ] %d of %d random images: identical threshold; %d exact ties broken "
-              "upwards by OpenCV's rounding; the rest: same split\n",
-              same_t, n, ties);
+  std::printf(
+      "[ info ] %d of %d random images: identical threshold; %d exact ties broken "
+      "upwards by OpenCV's rounding; the rest: same split\n",
+      same_t, n, ties);
 }
 
 // The symmetric three-level image found by RandomImages: 0 x6766, 85 x6664, 170 x6766 scores

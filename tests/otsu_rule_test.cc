@@ -172,7 +172,7 @@ TEST(OtsuRule, RandomHistogramsAgainstRestatement) {
     for (int k = 0; k < used; ++k) {
       const int v = static_cast<int>(rng() % 256);
       const uint32_t c = static_cast<uint32_t>(rng() % (scale + 1));
-      if (kind == 0) h[v] += c % 4;  // tiny counts: many ties
+      if (kind == 0) h[v] += c % 4;                      // tiny counts: many ties
       else if (kind == 1) h[(v / 64) * 64] += c % 1000;  // a few levels with gaps (plateaus)
       else h[v] = c;
     }
@@ -251,13 +251,13 @@ TEST(OtsuRule, StructSizeWritesOnlyWholeFields) {
     EXPECT_EQ(r.struct_size, size);
     const unsigned char* got = reinterpret_cast<const unsigned char*>(&r);
     const unsigned char* want = reinterpret_cast<const unsigned char*>(&full);
-    struct F { size_t off, len; };
-    const F fields[] = {{offsetof(rvk_otsu_result, found), 4},
-                        {offsetof(rvk_otsu_result, threshold), 4},
-                        {offsetof(rvk_otsu_result, count_dark), 4},
-                        {offsetof(rvk_otsu_result, count_bright), 4},
-                        {offsetof(rvk_otsu_result, mean_dark), 8},
-                        {offsetof(rvk_otsu_result, mean_bright), 8}};
+    struct F {
+      size_t off, len;
+    };
+    const F fields[] = {
+        {offsetof(rvk_otsu_result, found), 4},      {offsetof(rvk_otsu_result, threshold), 4},
+        {offsetof(rvk_otsu_result, count_dark), 4}, {offsetof(rvk_otsu_result, count_bright), 4},
+        {offsetof(rvk_otsu_result, mean_dark), 8},  {offsetof(rvk_otsu_result, mean_bright), 8}};
     for (const F& f : fields) {
       for (size_t i = f.off; i < f.off + f.len; ++i) {
         if (f.off + f.len <= size) EXPECT_EQ(got[i], want[i]) << size << " byte " << i;

@@ -20,7 +20,7 @@ namespace {
 
 // Strides whose 4-row planes end beyond every user address this process can have.
 std::vector<int64_t> impossible_strides() {
-  std::vector<int64_t> s = {int64_t{1} << 55, int64_t{1} << 56, int64_t{1} << 60,
+  std::vector<int64_t> s = {int64_t{1} << 55,     int64_t{1} << 56,  int64_t{1} << 60,
                             (INT64_MAX - 16) / 3, INT64_MAX / 3 + 1, INT64_MAX / 2};
 #if defined(__aarch64__)
   s.push_back(int64_t{1} << 51);  // 3 * 2^51 > 2^52
@@ -61,9 +61,9 @@ TEST(PlaneLimit, SplitEveryPlane) {
     expect_overflow("split plane " + std::to_string(plane), [&](int64_t s) {
       int64_t st[5] = {2 * W, W, W, W, W};
       if (s != 2 * W * 2) st[plane] = s;
-      return rvk_yuv422_split(b.src.data(), st[0], W, H, RVK_FORMAT_YUYV, nullptr,
-                              b.out[0].data(), st[1], b.out[1].data(), st[2], b.out[2].data(),
-                              st[3], b.out[3].data(), st[4]);
+      return rvk_yuv422_split(b.src.data(), st[0], W, H, RVK_FORMAT_YUYV, nullptr, b.out[0].data(),
+                              st[1], b.out[1].data(), st[2], b.out[2].data(), st[3],
+                              b.out[3].data(), st[4]);
     });
 }
 

@@ -23,8 +23,8 @@ TEST(RvkHpp, SplitEqualsTheCCall) {
   std::vector<uint8_t> gray(W * H), cls(W * H), gray_c(W * H), cls_c(W * H);
   rvk::split(rvk::const_plane(frame.data(), 2 * W, W, H),
              {rvk::mut_plane::over(gray, W, W, H), rvk::mut_plane::over(cls, W, W, H), {}, {}});
-  ASSERT_EQ(rvk_yuv422_split(frame.data(), 2 * W, W, H, RVK_FORMAT_YUYV, nullptr, gray_c.data(), W, cls_c.data(), W,
-                             nullptr, 0, nullptr, 0),
+  ASSERT_EQ(rvk_yuv422_split(frame.data(), 2 * W, W, H, RVK_FORMAT_YUYV, nullptr, gray_c.data(), W,
+                             cls_c.data(), W, nullptr, 0, nullptr, 0),
             RVK_OK);
   EXPECT_EQ(gray, gray_c);
   EXPECT_EQ(cls, cls_c);
@@ -36,7 +36,8 @@ TEST(RvkHpp, SplitEqualsTheCCall) {
 TEST(RvkHpp, ExceptionsCarryStatusAndDetail) {
   std::vector<uint8_t> frame(size_t(W) * H * 2), gray(W * H);
   try {
-    rvk::split(rvk::const_plane(frame.data(), 2 * W, W - 1, H), {rvk::mut_plane::over(gray, W, W, H), {}, {}, {}});
+    rvk::split(rvk::const_plane(frame.data(), 2 * W, W - 1, H),
+               {rvk::mut_plane::over(gray, W, W, H), {}, {}, {}});
     FAIL() << "no exception";
   } catch (const rvk::error& e) {
     EXPECT_EQ(e.status(), RVK_ERR_ODD_WIDTH);
@@ -53,8 +54,8 @@ TEST(RvkHpp, ExceptionsCarryStatusAndDetail) {
 TEST(RvkHpp, ErrorCodesInsteadOfExceptions) {
   std::vector<uint8_t> frame(size_t(W) * H * 2), gray(W * H);
   std::error_code ec = rvk::make_error_code(RVK_ERR_IO);  // cleared on success
-  rvk::split(rvk::const_plane(frame.data(), 2 * W, W, H), {rvk::mut_plane::over(gray, W, W, H), {}, {}, {}}, nullptr,
-             RVK_FORMAT_YUYV, ec);
+  rvk::split(rvk::const_plane(frame.data(), 2 * W, W, H),
+             {rvk::mut_plane::over(gray, W, W, H), {}, {}, {}}, nullptr, RVK_FORMAT_YUYV, ec);
   EXPECT_FALSE(ec);
   rvk::split(rvk::const_plane(frame.data(), 2 * W, W, H), {}, nullptr, RVK_FORMAT_YUYV, ec);
   EXPECT_EQ(ec.value(), RVK_ERR_NO_OUTPUT);
@@ -106,11 +107,13 @@ TEST(RvkHpp, BallTableIsAMoveOnlyOwner) {
 TEST(RvkHpp, SpansAndPlanesOverCallerMemory) {
   const std::vector<uint8_t> frame = demo_frame();
   std::vector<uint8_t> gray(W * H), grad(size_t(W) * H * 2, 0), grad_c(grad);
-  rvk::split(rvk::const_plane(frame.data(), 2 * W, W, H), {rvk::mut_plane::over(gray, W, W, H), {}, {}, {}});
+  rvk::split(rvk::const_plane(frame.data(), 2 * W, W, H),
+             {rvk::mut_plane::over(gray, W, W, H), {}, {}, {}});
   const rvk::const_plane g = rvk::mut_plane::over(gray, W, W, H);  // writable viewed read-only
   std::vector<rvk_rect> rois = {{4, 4, 16, 16}, {30, 20, 20, 20}};
   rvk::cns_rois(g, rois, rvk::mut_plane::over(grad, 2 * W, W, H));
-  ASSERT_EQ(rvk_cns_rois(gray.data(), W, W, H, nullptr, rois.data(), 2, grad_c.data(), 2 * W), RVK_OK);
+  ASSERT_EQ(rvk_cns_rois(gray.data(), W, W, H, nullptr, rois.data(), 2, grad_c.data(), 2 * W),
+            RVK_OK);
   EXPECT_EQ(grad, grad_c);
   rvk_rect arr[1] = {{0, 0, 8, 8}};
   rvk::cns_rois(g, arr, rvk::mut_plane::over(grad, 2 * W, W, H));

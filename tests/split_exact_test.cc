@@ -28,7 +28,8 @@ TEST(SplitReference, SaturationRoundingEqualsExactRule) {
       if (seen[r]) continue;
       seen[r] = true;
       for (int y = 0; y < 256; ++y)
-        ASSERT_EQ(ref_saturation(y, U, V), ref_saturation_exact(y, U, V)) << "Y=" << y << " U=" << U << " V=" << V;
+        ASSERT_EQ(ref_saturation(y, U, V), ref_saturation_exact(y, U, V))
+            << "Y=" << y << " U=" << U << " V=" << V;
     }
 }
 
@@ -51,8 +52,8 @@ TEST(SplitReference, KnownValues) {
 struct Exhaustive {
   static constexpr int32_t kWidth = 65536, kHeight = 256;
   std::vector<uint8_t> frame[2];
-  std::vector<uint8_t> hue;                // by (U, V)
-  std::vector<uint8_t> sat;                // by (Y, U, V)
+  std::vector<uint8_t> hue;  // by (U, V)
+  std::vector<uint8_t> sat;  // by (Y, U, V)
 
   Exhaustive() {
     for (int parity = 0; parity < 2; ++parity) {
@@ -73,7 +74,8 @@ struct Exhaustive {
     for (int U = 0; U < 256; ++U)
       for (int V = 0; V < 256; ++V) {
         hue[U * 256 + V] = ref_hue(U, V);
-        for (int y = 0; y < 256; ++y) sat[(size_t(y) << 16) | (U << 8) | V] = ref_saturation(y, U, V);
+        for (int y = 0; y < 256; ++y)
+          sat[(size_t(y) << 16) | (U << 8) | V] = ref_saturation(y, U, V);
       }
   }
   static const Exhaustive& get() {
@@ -104,9 +106,9 @@ TEST_P(SplitExhaustive, AllTriplesAllOutputs) {
   std::vector<uint8_t> gray(n), cls(n), sat(n), hue(n);
   for (int parity = 0; parity < 2; ++parity) {
     ASSERT_EQ(rvk_yuv422_split(ex.frame[parity].data(), Exhaustive::kWidth * 2, Exhaustive::kWidth,
-                               Exhaustive::kHeight, RVK_FORMAT_YUYV, &p, gray.data(), Exhaustive::kWidth,
-                               cls.data(), Exhaustive::kWidth, sat.data(), Exhaustive::kWidth, hue.data(),
-                               Exhaustive::kWidth),
+                               Exhaustive::kHeight, RVK_FORMAT_YUYV, &p, gray.data(),
+                               Exhaustive::kWidth, cls.data(), Exhaustive::kWidth, sat.data(),
+                               Exhaustive::kWidth, hue.data(), Exhaustive::kWidth),
               RVK_OK);
     size_t bad = 0;
     for (size_t i = 0; i < n; ++i) {
@@ -117,9 +119,10 @@ TEST_P(SplitExhaustive, AllTriplesAllOutputs) {
       const uint8_t want_cls = ref_class(Y, want_sat, want_hue, p);
       if (gray[i] != Y || sat[i] != want_sat || hue[i] != want_hue || cls[i] != want_cls) {
         if (++bad <= 5)
-          ADD_FAILURE() << rvk_isa_name(isa()) << " Y=" << Y << " U=" << U << " V=" << V << " gray " << int(gray[i])
-                        << " sat " << int(sat[i]) << "/" << int(want_sat) << " hue " << int(hue[i]) << "/"
-                        << int(want_hue) << " class " << int(cls[i]) << "/" << int(want_cls);
+          ADD_FAILURE() << rvk_isa_name(isa()) << " Y=" << Y << " U=" << U << " V=" << V << " gray "
+                        << int(gray[i]) << " sat " << int(sat[i]) << "/" << int(want_sat) << " hue "
+                        << int(hue[i]) << "/" << int(want_hue) << " class " << int(cls[i]) << "/"
+                        << int(want_cls);
       }
     }
     EXPECT_EQ(bad, 0u) << "parity " << parity;
@@ -146,11 +149,13 @@ TEST_P(SplitExhaustive, AllTriplesClassOnlyParameterSets) {
     for (size_t i = 0; i < n; ++i) {
       const uint8_t* q = &ex.frame[0][(i / 2) * 4];
       const int Y = q[(i & 1) * 2], U = q[1], V = q[3];
-      const uint8_t want = ref_class(Y, ex.sat[(size_t(Y) << 16) | (U << 8) | V], ex.hue[U * 256 + V], p);
+      const uint8_t want =
+          ref_class(Y, ex.sat[(size_t(Y) << 16) | (U << 8) | V], ex.hue[U * 256 + V], p);
       if (cls[i] != want && ++bad <= 5)
-        ADD_FAILURE() << "params " << p.max_non_color_saturation << "/" << p.black_white_delimiter << "/"
-                      << p.field_hue_min << "/" << p.field_hue_max << " Y=" << Y << " U=" << U << " V=" << V
-                      << " class " << int(cls[i]) << " want " << int(want);
+        ADD_FAILURE() << "params " << p.max_non_color_saturation << "/" << p.black_white_delimiter
+                      << "/" << p.field_hue_min << "/" << p.field_hue_max << " Y=" << Y
+                      << " U=" << U << " V=" << V << " class " << int(cls[i]) << " want "
+                      << int(want);
     }
     EXPECT_EQ(bad, 0u);
   }
@@ -191,17 +196,18 @@ TEST_P(SplitExhaustive, EveryThresholdEveryYAndRadius) {
     if (kEmulated && t % 8 != 1 && t != 0 && t != 255 && t != 256) continue;
     const rvk_split_params p = make_params(t, 110, 140, 215);
     for (bool with_sat : {false, true}) {
-      ASSERT_EQ(rvk_yuv422_split(frame.data(), 2 * w, w, h, RVK_FORMAT_YUYV, &p, nullptr, 0, cls.data(), w,
-                                 with_sat ? sat.data() : nullptr, w, nullptr, 0),
+      ASSERT_EQ(rvk_yuv422_split(frame.data(), 2 * w, w, h, RVK_FORMAT_YUYV, &p, nullptr, 0,
+                                 cls.data(), w, with_sat ? sat.data() : nullptr, w, nullptr, 0),
                 RVK_OK);
       size_t bad = 0;
       for (size_t i = 0; i < n; ++i) {
         const int y = frame[(i / 2) * 4 + (i & 1) * 2];
         const uint8_t want = ref_class(y, want_sat[i], want_hue[i], p);
         if (cls[i] != want && ++bad <= 5)
-          ADD_FAILURE() << "T=" << t << (with_sat ? " with" : " without") << " saturation plane, Y=" << y
-                        << " U=" << int(frame[(i / 2) * 4 + 1]) << " V=" << int(frame[(i / 2) * 4 + 3])
-                        << " class " << int(cls[i]) << " want " << int(want);
+          ADD_FAILURE() << "T=" << t << (with_sat ? " with" : " without")
+                        << " saturation plane, Y=" << y << " U=" << int(frame[(i / 2) * 4 + 1])
+                        << " V=" << int(frame[(i / 2) * 4 + 3]) << " class " << int(cls[i])
+                        << " want " << int(want);
       }
       ASSERT_EQ(bad, 0u);
     }

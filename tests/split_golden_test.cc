@@ -45,7 +45,8 @@ TEST(SplitGolden, FileIsFromTheRestatement) {
   rvk_split_params_default(&p);
   std::ostringstream text;
   text << "# SHA-256 of rvk_yuv422_split outputs (W*H bytes, row by row) at default parameters,\n"
-       << "# YUYV input, for ../shared/data/real/*.yuyv; computed by tests/support/split_reference.\n";
+       << "# YUYV input, for ../shared/data/real/*.yuyv; computed by "
+          "tests/support/split_reference.\n";
   std::map<std::string, std::string> computed;
   for (const Frame& f : frames) {
     const RefPlanes r = ref_split(f.yuyv.data(), f.width, f.height, RVK_FORMAT_YUYV, p);
@@ -72,11 +73,11 @@ TEST_P(SplitGolden, EveryOutputOfEveryFrame) {
   ScopedIsa scope(isa());
   for (const Frame& f : real_frames()) {
     const size_t n = static_cast<size_t>(f.width) * f.height;
-    std::vector<uint8_t> planes[4] = {std::vector<uint8_t>(n), std::vector<uint8_t>(n), std::vector<uint8_t>(n),
-                                      std::vector<uint8_t>(n)};
-    ASSERT_EQ(rvk_yuv422_split(f.yuyv.data(), 2 * f.width, f.width, f.height, RVK_FORMAT_YUYV, nullptr,
-                               planes[0].data(), f.width, planes[1].data(), f.width, planes[2].data(), f.width,
-                               planes[3].data(), f.width),
+    std::vector<uint8_t> planes[4] = {std::vector<uint8_t>(n), std::vector<uint8_t>(n),
+                                      std::vector<uint8_t>(n), std::vector<uint8_t>(n)};
+    ASSERT_EQ(rvk_yuv422_split(f.yuyv.data(), 2 * f.width, f.width, f.height, RVK_FORMAT_YUYV,
+                               nullptr, planes[0].data(), f.width, planes[1].data(), f.width,
+                               planes[2].data(), f.width, planes[3].data(), f.width),
               RVK_OK);
     for (int i = 0; i < 4; ++i) {
       const auto it = golden.find(f.name + " " + kOutputs[i]);

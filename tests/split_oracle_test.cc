@@ -40,14 +40,14 @@ void check_gray_against_oracles(int32_t isa, const std::vector<uint8_t>& yuyv, i
                                  with_class ? cls.data() : nullptr, w, nullptr, 0, nullptr, 0),
                 RVK_OK);
       cv::Mat in(h, w, CV_8UC2, const_cast<uint8_t*>(src.data())), cv_gray;
-      cv::cvtColor(in, cv_gray, fmt == RVK_FORMAT_YUYV ? cv::COLOR_YUV2GRAY_YUY2 : cv::COLOR_YUV2GRAY_UYVY);
+      cv::cvtColor(in, cv_gray,
+                   fmt == RVK_FORMAT_YUYV ? cv::COLOR_YUV2GRAY_YUY2 : cv::COLOR_YUV2GRAY_UYVY);
       ASSERT_TRUE(cv_gray.isContinuous());
-      EXPECT_EQ(0, std::memcmp(cv_gray.data, gray.data(), gray.size())) << what << " OpenCV fmt " << fmt;
+      EXPECT_EQ(0, std::memcmp(cv_gray.data, gray.data(), gray.size()))
+          << what << " OpenCV fmt " << fmt;
       std::vector<uint8_t> yuv_gray(gray.size());
-      if (fmt == RVK_FORMAT_YUYV)
-        libyuv::YUY2ToY(src.data(), 2 * w, yuv_gray.data(), w, w, h);
-      else
-        libyuv::UYVYToY(src.data(), 2 * w, yuv_gray.data(), w, w, h);
+      if (fmt == RVK_FORMAT_YUYV) libyuv::YUY2ToY(src.data(), 2 * w, yuv_gray.data(), w, w, h);
+      else libyuv::UYVYToY(src.data(), 2 * w, yuv_gray.data(), w, w, h);
       EXPECT_EQ(yuv_gray, gray) << what << " libyuv fmt " << fmt;
     }
   }
@@ -59,7 +59,8 @@ TEST_P(SplitOracle, GrayEqualsOpenCvAndLibyuvOnRealFrames) {
   RVK_REQUIRE_SHARED_DATA();
   const std::vector<Frame> frames = real_frames();
   ASSERT_FALSE(frames.empty());
-  for (const Frame& f : frames) check_gray_against_oracles(isa(), f.yuyv, f.width, f.height, f.name);
+  for (const Frame& f : frames)
+    check_gray_against_oracles(isa(), f.yuyv, f.width, f.height, f.name);
 }
 
 TEST_P(SplitOracle, GrayEqualsOpenCvAndLibyuvOnRandomFrames) {

@@ -232,26 +232,15 @@ TEST_P(SplitParity, StructuredContent) {
           int y0 = 0, u = 0, y1 = 0, v = 0;
           const int ext[4] = {0, 255, 128, 1};
           switch (pattern) {
-            case 0:
-              break;  // all 0
-            case 1:
-              y0 = u = y1 = v = 255;
-              break;  // all 255
+            case 0: break;                         // all 0
+            case 1: y0 = u = y1 = v = 255; break;  // all 255
             case 2:
               y0 = (2 * k) & 255, y1 = (2 * k + 1) & 255, u = v = 128;
-              break;  // Y ramp, neutral
-            case 3:
-              y0 = y1 = 100 + y, u = k & 255, v = 128 + y;
-              break;  // U ramp
-            case 4:
-              y0 = y1 = 30 * y, u = 128 - y, v = k & 255;
-              break;  // V ramp
-            case 5:
-              y0 = (k * 3) & 255, y1 = 255 - y0, u = v = 128;
-              break;  // u = v = 0
-            case 6:
-              y0 = y1 = (k * 5 + y) & 255, u = ext[k & 3], v = ext[(k >> 2) & 3];
-              break;
+              break;                                                        // Y ramp, neutral
+            case 3: y0 = y1 = 100 + y, u = k & 255, v = 128 + y; break;     // U ramp
+            case 4: y0 = y1 = 30 * y, u = 128 - y, v = k & 255; break;      // V ramp
+            case 5: y0 = (k * 3) & 255, y1 = 255 - y0, u = v = 128; break;  // u = v = 0
+            case 6: y0 = y1 = (k * 5 + y) & 255, u = ext[k & 3], v = ext[(k >> 2) & 3]; break;
             case 7:
               y0 = y1 = (k & 1) ? 255 : 0, u = (k & 2) ? 255 : 0, v = (k & 4) ? 255 : 0;
               break;

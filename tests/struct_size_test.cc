@@ -26,7 +26,8 @@ struct Older {
   template <class T>
   Older(const T& full, size_t bytes) : mem(bytes + 2 * kPad, 0xC3), n(bytes) {
     const auto* bytes_of_full = reinterpret_cast<const uint8_t*>(&full);
-    std::copy(bytes_of_full, bytes_of_full + (bytes < sizeof full ? bytes : sizeof full), mem.begin() + kPad);
+    std::copy(bytes_of_full, bytes_of_full + (bytes < sizeof full ? bytes : sizeof full),
+              mem.begin() + kPad);
     const uint32_t s = static_cast<uint32_t>(bytes);
     std::memcpy(mem.data() + kPad, &s, 4);
   }
@@ -34,9 +35,13 @@ struct Older {
   struct Blank {};
   Older(Blank, size_t bytes) : mem(bytes + 2 * kPad, 0xC3), n(bytes) {}
   template <class T>
-  const T* as() const { return reinterpret_cast<const T*>(mem.data() + kPad); }
+  const T* as() const {
+    return reinterpret_cast<const T*>(mem.data() + kPad);
+  }
   template <class T>
-  T* as() { return reinterpret_cast<T*>(mem.data() + kPad); }
+  T* as() {
+    return reinterpret_cast<T*>(mem.data() + kPad);
+  }
   bool sentinels_intact() const {
     for (size_t i = 0; i < kPad; ++i)
       if (mem[i] != 0xC3 || mem[kPad + n + i] != 0xC3) return false;
@@ -52,8 +57,17 @@ std::vector<uint8_t> pattern(size_t n, uint32_t seed) {
 
 // Sizes that must be refused for a struct of `full` bytes (besides BAD sizes specific to one).
 std::vector<uint32_t> refused_sizes(size_t full) {
-  std::vector<uint32_t> v = {0, 1, 2, 3, 5, static_cast<uint32_t>(full) + 4, static_cast<uint32_t>(full) + 8,
-                             static_cast<uint32_t>(full) + 1, 0x80000000u, 0xFFFFFFFCu, 0xFFFFFFFFu};
+  std::vector<uint32_t> v = {0,
+                             1,
+                             2,
+                             3,
+                             5,
+                             static_cast<uint32_t>(full) + 4,
+                             static_cast<uint32_t>(full) + 8,
+                             static_cast<uint32_t>(full) + 1,
+                             0x80000000u,
+                             0xFFFFFFFCu,
+                             0xFFFFFFFFu};
   for (uint32_t s = 4; s < full; s += 4) v.push_back(s + 2);
   return v;
 }
@@ -66,8 +80,8 @@ std::vector<uint8_t> split(const void* params) {
   static const std::vector<uint8_t> src = pattern(2 * SW * SH, 7);
   std::vector<uint8_t> cls(SW * SH, 0);
   const int32_t st = rvk_yuv422_split(src.data(), 2 * SW, SW, SH, RVK_FORMAT_YUYV,
-                                      static_cast<const rvk_split_params*>(params), nullptr, 0, cls.data(), SW,
-                                      nullptr, 0, nullptr, 0);
+                                      static_cast<const rvk_split_params*>(params), nullptr, 0,
+                                      cls.data(), SW, nullptr, 0, nullptr, 0);
   EXPECT_EQ(st, RVK_OK);
   return cls;
 }
@@ -84,8 +98,8 @@ TEST(StructSize, SplitParams) {
   ASSERT_NE(split(&user), split(&defaults)) << "test image does not depend on the parameters";
   const size_t fields[] = {offsetof(rvk_split_params, max_non_color_saturation),
                            offsetof(rvk_split_params, black_white_delimiter),
-                           offsetof(rvk_split_params, field_hue_min), offsetof(rvk_split_params, field_hue_max),
-                           sizeof(rvk_split_params)};
+                           offsetof(rvk_split_params, field_hue_min),
+                           offsetof(rvk_split_params, field_hue_max), sizeof(rvk_split_params)};
   for (size_t size : fields) {
     Older older(user, size);
     rvk_split_params expect = defaults;
@@ -97,8 +111,10 @@ TEST(StructSize, SplitParams) {
   for (uint32_t bad : refused_sizes(sizeof user)) {
     rvk_split_params p = user;
     p.struct_size = bad;
-    EXPECT_EQ(rvk_yuv422_split(src.data(), 2 * SW, SW, SH, 1, &p, nullptr, 0, cls.data(), SW, nullptr, 0, nullptr, 0),
-              RVK_ERR_BAD_STRUCT_SIZE) << bad;
+    EXPECT_EQ(rvk_yuv422_split(src.data(), 2 * SW, SW, SH, 1, &p, nullptr, 0, cls.data(), SW,
+                               nullptr, 0, nullptr, 0),
+              RVK_ERR_BAD_STRUCT_SIZE)
+        << bad;
   }
   EXPECT_EQ(cls, std::vector<uint8_t>(SW * SH, 0x5A));
 }
@@ -134,7 +150,8 @@ TEST(StructSize, CnsParams) {
       p.struct_size = bad;
       EXPECT_EQ(rois ? rvk_cns_rois(src.data(), SW, SW, SH, &p, &r, 1, dst.data(), 2 * SW)
                      : rvk_cns(src.data(), SW, SW, SH, &p, dst.data(), 2 * SW),
-                RVK_ERR_BAD_STRUCT_SIZE) << bad;
+                RVK_ERR_BAD_STRUCT_SIZE)
+          << bad;
     }
     EXPECT_EQ(dst, std::vector<uint8_t>(2 * SW * SH, 0x5A));
   }
@@ -155,11 +172,14 @@ TEST(StructSize, HclClasses) {
   for (size_t k = 3; k <= RVK_HCL_MAX_CLASSES; ++k) {
     Older older(cs, head + k * sizeof(rvk_hcl_class));
     std::fill(t.begin(), t.end(), 0xEE);
-    EXPECT_EQ(rvk_hcl_table_build(older.as<rvk_hcl_classes>(), 2, 2, 2, 1, t.data(), 64), RVK_OK) << k;
+    EXPECT_EQ(rvk_hcl_table_build(older.as<rvk_hcl_classes>(), 2, 2, 2, 1, t.data(), 64), RVK_OK)
+        << k;
     EXPECT_EQ(t, full) << k;
     std::vector<uint8_t> saved(128 + 64), ref(128 + 64);
     int64_t w = 0;
-    EXPECT_EQ(rvk_hcl_table_save(older.as<rvk_hcl_classes>(), 2, 2, 2, t.data(), 64, saved.data(), 192, &w), RVK_OK);
+    EXPECT_EQ(rvk_hcl_table_save(older.as<rvk_hcl_classes>(), 2, 2, 2, t.data(), 64, saved.data(),
+                                 192, &w),
+              RVK_OK);
     EXPECT_EQ(rvk_hcl_table_save(&cs, 2, 2, 2, t.data(), 64, ref.data(), 192, &w), RVK_OK);
     EXPECT_EQ(saved, ref);
     EXPECT_TRUE(older.sentinels_intact());
@@ -185,13 +205,15 @@ TEST(StructSize, HclClasses) {
   std::vector<uint8_t> blob(192);
   int64_t w = 0;
   ASSERT_EQ(rvk_hcl_table_save(&cs, 2, 2, 2, full.data(), 64, blob.data(), 192, &w), RVK_OK);
-  for (uint32_t size : {static_cast<uint32_t>(head + 3 * sizeof(rvk_hcl_class)), static_cast<uint32_t>(sizeof cs - 4),
-                        static_cast<uint32_t>(sizeof cs + 4), 0u}) {
+  for (uint32_t size :
+       {static_cast<uint32_t>(head + 3 * sizeof(rvk_hcl_class)),
+        static_cast<uint32_t>(sizeof cs - 4), static_cast<uint32_t>(sizeof cs + 4), 0u}) {
     rvk_hcl_classes out;
     std::memset(&out, 0x77, sizeof out);
     out.struct_size = size;
     rvk_hcl_classes before = out;
-    EXPECT_EQ(rvk_hcl_table_load(blob.data(), 192, &out, nullptr, nullptr, nullptr, nullptr, 0), RVK_ERR_BAD_STRUCT_SIZE);
+    EXPECT_EQ(rvk_hcl_table_load(blob.data(), 192, &out, nullptr, nullptr, nullptr, nullptr, 0),
+              RVK_ERR_BAD_STRUCT_SIZE);
     EXPECT_EQ(std::memcmp(&out, &before, sizeof out), 0);
   }
 }
@@ -205,7 +227,9 @@ TEST(StructSize, OtsuResult) {
   full.struct_size = sizeof full;
   ASSERT_EQ(rvk_otsu_samples(samples.data(), static_cast<int32_t>(samples.size()), &full), RVK_OK);
   ASSERT_EQ(full.found, 1);
-  struct Field { size_t begin, end; };
+  struct Field {
+    size_t begin, end;
+  };
   const Field fields[] = {
       {offsetof(rvk_otsu_result, found), offsetof(rvk_otsu_result, found) + 4},
       {offsetof(rvk_otsu_result, threshold), offsetof(rvk_otsu_result, threshold) + 4},
@@ -222,10 +246,11 @@ TEST(StructSize, OtsuResult) {
       std::memset(&sentinel, 0xC3, sizeof sentinel);
       Older older(sentinel, size);
       auto* r = older.as<rvk_otsu_result>();
-      const int32_t st = fn == 0 ? rvk_otsu_samples(samples.data(), static_cast<int32_t>(samples.size()), r)
-                         : fn == 1 ? rvk_otsu_histogram(hist, r)
-                                   : rvk_otsu_plane(plane.data(), static_cast<int64_t>(plane.size()),
-                                                    static_cast<int32_t>(plane.size()), 1, nullptr, r);
+      const int32_t st =
+          fn == 0   ? rvk_otsu_samples(samples.data(), static_cast<int32_t>(samples.size()), r)
+          : fn == 1 ? rvk_otsu_histogram(hist, r)
+                    : rvk_otsu_plane(plane.data(), static_cast<int64_t>(plane.size()),
+                                     static_cast<int32_t>(plane.size()), 1, nullptr, r);
       ASSERT_EQ(st, RVK_OK) << size;
       const uint8_t* got = older.mem.data() + Older::kPad;
       const uint8_t* want = reinterpret_cast<const uint8_t*>(&full);
@@ -237,10 +262,12 @@ TEST(StructSize, OtsuResult) {
       size_t end = 4;
       for (const Field& f : fields)
         if (f.end <= size) {
-          EXPECT_EQ(std::memcmp(got + f.begin, want + f.begin, f.end - f.begin), 0) << size << " field at " << f.begin;
+          EXPECT_EQ(std::memcmp(got + f.begin, want + f.begin, f.end - f.begin), 0)
+              << size << " field at " << f.begin;
           end = f.end;
         }
-      for (size_t i = end; i < size; ++i) EXPECT_EQ(got[i], 0xC3) << "size " << size << ": byte " << i << " written";
+      for (size_t i = end; i < size; ++i)
+        EXPECT_EQ(got[i], 0xC3) << "size " << size << ": byte " << i << " written";
       EXPECT_TRUE(older.sentinels_intact()) << size;
     }
   }
@@ -304,12 +331,15 @@ TEST(StructSize, BallCheckParams) {
   user.min_contrast = 0.05;
   ASSERT_FALSE(same(f.check(&user), f.check(&defaults)));
   // Field boundaries: after struct_size (+ its padding), after brightness_bonus, the whole.
-  for (size_t size : {size_t{4}, offsetof(rvk_ball_check_params, brightness_bonus),
-                      offsetof(rvk_ball_check_params, min_contrast), sizeof(rvk_ball_check_params)}) {
+  for (size_t size :
+       {size_t{4}, offsetof(rvk_ball_check_params, brightness_bonus),
+        offsetof(rvk_ball_check_params, min_contrast), sizeof(rvk_ball_check_params)}) {
     Older older(user, size);
     rvk_ball_check_params expect = defaults;
-    std::memcpy(reinterpret_cast<uint8_t*>(&expect) + 4, reinterpret_cast<const uint8_t*>(&user) + 4, size - 4);
-    for (int k = 0; k < 3; ++k) EXPECT_TRUE(same(f.check(older.as<void>(), k), f.check(&expect, k))) << size;
+    std::memcpy(reinterpret_cast<uint8_t*>(&expect) + 4,
+                reinterpret_cast<const uint8_t*>(&user) + 4, size - 4);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_TRUE(same(f.check(older.as<void>(), k), f.check(&expect, k))) << size;
     EXPECT_TRUE(older.sentinels_intact());
   }
   rvk_ball_check_result r;
@@ -319,7 +349,9 @@ TEST(StructSize, BallCheckParams) {
   for (uint32_t bad : refused_sizes(sizeof user)) {
     rvk_ball_check_params p = user;
     p.struct_size = bad;
-    EXPECT_EQ(rvk_ball_check(f.gray.data(), BW, BW, BH, f.table, &f.cand[0], &p, &r), RVK_ERR_BAD_STRUCT_SIZE) << bad;
+    EXPECT_EQ(rvk_ball_check(f.gray.data(), BW, BW, BH, f.table, &f.cand[0], &p, &r),
+              RVK_ERR_BAD_STRUCT_SIZE)
+        << bad;
   }
   EXPECT_TRUE(same(r, before));
 }
@@ -340,7 +372,9 @@ TEST(StructSize, BallCheckResult) {
   rvk_ball_check_result full3[3];
   std::memset(full3, 0, sizeof full3);
   for (rvk_ball_check_result& r : full3) r.struct_size = sizeof r;
-  ASSERT_EQ(rvk_ball_check_camera_batch(f.gray.data(), BW, BW, BH, f.table, &cam, c3, 3, nullptr, full3), RVK_OK);
+  ASSERT_EQ(
+      rvk_ball_check_camera_batch(f.gray.data(), BW, BW, BH, f.table, &cam, c3, 3, nullptr, full3),
+      RVK_OK);
   const size_t S = sizeof(rvk_ball_check_result);
   for (uint32_t size = 4; size <= S; size += 4) {
     for (int model = 0; model < 2; ++model) {
@@ -349,15 +383,18 @@ TEST(StructSize, BallCheckResult) {
       std::memcpy(batch.mem.data() + Older::kPad, &size, 4);
       auto* results = batch.as<rvk_ball_check_result>();
       const int32_t st = model == 0
-                             ? rvk_ball_check_batch(f.gray.data(), BW, BW, BH, f.table, f.cand, 3, nullptr, results)
-                             : rvk_ball_check_camera_batch(f.gray.data(), BW, BW, BH, f.table, &cam, c3, 3, nullptr, results);
+                             ? rvk_ball_check_batch(f.gray.data(), BW, BW, BH, f.table, f.cand, 3,
+                                                    nullptr, results)
+                             : rvk_ball_check_camera_batch(f.gray.data(), BW, BW, BH, f.table, &cam,
+                                                           c3, 3, nullptr, results);
       ASSERT_EQ(st, RVK_OK) << size;
       const rvk_ball_check_result* want = model == 0 ? full : full3;
       for (int k = 0; k < 3; ++k) {
         const uint8_t* got = batch.mem.data() + Older::kPad + k * size;
         uint32_t stored;
         std::memcpy(&stored, got, 4);
-        EXPECT_EQ(stored, k == 0 ? size : 0xC3C3C3C3u) << "struct_size of element " << k << " written";
+        EXPECT_EQ(stored, k == 0 ? size : 0xC3C3C3C3u)
+            << "struct_size of element " << k << " written";
         EXPECT_EQ(std::memcmp(got + 4, reinterpret_cast<const uint8_t*>(&want[k]) + 4, size - 4), 0)
             << "size " << size << " element " << k;
       }
@@ -366,10 +403,14 @@ TEST(StructSize, BallCheckResult) {
       std::memset(&one, 0xC3, sizeof one);
       Older single(one, size);
       auto* r = single.as<rvk_ball_check_result>();
-      ASSERT_EQ(model == 0 ? rvk_ball_check(f.gray.data(), BW, BW, BH, f.table, &f.cand[1], nullptr, r)
-                           : rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c3[1], nullptr, r),
-                RVK_OK);
-      EXPECT_EQ(std::memcmp(single.mem.data() + Older::kPad + 4, reinterpret_cast<const uint8_t*>(&want[1]) + 4, size - 4), 0);
+      ASSERT_EQ(
+          model == 0
+              ? rvk_ball_check(f.gray.data(), BW, BW, BH, f.table, &f.cand[1], nullptr, r)
+              : rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c3[1], nullptr, r),
+          RVK_OK);
+      EXPECT_EQ(std::memcmp(single.mem.data() + Older::kPad + 4,
+                            reinterpret_cast<const uint8_t*>(&want[1]) + 4, size - 4),
+                0);
       EXPECT_TRUE(single.sentinels_intact()) << size;
     }
   }
@@ -378,8 +419,12 @@ TEST(StructSize, BallCheckResult) {
     std::memset(&r, 0xC3, sizeof r);
     r.struct_size = bad;
     const rvk_ball_check_result before = r;
-    EXPECT_EQ(rvk_ball_check(f.gray.data(), BW, BW, BH, f.table, &f.cand[0], nullptr, &r), RVK_ERR_BAD_STRUCT_SIZE) << bad;
-    EXPECT_EQ(rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c3[0], nullptr, &r), RVK_ERR_BAD_STRUCT_SIZE) << bad;
+    EXPECT_EQ(rvk_ball_check(f.gray.data(), BW, BW, BH, f.table, &f.cand[0], nullptr, &r),
+              RVK_ERR_BAD_STRUCT_SIZE)
+        << bad;
+    EXPECT_EQ(rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c3[0], nullptr, &r),
+              RVK_ERR_BAD_STRUCT_SIZE)
+        << bad;
     EXPECT_TRUE(same(r, before));
   }
 }
@@ -399,12 +444,15 @@ TEST(StructSize, CameraExactSizeOnly) {
   std::memset(&r, 0, sizeof r);
   r.struct_size = sizeof r;
   cam.struct_size = sizeof cam;
-  EXPECT_EQ(rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c, nullptr, &r), RVK_OK);
+  EXPECT_EQ(rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c, nullptr, &r),
+            RVK_OK);
   std::vector<uint32_t> bad = refused_sizes(sizeof cam);
   for (uint32_t s = 4; s < sizeof cam; s += 4) bad.push_back(s);
   for (uint32_t s : bad) {
     cam.struct_size = s;
-    EXPECT_EQ(rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c, nullptr, &r), RVK_ERR_BAD_STRUCT_SIZE) << s;
+    EXPECT_EQ(rvk_ball_check_camera(f.gray.data(), BW, BW, BH, f.table, &cam, &c, nullptr, &r),
+              RVK_ERR_BAD_STRUCT_SIZE)
+        << s;
   }
 }
 
@@ -420,7 +468,8 @@ Generated generate(const rvk_ball_texture* tex, const void* grid) {
   Generated g;
   rvk_ball_table* t = nullptr;
   rvk_ball_table_create(&t);
-  g.status = rvk_ball_table_generate(t, tex, static_cast<const rvk_ball_grid*>(grid), 1, nullptr, nullptr);
+  g.status =
+      rvk_ball_table_generate(t, tex, static_cast<const rvk_ball_grid*>(grid), 1, nullptr, nullptr);
   g.bits.resize(RVK_BALL_PATTERN_COUNT / 8);
   rvk_ball_table_bits(t, g.bits.data(), static_cast<int64_t>(g.bits.size()));
   std::memset(&g.info, 0, sizeof g.info);
@@ -435,7 +484,8 @@ int32_t cancel(void*, double) { return 1; }
 TEST(StructSize, BallGrid) {
   rvk_ball_grid preset, user;
   preset.struct_size = sizeof preset;
-  ASSERT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &preset), RVK_OK);  // the documented default
+  ASSERT_EQ(rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &preset),
+            RVK_OK);  // the documented default
   // A grid that stays cheap whatever suffix of it takes the defaults (-180 ... 179 step 1):
   // a single a value, b from 177, c from 170.
   user = preset;
@@ -459,11 +509,13 @@ TEST(StructSize, BallGrid) {
     if (size >= blur) user.blur_count = RVK_BALL_MAX_BLUR;  // every blur entry counts
     Older older(user, size);
     rvk_ball_grid expect = preset;
-    std::memcpy(reinterpret_cast<uint8_t*>(&expect) + 4, reinterpret_cast<const uint8_t*>(&user) + 4, size - 4);
+    std::memcpy(reinterpret_cast<uint8_t*>(&expect) + 4,
+                reinterpret_cast<const uint8_t*>(&user) + 4, size - 4);
     const Generated a = generate(nullptr, older.as<void>()), b = generate(nullptr, &expect);
     ASSERT_EQ(a.status, RVK_OK) << size;
     EXPECT_EQ(a.bits, b.bits) << size;
-    EXPECT_EQ(std::memcmp(&a.info, &b.info, sizeof a.info), 0) << "recorded grid differs, size " << size;
+    EXPECT_EQ(std::memcmp(&a.info, &b.info, sizeof a.info), 0)
+        << "recorded grid differs, size " << size;
     EXPECT_TRUE(older.sentinels_intact());
   }
   // Sizes 4, 8 and a_min + 8 leave a (and b, c) at the full 1-degree preset, 46 million
@@ -472,7 +524,9 @@ TEST(StructSize, BallGrid) {
     Older older(user, size);
     rvk_ball_table* t = nullptr;
     rvk_ball_table_create(&t);
-    EXPECT_EQ(rvk_ball_table_generate(t, nullptr, older.as<rvk_ball_grid>(), 1, cancel, nullptr), RVK_ERR_CANCELLED) << size;
+    EXPECT_EQ(rvk_ball_table_generate(t, nullptr, older.as<rvk_ball_grid>(), 1, cancel, nullptr),
+              RVK_ERR_CANCELLED)
+        << size;
     rvk_ball_table_destroy(t);
   }
   for (uint32_t bad : refused_sizes(sizeof user)) {
@@ -492,8 +546,9 @@ TEST(StructSize, BallTexture) {
   rvk_ball_grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
   g.a_min_deg = g.a_max_deg = g.b_min_deg = g.b_max_deg = g.c_min_deg = g.c_max_deg = 0;
   EXPECT_EQ(generate(&tex, &g).status, RVK_OK);
-  for (size_t size : {size_t{4}, offsetof(rvk_ball_texture, height), offsetof(rvk_ball_texture, reserved),
-                      offsetof(rvk_ball_texture, data), offsetof(rvk_ball_texture, stride)}) {
+  for (size_t size :
+       {size_t{4}, offsetof(rvk_ball_texture, height), offsetof(rvk_ball_texture, reserved),
+        offsetof(rvk_ball_texture, data), offsetof(rvk_ball_texture, stride)}) {
     Older older(tex, size);
     EXPECT_EQ(generate(older.as<rvk_ball_texture>(), &g).status, RVK_ERR_BAD_STRUCT_SIZE) << size;
     EXPECT_TRUE(older.sentinels_intact());
@@ -533,8 +588,10 @@ void check_sized_fill(const char* name, Fill fill, uint32_t min_size = 4) {
 }
 
 TEST(StructSize, FillFunctionsStayInsideTheCallersStruct) {
-  check_sized_fill<rvk_split_params>("split", [](rvk_split_params* p) { return rvk_split_params_default(p); });
-  check_sized_fill<rvk_cns_params>("cns", [](rvk_cns_params* p) { return rvk_cns_params_default(p); });
+  check_sized_fill<rvk_split_params>(
+      "split", [](rvk_split_params* p) { return rvk_split_params_default(p); });
+  check_sized_fill<rvk_cns_params>("cns",
+                                   [](rvk_cns_params* p) { return rvk_cns_params_default(p); });
   check_sized_fill<rvk_ball_check_params>(
       "ball_check", [](rvk_ball_check_params* p) { return rvk_ball_check_params_default(p); });
   check_sized_fill<rvk_hcl_classes>(

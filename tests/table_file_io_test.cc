@@ -131,8 +131,7 @@ TEST(TableFileIo, ConcurrentSavesToOnePathAllSucceed) {
   };
   std::vector<std::thread> threads;
   // (Emulated runs start no threads: qemu-user may hang in pthread_create, tests/CMakeLists.txt.)
-  if (rvk_test::kEmulated)
-    saves();
+  if (rvk_test::kEmulated) saves();
   else
     for (int k = 0; k < 4; ++k) threads.emplace_back(saves);
   for (auto& th : threads) th.join();

@@ -48,7 +48,9 @@ struct Table {
     EXPECT_EQ(rvk_ball_table_save(t, b.data(), RVK_BALL_TABLE_BYTES, &n), RVK_OK);
     return b;
   }
-  int32_t load(const Bytes& b) { return rvk_ball_table_load(t, b.data(), static_cast<int64_t>(b.size())); }
+  int32_t load(const Bytes& b) {
+    return rvk_ball_table_load(t, b.data(), static_cast<int64_t>(b.size()));
+  }
 };
 
 rvk_ball_grid small_grid() {
@@ -72,8 +74,9 @@ TEST(TableMetadata, BallHeaderFieldsTheWriterCannotProduceAreRefused) {
             RVK_OK);
   const uint8_t texels[8] = {0, 255, 0, 255, 255, 0, 255, 0};
   const rvk_ball_texture tex = {sizeof(rvk_ball_texture), 4, 2, 0, texels, 4};
-  ASSERT_EQ(rvk_ball_table_generate(texture.t, &tex, &g, rvk_test::test_threads(2), nullptr, nullptr),
-            RVK_OK);
+  ASSERT_EQ(
+      rvk_ball_table_generate(texture.t, &tex, &g, rvk_test::test_threads(2), nullptr, nullptr),
+      RVK_OK);
   ASSERT_EQ(rvk_ball_table_insert(edited_empty.t, 12345), RVK_OK);
   ASSERT_EQ(rvk_ball_table_generate(edited_generated.t, &tex, &g, 1, nullptr, nullptr), RVK_OK);
   ASSERT_EQ(rvk_ball_table_insert(edited_generated.t, 12345), RVK_OK);
@@ -89,20 +92,26 @@ TEST(TableMetadata, BallHeaderFieldsTheWriterCannotProduceAreRefused) {
     std::function<void(Bytes*)> edit;
   };
   const std::vector<Forgery> forgeries = {
-      {"non-zero blur da beyond blur_count", &procedural, [](Bytes* b) { putf64(b, kDa + 8 * 3, 1.0); }},
-      {"non-zero blur db beyond blur_count", &procedural, [](Bytes* b) { putf64(b, kDb + 8 * 31, -2.0); }},
-      {"negative zero beyond blur_count", &procedural, [](Bytes* b) { putf64(b, kDa + 8 * 4, -0.0); }},
+      {"non-zero blur da beyond blur_count", &procedural,
+       [](Bytes* b) { putf64(b, kDa + 8 * 3, 1.0); }},
+      {"non-zero blur db beyond blur_count", &procedural,
+       [](Bytes* b) { putf64(b, kDb + 8 * 31, -2.0); }},
+      {"negative zero beyond blur_count", &procedural,
+       [](Bytes* b) { putf64(b, kDa + 8 * 4, -0.0); }},
       {"a_min below -3600", &procedural, [](Bytes* b) { putf64(b, kAxis + 0, -3600.5); }},
       {"b_max above 3600", &procedural, [](Bytes* b) { putf64(b, kAxis + 32, 4000.0); }},
       {"c_step zero", &procedural, [](Bytes* b) { putf64(b, kAxis + 64, 0.0); }},
       {"a_step negative", &procedural, [](Bytes* b) { putf64(b, kAxis + 16, -20.0); }},
-      {"b_min > b_max", &procedural, [](Bytes* b) {
+      {"b_min > b_max", &procedural,
+       [](Bytes* b) {
          const double mn = getf64(*b, kAxis + 24), mx = getf64(*b, kAxis + 32);
          putf64(b, kAxis + 24, mx);
          putf64(b, kAxis + 32, mn);
        }},
-      {"more than 100000 values on an axis", &procedural, [](Bytes* b) { putf64(b, kAxis + 16, 1e-3); }},
-      {"more than 2^40 rotations", &procedural, [](Bytes* b) {
+      {"more than 100000 values on an axis", &procedural,
+       [](Bytes* b) { putf64(b, kAxis + 16, 1e-3); }},
+      {"more than 2^40 rotations", &procedural,
+       [](Bytes* b) {
          for (int k = 0; k < 3; ++k) {
            putf64(b, kAxis + 24 * k, -3000);
            putf64(b, kAxis + 24 * k + 8, 3000);
@@ -113,12 +122,17 @@ TEST(TableMetadata, BallHeaderFieldsTheWriterCannotProduceAreRefused) {
       {"infinite blur offset", &procedural, [](Bytes* b) { putf64(b, kDb, 1.0 / 0.0); }},
       {"blur_count 33", &procedural, [](Bytes* b) { put32(b, 56, 33); }},
       {"blur_count -1", &procedural, [](Bytes* b) { put32(b, 56, 0xFFFFFFFFu); }},
-      {"texture fields on a procedural table", &procedural, [](Bytes* b) { put32(b, 40, 4); put32(b, 44, 2); }},
+      {"texture fields on a procedural table", &procedural,
+       [](Bytes* b) {
+         put32(b, 40, 4);
+         put32(b, 44, 2);
+       }},
       {"texture hash on a procedural table", &procedural, [](Bytes* b) { put32(b, 48, 1); }},
       {"texture width above 2^24", &texture, [](Bytes* b) { put32(b, 40, (1u << 24) + 1); }},
       {"texture height above 2^24", &texture, [](Bytes* b) { put32(b, 44, 0x7FFFFFFFu); }},
       {"texture width 0", &texture, [](Bytes* b) { put32(b, 40, 0); }},
-      {"a grid on a 'none' table", &empty, [](Bytes* b) {
+      {"a grid on a 'none' table", &empty,
+       [](Bytes* b) {
          for (int k = 0; k < 3; ++k) {
            putf64(b, kAxis + 24 * k, -60);
            putf64(b, kAxis + 24 * k + 8, 60);
@@ -126,18 +140,32 @@ TEST(TableMetadata, BallHeaderFieldsTheWriterCannotProduceAreRefused) {
          }
        }},
       {"blur_count on a 'none' table", &empty, [](Bytes* b) { put32(b, 56, 2); }},
-      {"texture fields on a 'none' table", &empty, [](Bytes* b) { put32(b, 40, 4); put32(b, 44, 2); }},
-      {"a pattern on a 'none' table", &empty, [](Bytes* b) { (*b)[648] = 1; put32(b, 32, 1); }},
-      {"a half grid on an 'edited' table", &edited_empty, [](Bytes* b) { putf64(b, kAxis + 16, 2); }},
+      {"texture fields on a 'none' table", &empty,
+       [](Bytes* b) {
+         put32(b, 40, 4);
+         put32(b, 44, 2);
+       }},
+      {"a pattern on a 'none' table", &empty,
+       [](Bytes* b) {
+         (*b)[648] = 1;
+         put32(b, 32, 1);
+       }},
+      {"a half grid on an 'edited' table", &edited_empty,
+       [](Bytes* b) { putf64(b, kAxis + 16, 2); }},
       {"texture fields without a grid on an 'edited' table", &edited_empty,
-       [](Bytes* b) { put32(b, 40, 4); put32(b, 44, 2); }},
+       [](Bytes* b) {
+         put32(b, 40, 4);
+         put32(b, 44, 2);
+       }},
       {"an out-of-range grid on an 'edited' table", &edited_generated,
        [](Bytes* b) { putf64(b, kAxis + 8, 5000.0); }},
-      {"a generated table without patterns", &procedural, [](Bytes* b) {
+      {"a generated table without patterns", &procedural,
+       [](Bytes* b) {
          for (size_t i = 648; i < 648 + 131072; ++i) (*b)[i] = 0;
          put32(b, 32, 0);
        }},
-      {"an 'edited' table without patterns", &edited_empty, [](Bytes* b) {
+      {"an 'edited' table without patterns", &edited_empty,
+       [](Bytes* b) {
          for (size_t i = 648; i < 648 + 131072; ++i) (*b)[i] = 0;
          put32(b, 32, 0);
        }},
@@ -175,7 +203,8 @@ TEST(TableMetadata, HclHeaderFieldsTheWriterCannotProduceAreRefused) {
   ASSERT_EQ(rvk_hcl_table_save(nullptr, by, bu, bv, table.data(), 64, nullptr, 0, &n), RVK_OK);
   Bytes good(static_cast<size_t>(n));
   ASSERT_EQ(rvk_hcl_table_save(nullptr, by, bu, bv, table.data(), 64, good.data(), n, &n), RVK_OK);
-  ASSERT_EQ(rvk_hcl_table_load(good.data(), n, nullptr, nullptr, nullptr, nullptr, nullptr, 0), RVK_OK);
+  ASSERT_EQ(rvk_hcl_table_load(good.data(), n, nullptr, nullptr, nullptr, nullptr, nullptr, 0),
+            RVK_OK);
   struct Forgery {
     const char* what;
     std::function<void(Bytes*)> edit;
@@ -186,8 +215,16 @@ TEST(TableMetadata, HclHeaderFieldsTheWriterCannotProduceAreRefused) {
       {"class count above the entries given", [](Bytes* b) { (*b)[11] = 6; }},
       {"class id 0", [](Bytes* b) { (*b)[12] = 0; }},
       {"class id 16", [](Bytes* b) { (*b)[12 + 7] = 16; }},
-      {"c_min > c_max", [](Bytes* b) { (*b)[12 + 3] = 200; (*b)[12 + 4] = 100; }},
-      {"l_min > l_max", [](Bytes* b) { (*b)[12 + 5] = 200; (*b)[12 + 6] = 100; }},
+      {"c_min > c_max",
+       [](Bytes* b) {
+         (*b)[12 + 3] = 200;
+         (*b)[12 + 4] = 100;
+       }},
+      {"l_min > l_max",
+       [](Bytes* b) {
+         (*b)[12 + 5] = 200;
+         (*b)[12 + 6] = 100;
+       }},
       {"an unused class entry non-zero", [](Bytes* b) { (*b)[12 + 7 * 10 + 2] = 1; }},
       {"a reserved byte non-zero", [](Bytes* b) { (*b)[118] = 1; }},
       {"cell count wrong", [](Bytes* b) { put32(b, 120, 65); }},

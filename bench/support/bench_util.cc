@@ -27,7 +27,7 @@ namespace {
 constexpr const char* kBaseFrame = "htwk_benchmark_image_640x480.yuyv";
 constexpr int32_t kBaseWidth = 640, kBaseHeight = 480;
 constexpr int32_t kIsaOrder[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_AVX512,
-                                  RVK_ISA_NEON};
+                                 RVK_ISA_NEON};
 
 bool read_whole(const std::string& path, std::vector<uint8_t>* out) {
   std::ifstream f(path, std::ios::binary);
@@ -46,7 +46,8 @@ std::vector<uint8_t> resample(const std::vector<uint8_t>& src, int32_t sw, int32
   for (int32_t y = 0; y < dh; ++y) {
     const int32_t sy = tile ? y % sh : static_cast<int32_t>(static_cast<int64_t>(y) * sh / dh);
     for (int32_t p = 0; p < dpairs; ++p) {
-      const int32_t sp = tile ? p % spairs : static_cast<int32_t>(static_cast<int64_t>(p) * spairs / dpairs);
+      const int32_t sp =
+          tile ? p % spairs : static_cast<int32_t>(static_cast<int64_t>(p) * spairs / dpairs);
       std::memcpy(&dst[(static_cast<size_t>(y) * dpairs + p) * 4],
                   &src[(static_cast<size_t>(sy) * spairs + sp) * 4], 4);
     }
@@ -120,14 +121,17 @@ Frame load_frame(int32_t width, int32_t height, const std::string& preferred) {
         base.size() == 2 * static_cast<size_t>(kBaseWidth) * kBaseHeight) {
       f.yuyv = resample(base, kBaseWidth, kBaseHeight, width, height);
       const bool same = width == kBaseWidth && height == kBaseHeight;
-      f.source = std::string("real ") + kBaseFrame +
-                 (same ? "" : (width % kBaseWidth == 0 && height % kBaseHeight == 0 ? " tiled" : " resampled"));
+      f.source =
+          std::string("real ") + kBaseFrame +
+          (same ? ""
+                : (width % kBaseWidth == 0 && height % kBaseHeight == 0 ? " tiled" : " resampled"));
       f.real = true;
       return f;
     }
   }
   f.yuyv.assign(bytes, 0);
-  if (rvk_render_demo_frame(width, height, f.yuyv.data(), 2 * static_cast<int64_t>(width)) != RVK_OK)
+  if (rvk_render_demo_frame(width, height, f.yuyv.data(), 2 * static_cast<int64_t>(width)) !=
+      RVK_OK)
     std::abort();
   f.source = "SYNTHETIC rvk_render_demo_frame (../shared absent: set RVK_SHARED_DIR)";
   return f;
@@ -167,7 +171,8 @@ std::vector<int32_t> kernel_isas(int32_t kernel) {
 std::string isa_list(uint32_t mask) {
   std::string s;
   for (int32_t isa : kIsaOrder)
-    if (mask & static_cast<uint32_t>(isa)) s += std::string(s.empty() ? "" : " ") + rvk_isa_name(isa);
+    if (mask & static_cast<uint32_t>(isa))
+      s += std::string(s.empty() ? "" : " ") + rvk_isa_name(isa);
   return s.empty() ? "none" : s;
 }
 

@@ -73,7 +73,7 @@ Frame load_frame(int32_t width, int32_t height, const std::string& preferred);
 // The Y plane of load_frame(width, height, preferred): the gray input of CNS, Otsu, ...
 struct GrayFrame {
   int32_t width = 0, height = 0;
-  std::string source;     // as Frame::source
+  std::string source;      // as Frame::source
   std::vector<uint8_t> y;  // width x height bytes, stride width
 };
 GrayFrame load_gray(int32_t width, int32_t height, const std::string& preferred);

@@ -75,23 +75,24 @@ extern "C" {
  * ============================================================================================ */
 
 #define RVK_OK 0
-#define RVK_ERR_NULL_POINTER (-1)       /* a required pointer is NULL */
-#define RVK_ERR_BAD_SIZE (-2)           /* width or height <= 0, or a count out of range */
-#define RVK_ERR_STRIDE_TOO_SMALL (-3)   /* stride < width * bytes per pixel (or negative) */
-#define RVK_ERR_ODD_WIDTH (-4)          /* width must be even (4:2:2 input) */
-#define RVK_ERR_SIZE_OVERFLOW (-5)      /* (height-1)*stride + width*bpp does not fit the user address space */
-#define RVK_ERR_BAD_PARAM (-6)          /* a parameter is out of its documented range */
-#define RVK_ERR_BAD_STRUCT_SIZE (-7)    /* struct_size is not one this library accepts */
-#define RVK_ERR_CORRUPT_DATA (-8)       /* serialized data fails its checksum or is malformed */
-#define RVK_ERR_INCOMPATIBLE_DATA (-9)  /* serialized data of another version / sample set */
-#define RVK_ERR_UNSUPPORTED_ISA (-10)   /* ISA not compiled in, or not supported by this CPU */
-#define RVK_ERR_BUFFER_TOO_SMALL (-11)  /* a caller-provided buffer is too small */
-#define RVK_ERR_NO_OUTPUT (-12)         /* every output pointer is NULL */
-#define RVK_ERR_OVERLAP (-13)           /* an output overlaps the input or another output */
-#define RVK_ERR_BAD_FORMAT (-14)        /* unknown pixel format constant */
-#define RVK_ERR_OUT_OF_MEMORY (-15)     /* an allocating (non per-frame) function ran out of memory */
-#define RVK_ERR_IO (-16)                /* a file could not be read or written */
-#define RVK_ERR_CANCELLED (-17)         /* a long operation was cancelled by its progress callback */
+#define RVK_ERR_NULL_POINTER (-1)     /* a required pointer is NULL */
+#define RVK_ERR_BAD_SIZE (-2)         /* width or height <= 0, or a count out of range */
+#define RVK_ERR_STRIDE_TOO_SMALL (-3) /* stride < width * bytes per pixel (or negative) */
+#define RVK_ERR_ODD_WIDTH (-4)        /* width must be even (4:2:2 input) */
+#define RVK_ERR_SIZE_OVERFLOW \
+  (-5) /* (height-1)*stride + width*bpp does not fit the user address space */
+#define RVK_ERR_BAD_PARAM (-6)         /* a parameter is out of its documented range */
+#define RVK_ERR_BAD_STRUCT_SIZE (-7)   /* struct_size is not one this library accepts */
+#define RVK_ERR_CORRUPT_DATA (-8)      /* serialized data fails its checksum or is malformed */
+#define RVK_ERR_INCOMPATIBLE_DATA (-9) /* serialized data of another version / sample set */
+#define RVK_ERR_UNSUPPORTED_ISA (-10)  /* ISA not compiled in, or not supported by this CPU */
+#define RVK_ERR_BUFFER_TOO_SMALL (-11) /* a caller-provided buffer is too small */
+#define RVK_ERR_NO_OUTPUT (-12)        /* every output pointer is NULL */
+#define RVK_ERR_OVERLAP (-13)          /* an output overlaps the input or another output */
+#define RVK_ERR_BAD_FORMAT (-14)       /* unknown pixel format constant */
+#define RVK_ERR_OUT_OF_MEMORY (-15) /* an allocating (non per-frame) function ran out of memory */
+#define RVK_ERR_IO (-16)            /* a file could not be read or written */
+#define RVK_ERR_CANCELLED (-17)     /* a long operation was cancelled by its progress callback */
 
 /* A short, static, English name of a status code ("RVK_ERR_ODD_WIDTH: width must be even").
  * Never NULL; unknown codes give "unknown rvk status". */
@@ -118,12 +119,12 @@ RVK_API const char* rvk_version_string(void);
 RVK_API int32_t rvk_abi_version(void);
 
 /* Instruction-set paths. Bit values, so that sets can be returned as masks. */
-#define RVK_ISA_AUTO 0       /* for rvk_set_isa: no restriction */
-#define RVK_ISA_PORTABLE 1   /* plain C++, the reference; always present */
-#define RVK_ISA_SSSE3 2      /* x86: SSSE3 (NAO V5/V6 Atom; B-Human's "SSE3") */
-#define RVK_ISA_AVX2 4       /* x86: AVX2 (no FMA) */
-#define RVK_ISA_NEON 8       /* AArch64: Advanced SIMD */
-#define RVK_ISA_AVX512 16    /* x86: AVX-512 F/BW/VL (no FMA), OS zmm state; off-robot only */
+#define RVK_ISA_AUTO 0     /* for rvk_set_isa: no restriction */
+#define RVK_ISA_PORTABLE 1 /* plain C++, the reference; always present */
+#define RVK_ISA_SSSE3 2    /* x86: SSSE3 (NAO V5/V6 Atom; B-Human's "SSE3") */
+#define RVK_ISA_AVX2 4     /* x86: AVX2 (no FMA) */
+#define RVK_ISA_NEON 8     /* AArch64: Advanced SIMD */
+#define RVK_ISA_AVX512 16  /* x86: AVX-512 F/BW/VL (no FMA), OS zmm state; off-robot only */
 
 /* Lower-case name ("portable", "ssse3", "avx2", "avx512", "neon", "auto"); "unknown" otherwise. */
 RVK_API const char* rvk_isa_name(int32_t isa);
@@ -150,14 +151,14 @@ RVK_API int32_t rvk_set_isa(int32_t isa);
 RVK_API int32_t rvk_get_isa(void);
 
 /* Kernel identifiers for rvk_selected_isa. */
-#define RVK_KERNEL_SPLIT 1          /* rvk_yuv422_split */
-#define RVK_KERNEL_HCL_BUILD 2      /* rvk_hcl_table_build */
-#define RVK_KERNEL_HCL_APPLY 3      /* rvk_hcl_apply */
-#define RVK_KERNEL_HCL_PLANES 4     /* rvk_hcl_planes */
-#define RVK_KERNEL_CNS 5            /* rvk_cns, rvk_cns_rois */
-#define RVK_KERNEL_HISTOGRAM 6      /* rvk_histogram (and the Otsu functions over planes) */
-#define RVK_KERNEL_BALL_TABLE 7     /* rvk_ball_table_generate */
-#define RVK_KERNEL_BALL_CHECK 8     /* rvk_ball_check */
+#define RVK_KERNEL_SPLIT 1      /* rvk_yuv422_split */
+#define RVK_KERNEL_HCL_BUILD 2  /* rvk_hcl_table_build */
+#define RVK_KERNEL_HCL_APPLY 3  /* rvk_hcl_apply */
+#define RVK_KERNEL_HCL_PLANES 4 /* rvk_hcl_planes */
+#define RVK_KERNEL_CNS 5        /* rvk_cns, rvk_cns_rois */
+#define RVK_KERNEL_HISTOGRAM 6  /* rvk_histogram (and the Otsu functions over planes) */
+#define RVK_KERNEL_BALL_TABLE 7 /* rvk_ball_table_generate */
+#define RVK_KERNEL_BALL_CHECK 8 /* rvk_ball_check */
 
 /* The ISA path (one RVK_ISA_* bit) that `kernel` would use now, or RVK_ERR_BAD_PARAM. */
 RVK_API int32_t rvk_selected_isa(int32_t kernel);
@@ -431,9 +432,9 @@ RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_
  * fit in struct_size: the size rule depends on count, so count is read first), RVK_ERR_BAD_PARAM
  * (an id or a bound out of range, c_min > c_max or l_min > l_max, threads outside 0 ... 64), RVK_ERR_OVERLAP (the class set lies inside the table),
  * RVK_ERR_OUT_OF_MEMORY (nothing written then). */
-RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits_y,
-                                    int32_t bits_u, int32_t bits_v, int32_t threads,
-                                    uint8_t* table, int64_t table_bytes);
+RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits_y, int32_t bits_u,
+                                    int32_t bits_v, int32_t threads, uint8_t* table,
+                                    int64_t table_bytes);
 
 /* Class plane of a 4:2:2 image (RVK_FORMAT_YUYV / _UYVY, width even): dst(x, y) = table[cell of
  * (Y of that pixel, U and V of its pair)], the cell index as in the layout above. No threads,
@@ -442,10 +443,10 @@ RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits
  * RVK_ERR_STRIDE_TOO_SMALL (src_stride < 2*width, dst_stride < width), RVK_ERR_SIZE_OVERFLOW,
  * RVK_ERR_BAD_FORMAT, RVK_ERR_BAD_PARAM (bit widths), RVK_ERR_BUFFER_TOO_SMALL (table_bytes),
  * RVK_ERR_OVERLAP (dst overlaps src or the table). */
-RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t width,
-                              int32_t height, int32_t format, const uint8_t* table,
-                              int64_t table_bytes, int32_t bits_y, int32_t bits_u, int32_t bits_v,
-                              uint8_t* dst, int64_t dst_stride);
+RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
+                              int32_t format, const uint8_t* table, int64_t table_bytes,
+                              int32_t bits_y, int32_t bits_u, int32_t bits_v, uint8_t* dst,
+                              int64_t dst_stride);
 
 /* Per-pixel H, C, L planes of a 4:2:2 image (each pixel with its own Y and its pair's U, V),
  * exactly the formulas above, for calibration tools. Each output W x H uint8, NULL-able (at
@@ -471,10 +472,9 @@ RVK_API int32_t rvk_hcl_planes(const uint8_t* src, int64_t src_stride, int32_t w
  * RVK_ERR_BAD_PARAM (class set, or a cell > 15), RVK_ERR_BUFFER_TOO_SMALL (buf_bytes < the size
  * needed; the one error that writes an output: *written = the size needed, as in query mode),
  * RVK_ERR_OVERLAP (buf overlaps the table, the class set or *written). */
-RVK_API int32_t rvk_hcl_table_save(const rvk_hcl_classes* classes, int32_t bits_y,
-                                   int32_t bits_u, int32_t bits_v, const uint8_t* table,
-                                   int64_t table_bytes, uint8_t* buf, int64_t buf_bytes,
-                                   int64_t* written);
+RVK_API int32_t rvk_hcl_table_save(const rvk_hcl_classes* classes, int32_t bits_y, int32_t bits_u,
+                                   int32_t bits_v, const uint8_t* table, int64_t table_bytes,
+                                   uint8_t* buf, int64_t buf_bytes, int64_t* written);
 
 /* Parses and verifies a saved table. The whole buffer is checked (size, checksum, every field)
  * before anything is written; every output is NULL-able: all NULL just verifies; table NULL
@@ -493,7 +493,6 @@ RVK_API int32_t rvk_hcl_table_save(const rvk_hcl_classes* classes, int32_t bits_
 RVK_API int32_t rvk_hcl_table_load(const uint8_t* buf, int64_t bytes, rvk_hcl_classes* classes,
                                    int32_t* bits_y, int32_t* bits_u, int32_t* bits_v,
                                    uint8_t* table, int64_t table_bytes);
-
 
 /* ============================================================================================
  * §3 Contrast-normalised Sobel (CNS)
@@ -554,10 +553,9 @@ RVK_API int32_t rvk_cns(const uint8_t* src, int64_t src_stride, int32_t width, i
  * RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_BAD_PARAM (min_contrast outside 0 ... 255, a rectangle
  * with width < 0 or height < 0), RVK_ERR_OVERLAP (src or the rects array overlaps dst; checked
  * on the whole planes). On any error nothing is written. */
-RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t width,
-                             int32_t height, const rvk_cns_params* params, const rvk_rect* rects,
+RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
+                             const rvk_cns_params* params, const rvk_rect* rects,
                              int32_t rect_count, uint8_t* dst, int64_t dst_stride);
-
 
 /* ============================================================================================
  * §4 Histogram and Otsu threshold
@@ -577,8 +575,8 @@ RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t wid
  * Errors: RVK_ERR_NULL_POINTER (src, hist), RVK_ERR_BAD_SIZE (width or height <= 0),
  * RVK_ERR_STRIDE_TOO_SMALL, RVK_ERR_SIZE_OVERFLOW (plane span, or region > UINT32_MAX pixels),
  * RVK_ERR_BAD_PARAM (rect), RVK_ERR_OVERLAP (hist overlaps the plane). */
-RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t width,
-                              int32_t height, const rvk_rect* rect, uint32_t hist[256]);
+RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
+                              const rvk_rect* rect, uint32_t hist[256]);
 
 /* Otsu threshold (SPEC §4). For the values of a histogram, plane (rectangle) or sample list:
  * dark = values <= t, bright = values > t. Among the t in [0, 254] for which both classes are
@@ -640,9 +638,8 @@ RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t w
  * call (a buffer may not be shared by two threads at once). On an error scratch is untouched. */
 RVK_API int64_t rvk_histogram_scratch_bytes(void);
 RVK_API int32_t rvk_histogram_with_scratch(const uint8_t* src, int64_t src_stride, int32_t width,
-                                           int32_t height, const rvk_rect* rect,
-                                           uint32_t hist[256], void* scratch,
-                                           int64_t scratch_bytes);
+                                           int32_t height, const rvk_rect* rect, uint32_t hist[256],
+                                           void* scratch, int64_t scratch_bytes);
 RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stride, int32_t width,
                                             int32_t height, const rvk_rect* rect,
                                             rvk_otsu_result* result, void* scratch,
@@ -653,7 +650,6 @@ RVK_API int32_t rvk_otsu_plane_with_scratch(const uint8_t* src, int64_t src_stri
  * RVK_ERR_BAD_SIZE (count < 0), RVK_ERR_BAD_STRUCT_SIZE, RVK_ERR_OVERLAP (result overlaps the
  * samples). */
 RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu_result* result);
-
 
 /* ============================================================================================
  * §5 Ball-pattern table and ball check
@@ -693,7 +689,7 @@ RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu
 #define RVK_BALL_SAMPLE_COUNT 20
 #define RVK_BALL_PATTERN_BITS 20
 #define RVK_BALL_PATTERN_COUNT 1048576 /* 2^20 */
-#define RVK_BALL_MAX_BLUR 32          /* capacity of rvk_ball_grid's offset list */
+#define RVK_BALL_MAX_BLUR 32           /* capacity of rvk_ball_grid's offset list */
 
 /* Writes the 20 sample points as x0, y0, z0, x1, ... (60 doubles) into xyz.
  * Errors: RVK_ERR_NULL_POINTER. */
@@ -721,9 +717,8 @@ RVK_API int32_t rvk_ball_table_contains(const rvk_ball_table* table, uint32_t pa
  * (nothing read or written; the pointers may then be NULL). patterns and found must not
  * overlap. Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_SIZE (count < 0), RVK_ERR_BAD_PARAM (some
  * pattern >= 2^20; nothing written), RVK_ERR_OVERLAP. */
-RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
-                                              const uint32_t* patterns, int32_t count,
-                                              uint8_t* found);
+RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table, const uint32_t* patterns,
+                                              int32_t count, uint8_t* found);
 /* Copies the whole set as 2^20 bits (131072 bytes): bit (p & 7) of byte (p >> 3) is pattern p.
  * Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BUFFER_TOO_SMALL (bytes < 131072; nothing written). */
 RVK_API int32_t rvk_ball_table_bits(const rvk_ball_table* table, uint8_t* bits, int64_t bytes);
@@ -760,8 +755,8 @@ typedef struct rvk_ball_grid {
   double blur_db_deg[RVK_BALL_MAX_BLUR];
 } rvk_ball_grid;
 
-#define RVK_BALL_GRID_FULL_1DEG 1   /* a, b, c: -180 ... 179 step 1, no blur (4604 patterns) */
-#define RVK_BALL_GRID_BHUMAN2016 2  /* a, b, c: -60 ... 60 step 2, 25 blur pairs (9608) */
+#define RVK_BALL_GRID_FULL_1DEG 1  /* a, b, c: -180 ... 179 step 1, no blur (4604 patterns) */
+#define RVK_BALL_GRID_BHUMAN2016 2 /* a, b, c: -60 ... 60 step 2, 25 blur pairs (9608) */
 
 /* Sets the fields inside grid->struct_size (set by the caller) to a preset above (unused blur
  * entries 0). Errors: RVK_ERR_NULL_POINTER, RVK_ERR_BAD_PARAM (unknown preset),
@@ -817,15 +812,15 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
 #define RVK_BALL_SURFACE_EDITED 3     /* patterns inserted by hand (after or without generation) */
 
 typedef struct rvk_ball_table_info {
-  uint32_t struct_size;     /* sizeof(rvk_ball_table_info) */
-  int32_t surface;          /* RVK_BALL_SURFACE_* */
+  uint32_t struct_size; /* sizeof(rvk_ball_table_info) */
+  int32_t surface;      /* RVK_BALL_SURFACE_* */
   uint32_t pattern_count;
-  int32_t texture_width;    /* 0 unless surface == TEXTURE */
+  int32_t texture_width; /* 0 unless surface == TEXTURE */
   int32_t texture_height;
   int32_t reserved;
-  uint64_t texture_hash;    /* FNV-1a 64 of the binarised texture (1 byte 0/1 per texel, rows) */
-  uint64_t sample_hash;     /* FNV-1a 64 of the 60 sample doubles (little-endian IEEE bytes) */
-  rvk_ball_grid grid;       /* the grid used (zeros unless generated) */
+  uint64_t texture_hash; /* FNV-1a 64 of the binarised texture (1 byte 0/1 per texel, rows) */
+  uint64_t sample_hash;  /* FNV-1a 64 of the 60 sample doubles (little-endian IEEE bytes) */
+  rvk_ball_grid grid;    /* the grid used (zeros unless generated) */
 } rvk_ball_table_info;
 
 /* Fills the fields inside info->struct_size (set by the caller). Errors: RVK_ERR_NULL_POINTER,
@@ -968,8 +963,8 @@ RVK_API int32_t rvk_ball_check_params_default(rvk_ball_check_params* params);
 /* Image-model candidate, pixels (finite; radius > 0). Pixel centres are at integer coordinates:
  * pixel (x, y) covers [x - 0.5, x + 0.5) x [y - 0.5, y + 0.5). */
 typedef struct rvk_ball_candidate {
-  double cx, cy;  /* ball centre in the image */
-  double radius;  /* ball radius in pixels */
+  double cx, cy; /* ball centre in the image */
+  double radius; /* ball radius in pixels */
 } rvk_ball_candidate;
 
 /* Pinhole camera (no distortion): pixel = (fx*X/Z + cx, fy*Y/Z + cy) for a point (X, Y, Z) in
@@ -978,11 +973,11 @@ typedef struct rvk_ball_candidate {
  * rotation: every entry of U·U^T - I within 1e-4 in magnitude and det(U) > 0, else
  * RVK_ERR_BAD_PARAM. */
 typedef struct rvk_camera {
-  uint32_t struct_size;      /* sizeof(rvk_camera) */
-  uint32_t reserved;         /* 0 */
-  double fx, fy;             /* focal lengths, pixels */
-  double cx, cy;             /* principal point, pixels */
-  double cam_to_upright[9];  /* row-major rotation, camera -> upright frame (z up), see above */
+  uint32_t struct_size;     /* sizeof(rvk_camera) */
+  uint32_t reserved;        /* 0 */
+  double fx, fy;            /* focal lengths, pixels */
+  double cx, cy;            /* principal point, pixels */
+  double cam_to_upright[9]; /* row-major rotation, camera -> upright frame (z up), see above */
 } rvk_camera;
 
 /* Camera-model candidate: ball centre in camera coordinates (x right, y down, z forward) and
@@ -1004,12 +999,12 @@ typedef struct rvk_ball_candidate_3d {
  *  - pattern: the step-5 pattern whenever a threshold exists (also for a low-contrast
  *    rejection, for overlays), else 0. */
 typedef struct rvk_ball_check_result {
-  uint32_t struct_size;  /* set by the caller: sizeof(rvk_ball_check_result) */
-  int32_t verdict;       /* RVK_BALL_ACCEPTED or the RVK_BALL_REJECT_* of the rejecting step */
-  uint32_t pattern;      /* 20-bit pattern (sample 0 in bit 19), see above */
-  int32_t threshold;     /* Otsu t over the 20 brightness values, or -1 */
-  int32_t mean_dark;     /* floor mean of the values <= t, or -1 */
-  int32_t mean_bright;   /* floor mean of the values > t, or -1 */
+  uint32_t struct_size; /* set by the caller: sizeof(rvk_ball_check_result) */
+  int32_t verdict;      /* RVK_BALL_ACCEPTED or the RVK_BALL_REJECT_* of the rejecting step */
+  uint32_t pattern;     /* 20-bit pattern (sample 0 in bit 19), see above */
+  int32_t threshold;    /* Otsu t over the 20 brightness values, or -1 */
+  int32_t mean_dark;    /* floor mean of the values <= t, or -1 */
+  int32_t mean_bright;  /* floor mean of the values > t, or -1 */
   uint8_t brightness[RVK_BALL_SAMPLE_COUNT]; /* b_i (step 2) */
   int32_t px[RVK_BALL_SAMPLE_COUNT];         /* sample pixel columns (step 1) */
   int32_t py[RVK_BALL_SAMPLE_COUNT];         /* sample pixel rows */
@@ -1022,8 +1017,8 @@ typedef struct rvk_ball_check_result {
  * RVK_ERR_BAD_STRUCT_SIZE (params, result), RVK_ERR_BAD_PARAM (bonus not in [0, 1000] or NaN,
  * min_contrast not finite, a candidate field not finite, radius <= 0), RVK_ERR_OVERLAP (result
  * overlaps the plane, the candidate or the params). Nothing is written on an error. */
-RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width,
-                               int32_t height, const struct rvk_ball_table* table,
+RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
+                               const struct rvk_ball_table* table,
                                const rvk_ball_candidate* candidate,
                                const rvk_ball_check_params* params, rvk_ball_check_result* result);
 
@@ -1057,10 +1052,9 @@ RVK_API int32_t rvk_ball_check_camera(const uint8_t* gray, int64_t stride, int32
 RVK_API int32_t rvk_ball_check_camera_batch(const uint8_t* gray, int64_t stride, int32_t width,
                                             int32_t height, const struct rvk_ball_table* table,
                                             const rvk_camera* camera,
-                                            const rvk_ball_candidate_3d* candidates,
-                                            int32_t count, const rvk_ball_check_params* params,
+                                            const rvk_ball_candidate_3d* candidates, int32_t count,
+                                            const rvk_ball_check_params* params,
                                             rvk_ball_check_result* results);
-
 
 /* ============================================================================================
  * Demo support
@@ -1073,7 +1067,6 @@ RVK_API int32_t rvk_ball_check_camera_batch(const uint8_t* gray, int64_t stride,
  * RVK_ERR_SIZE_OVERFLOW. */
 RVK_API int32_t rvk_render_demo_frame(int32_t width, int32_t height, uint8_t* dst,
                                       int64_t dst_stride);
-
 
 /* ============================================================================================
  * §7 Ball contour fit and one-call ball detection
@@ -1296,27 +1289,27 @@ RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int3
 #define RVK_BALL_REJECT_WEAK_FIT 5 /* rvk_ball_detect: the fit's response is below min_response */
 
 typedef struct rvk_ball_detect_params {
-  uint32_t struct_size;       /* sizeof(rvk_ball_detect_params) */
-  int32_t cns_min_contrast;   /* sigma of §3, 0 ... 255, default 10 */
-  int32_t window_percent;     /* half-window, percent of the radius guess, 0 ... 200, default 70 */
-  int32_t max_half_window;    /* 0 ... 255, default 64 */
-  int32_t radius_percent;     /* radius range +-, percent of the guess, 0 ... 90, default 25 */
-  int32_t min_response;       /* Q below this: RVK_BALL_REJECT_WEAK_FIT; 0 ... 65536, default 0 */
-  int32_t recheck_steps;      /* 0 ... 8, default 3 (radii x0.95, 0.90, 0.85) */
-  int32_t reserved;           /* 0 */
-  double brightness_bonus;    /* §5, default 1.5; 0 ... 1000 */
-  double check_min_contrast;  /* §5 min_contrast, default 0.4; finite */
+  uint32_t struct_size;      /* sizeof(rvk_ball_detect_params) */
+  int32_t cns_min_contrast;  /* sigma of §3, 0 ... 255, default 10 */
+  int32_t window_percent;    /* half-window, percent of the radius guess, 0 ... 200, default 70 */
+  int32_t max_half_window;   /* 0 ... 255, default 64 */
+  int32_t radius_percent;    /* radius range +-, percent of the guess, 0 ... 90, default 25 */
+  int32_t min_response;      /* Q below this: RVK_BALL_REJECT_WEAK_FIT; 0 ... 65536, default 0 */
+  int32_t recheck_steps;     /* 0 ... 8, default 3 (radii x0.95, 0.90, 0.85) */
+  int32_t reserved;          /* 0 */
+  double brightness_bonus;   /* §5, default 1.5; 0 ... 1000 */
+  double check_min_contrast; /* §5 min_contrast, default 0.4; finite */
 } rvk_ball_detect_params;
 
 /* The outcome of one detection (struct_size rule of rvk_ball_fit_result). */
 typedef struct rvk_ball_detect_result {
-  uint32_t struct_size;  /* set by the caller: sizeof(rvk_ball_detect_result) */
-  int32_t verdict;       /* RVK_BALL_ACCEPTED, RVK_BALL_REJECT_* (1 ... 4) or _WEAK_FIT (5) */
-  int32_t x, y, radius;  /* the fit: integer best */
+  uint32_t struct_size;       /* set by the caller: sizeof(rvk_ball_detect_result) */
+  int32_t verdict;            /* RVK_BALL_ACCEPTED, RVK_BALL_REJECT_* (1 ... 4) or _WEAK_FIT (5) */
+  int32_t x, y, radius;       /* the fit: integer best */
   int32_t x16, y16, radius16; /* the fit: refined, 1/16 px */
-  int32_t response;      /* the fit: Q at the integer best */
-  int32_t check_index;   /* which circle the check fields belong to (see above), -1: none */
-  uint32_t pattern;      /* the check's 20-bit pattern, threshold and means (rvk_ball_check_result) */
+  int32_t response;           /* the fit: Q at the integer best */
+  int32_t check_index;        /* which circle the check fields belong to (see above), -1: none */
+  uint32_t pattern; /* the check's 20-bit pattern, threshold and means (rvk_ball_check_result) */
   int32_t threshold;
   int32_t mean_dark;
   int32_t mean_bright;
@@ -1350,8 +1343,8 @@ RVK_API int32_t rvk_ball_detect_scratch_bytes(int32_t width, int32_t height, int
  * RVK_ERR_BUFFER_TOO_SMALL (scratch_bytes < rvk_ball_detect_scratch_bytes), RVK_ERR_OVERLAP
  * (scratch overlaps the gray plane, the table, the candidate, the params or the result; the
  * result overlaps the plane, the table, the candidate or the params). */
-RVK_API int32_t rvk_ball_detect(const uint8_t* gray, int64_t stride, int32_t width,
-                                int32_t height, const struct rvk_ball_table* table,
+RVK_API int32_t rvk_ball_detect(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
+                                const struct rvk_ball_table* table,
                                 const rvk_ball_candidate* candidate,
                                 const rvk_ball_detect_params* params, void* scratch,
                                 int64_t scratch_bytes, rvk_ball_detect_result* result);

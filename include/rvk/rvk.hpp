@@ -59,8 +59,10 @@ inline std::string last_error_detail() { return rvk_last_error_detail(); }
 class error : public std::system_error {
  public:
   explicit error(int32_t status, std::string detail = last_error_detail())
-      : std::system_error(make_error_code(status), detail.empty() ? std::string() : "(" + detail + ")"),
-        status_(status), detail_(std::move(detail)) {}
+      : std::system_error(make_error_code(status),
+                          detail.empty() ? std::string() : "(" + detail + ")"),
+        status_(status),
+        detail_(std::move(detail)) {}
   int32_t status() const noexcept { return status_; }
   const std::string& detail() const noexcept { return detail_; }
 
@@ -105,8 +107,10 @@ class span {
   constexpr span(T* data, size_t count) noexcept : data_(data), size_(count) {}
   template <size_t N>
   constexpr span(T (&array)[N]) noexcept : data_(array), size_(N) {}  // NOLINT: implicit on purpose
-  template <class C, class = decltype(std::declval<C&>().data()), class = decltype(std::declval<C&>().size())>
-  constexpr span(C& container) noexcept : data_(container.data()), size_(container.size()) {}  // NOLINT
+  template <class C, class = decltype(std::declval<C&>().data()),
+            class = decltype(std::declval<C&>().size())>
+  constexpr span(C& container) noexcept
+      : data_(container.data()), size_(container.size()) {}  // NOLINT
   constexpr T* data() const noexcept { return data_; }
   constexpr size_t size() const noexcept { return size_; }
   constexpr bool empty() const noexcept { return size_ == 0; }
@@ -130,10 +134,13 @@ struct plane {
   int32_t height = 0;
 
   constexpr plane() noexcept = default;
-  constexpr plane(T* d, int64_t s, int32_t w, int32_t h) noexcept : data(d), stride(s), width(w), height(h) {}
+  constexpr plane(T* d, int64_t s, int32_t w, int32_t h) noexcept
+      : data(d), stride(s), width(w), height(h) {}
   /* A writable plane viewed as read-only. */
-  template <class U, class = std::enable_if_t<std::is_same<const U, T>::value && !std::is_same<U, T>::value>>
-  constexpr plane(const plane<U>& p) noexcept : data(p.data), stride(p.stride), width(p.width), height(p.height) {}
+  template <class U,
+            class = std::enable_if_t<std::is_same<const U, T>::value && !std::is_same<U, T>::value>>
+  constexpr plane(const plane<U>& p) noexcept
+      : data(p.data), stride(p.stride), width(p.width), height(p.height) {}
   /* The plane over a caller's buffer of height rows of stride bytes (e.g. a std::vector). */
   template <class C>
   static plane over(C& buffer, int64_t stride, int32_t width, int32_t height) noexcept {
@@ -175,26 +182,29 @@ struct split_outputs {
 
 inline void split(const_plane src, const split_outputs& out, const rvk_split_params* params,
                   int32_t format, std::error_code& ec) noexcept {
-  detail::check(rvk_yuv422_split(src.data, src.stride, src.width, src.height, format, params, out.gray.data,
-                                 out.gray.stride, out.cls.data, out.cls.stride, out.saturation.data,
-                                 out.saturation.stride, out.hue.data, out.hue.stride),
-                ec);
+  detail::check(
+      rvk_yuv422_split(src.data, src.stride, src.width, src.height, format, params, out.gray.data,
+                       out.gray.stride, out.cls.data, out.cls.stride, out.saturation.data,
+                       out.saturation.stride, out.hue.data, out.hue.stride),
+      ec);
 }
-inline void split(const_plane src, const split_outputs& out, const rvk_split_params* params = nullptr,
-                  int32_t format = RVK_FORMAT_YUYV) {
+inline void split(const_plane src, const split_outputs& out,
+                  const rvk_split_params* params = nullptr, int32_t format = RVK_FORMAT_YUYV) {
   return detail::or_throw([&](std::error_code& ec) { return split(src, out, params, format, ec); });
 }
 
 // ---- §3 CNS ----------------------------------------------------------------------------------
 
-inline void cns(const_plane gray, mut_plane dst, const rvk_cns_params* params, std::error_code& ec) noexcept {
-  detail::check(rvk_cns(gray.data, gray.stride, gray.width, gray.height, params, dst.data, dst.stride), ec);
+inline void cns(const_plane gray, mut_plane dst, const rvk_cns_params* params,
+                std::error_code& ec) noexcept {
+  detail::check(
+      rvk_cns(gray.data, gray.stride, gray.width, gray.height, params, dst.data, dst.stride), ec);
 }
 inline void cns(const_plane gray, mut_plane dst, const rvk_cns_params* params = nullptr) {
   return detail::or_throw([&](std::error_code& ec) { return cns(gray, dst, params, ec); });
 }
-inline void cns_rois(const_plane gray, span<const rvk_rect> rois, mut_plane dst, const rvk_cns_params* params,
-                     std::error_code& ec) noexcept {
+inline void cns_rois(const_plane gray, span<const rvk_rect> rois, mut_plane dst,
+                     const rvk_cns_params* params, std::error_code& ec) noexcept {
   if (rois.size() > INT32_MAX) return detail::check(RVK_ERR_BAD_SIZE, ec);
   detail::check(rvk_cns_rois(gray.data, gray.stride, gray.width, gray.height, params, rois.data(),
                              static_cast<int32_t>(rois.size()), dst.data, dst.stride),
@@ -202,7 +212,8 @@ inline void cns_rois(const_plane gray, span<const rvk_rect> rois, mut_plane dst,
 }
 inline void cns_rois(const_plane gray, span<const rvk_rect> rois, mut_plane dst,
                      const rvk_cns_params* params = nullptr) {
-  return detail::or_throw([&](std::error_code& ec) { return cns_rois(gray, rois, dst, params, ec); });
+  return detail::or_throw(
+      [&](std::error_code& ec) { return cns_rois(gray, rois, dst, params, ec); });
 }
 
 // ---- §4 histogram and Otsu -------------------------------------------------------------------
@@ -233,36 +244,40 @@ inline rvk_otsu_result otsu(const_plane gray, const rvk_rect* rect = nullptr) {
 class hcl_table {
  public:
   /* rvk_hcl_table_build: classes nullptr = the default set; threads 0 = all cores. */
-  static hcl_table build(const rvk_hcl_classes* classes, int32_t bits_y, int32_t bits_u, int32_t bits_v,
-                         int32_t threads, std::error_code& ec) {
+  static hcl_table build(const rvk_hcl_classes* classes, int32_t bits_y, int32_t bits_u,
+                         int32_t bits_v, int32_t threads, std::error_code& ec) {
     hcl_table t;
     int64_t bytes = 0;
     detail::check(rvk_hcl_table_size(bits_y, bits_u, bits_v, &bytes), ec);
     if (ec) return t;
     t.cells_.resize(static_cast<size_t>(bytes));
-    detail::check(rvk_hcl_table_build(classes, bits_y, bits_u, bits_v, threads, t.cells_.data(), bytes), ec);
+    detail::check(
+        rvk_hcl_table_build(classes, bits_y, bits_u, bits_v, threads, t.cells_.data(), bytes), ec);
     if (ec) return hcl_table();
     t.bits_ = {bits_y, bits_u, bits_v};
     t.classes_ = classes ? *classes : hcl_default_classes();
     return t;
   }
-  static hcl_table build(const rvk_hcl_classes* classes = nullptr, int32_t bits_y = 8, int32_t bits_u = 8,
-                         int32_t bits_v = 8, int32_t threads = 0) {
-    return detail::or_throw([&](std::error_code& ec) { return build(classes, bits_y, bits_u, bits_v, threads, ec); });
+  static hcl_table build(const rvk_hcl_classes* classes = nullptr, int32_t bits_y = 8,
+                         int32_t bits_u = 8, int32_t bits_v = 8, int32_t threads = 0) {
+    return detail::or_throw(
+        [&](std::error_code& ec) { return build(classes, bits_y, bits_u, bits_v, threads, ec); });
   }
 
   /* rvk_hcl_apply: the class id of every pixel of a packed 4:2:2 frame into dst (W x H). */
   void apply(const_plane src, mut_plane dst, int32_t format, std::error_code& ec) const noexcept {
     detail::check(rvk_hcl_apply(src.data, src.stride, src.width, src.height, format, cells_.data(),
-                                static_cast<int64_t>(cells_.size()), bits_[0], bits_[1], bits_[2], dst.data,
-                                dst.stride),
+                                static_cast<int64_t>(cells_.size()), bits_[0], bits_[1], bits_[2],
+                                dst.data, dst.stride),
                   ec);
   }
   void apply(const_plane src, mut_plane dst, int32_t format = RVK_FORMAT_YUYV) const {
     return detail::or_throw([&](std::error_code& ec) { return apply(src, dst, format, ec); });
   }
 
-  span<const uint8_t> cells() const noexcept { return span<const uint8_t>(cells_.data(), cells_.size()); }
+  span<const uint8_t> cells() const noexcept {
+    return span<const uint8_t>(cells_.data(), cells_.size());
+  }
   const std::array<int32_t, 3>& bits() const noexcept { return bits_; }
   const rvk_hcl_classes& classes() const noexcept { return classes_; }
   bool empty() const noexcept { return cells_.empty(); }
@@ -280,7 +295,9 @@ class hcl_table {
 class ball_table {
  public:
   ball_table() { detail::check(rvk_ball_table_create(&t_)); }
-  explicit ball_table(std::error_code& ec) noexcept { detail::check(rvk_ball_table_create(&t_), ec); }
+  explicit ball_table(std::error_code& ec) noexcept {
+    detail::check(rvk_ball_table_create(&t_), ec);
+  }
   ~ball_table() { rvk_ball_table_destroy(t_); }
   ball_table(ball_table&& o) noexcept : t_(o.t_) { o.t_ = nullptr; }
   ball_table& operator=(ball_table&& o) noexcept {
@@ -296,18 +313,21 @@ class ball_table {
 
   /* rvk_ball_table_generate on a grid preset (RVK_BALL_GRID_*), the procedural ball (texture
    * nullptr) or a caller's texture; threads 0 = all cores. */
-  static ball_table generate_preset(int32_t preset, const rvk_ball_texture* texture, int32_t threads,
-                                    std::error_code& ec) noexcept {
+  static ball_table generate_preset(int32_t preset, const rvk_ball_texture* texture,
+                                    int32_t threads, std::error_code& ec) noexcept {
     ball_table t(ec);
     if (ec) return t;
     rvk_ball_grid grid = sized<rvk_ball_grid>();
     detail::check(rvk_ball_grid_preset(preset, &grid), ec);
-    if (!ec) detail::check(rvk_ball_table_generate(t.t_, texture, &grid, threads, nullptr, nullptr), ec);
+    if (!ec)
+      detail::check(rvk_ball_table_generate(t.t_, texture, &grid, threads, nullptr, nullptr), ec);
     return t;
   }
   static ball_table generate_preset(int32_t preset = RVK_BALL_GRID_FULL_1DEG,
-                                    const rvk_ball_texture* texture = nullptr, int32_t threads = 0) {
-    return detail::or_throw([&](std::error_code& ec) { return generate_preset(preset, texture, threads, ec); });
+                                    const rvk_ball_texture* texture = nullptr,
+                                    int32_t threads = 0) {
+    return detail::or_throw(
+        [&](std::error_code& ec) { return generate_preset(preset, texture, threads, ec); });
   }
   static ball_table load_file(const std::string& path, std::error_code& ec) noexcept {
     ball_table t(ec);
@@ -320,7 +340,9 @@ class ball_table {
   void save_file(const std::string& path, std::error_code& ec) const noexcept {
     detail::check(rvk_ball_table_save_file(t_, path.c_str()), ec);
   }
-  void save_file(const std::string& path) const { detail::check(rvk_ball_table_save_file(t_, path.c_str())); }
+  void save_file(const std::string& path) const {
+    detail::check(rvk_ball_table_save_file(t_, path.c_str()));
+  }
 
   void insert(uint32_t pattern) { detail::check(rvk_ball_table_insert(t_, pattern)); }
   uint32_t count() const {
@@ -336,14 +358,18 @@ class ball_table {
 
   /* rvk_ball_check of one image-model candidate (params nullptr = defaults). */
   rvk_ball_check_result check(const_plane gray, const rvk_ball_candidate& candidate,
-                              const rvk_ball_check_params* params, std::error_code& ec) const noexcept {
+                              const rvk_ball_check_params* params,
+                              std::error_code& ec) const noexcept {
     rvk_ball_check_result r = sized<rvk_ball_check_result>();
-    detail::check(rvk_ball_check(gray.data, gray.stride, gray.width, gray.height, t_, &candidate, params, &r), ec);
+    detail::check(
+        rvk_ball_check(gray.data, gray.stride, gray.width, gray.height, t_, &candidate, params, &r),
+        ec);
     return r;
   }
   rvk_ball_check_result check(const_plane gray, const rvk_ball_candidate& candidate,
                               const rvk_ball_check_params* params = nullptr) const {
-    return detail::or_throw([&](std::error_code& ec) { return check(gray, candidate, params, ec); });
+    return detail::or_throw(
+        [&](std::error_code& ec) { return check(gray, candidate, params, ec); });
   }
 
   rvk_ball_table* native() const noexcept { return t_; }

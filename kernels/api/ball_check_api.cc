@@ -52,21 +52,26 @@ int32_t check_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t
     uint32_t size = 0;
     std::memcpy(&size, results, sizeof size);
     if (size < sizeof(uint32_t) || size > sizeof(rvk_ball_check_result) || size % 4 != 0)
-      return fail(RVK_ERR_BAD_STRUCT_SIZE, "%s->struct_size = %u, allowed a multiple of 4 from 4 up to %u",
-                  count == 1 ? "result" : "results", size, static_cast<unsigned>(sizeof(rvk_ball_check_result)));
+      return fail(RVK_ERR_BAD_STRUCT_SIZE,
+                  "%s->struct_size = %u, allowed a multiple of 4 from 4 up to %u",
+                  count == 1 ? "result" : "results", size,
+                  static_cast<unsigned>(sizeof(rvk_ball_check_result)));
     setup->result_size = size;
   }
   if (camera) {  // the camera's fields are checked with the other parameters (check_camera)
     uint32_t size = 0;
     std::memcpy(&size, camera, sizeof size);
     if (size != sizeof(rvk_camera))
-      return fail(RVK_ERR_BAD_STRUCT_SIZE, "camera->struct_size = %u, allowed exactly sizeof(rvk_camera) = %u", size,
+      return fail(RVK_ERR_BAD_STRUCT_SIZE,
+                  "camera->struct_size = %u, allowed exactly sizeof(rvk_camera) = %u", size,
                   static_cast<unsigned>(sizeof(rvk_camera)));
   }
   if (!(p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0))
-    return fail(RVK_ERR_BAD_PARAM, "params->brightness_bonus = %g, allowed 0 ... 1000", p.brightness_bonus);
+    return fail(RVK_ERR_BAD_PARAM, "params->brightness_bonus = %g, allowed 0 ... 1000",
+                p.brightness_bonus);
   if (!std::isfinite(p.min_contrast))
-    return fail(RVK_ERR_BAD_PARAM, "params->min_contrast = %g, allowed any finite value", p.min_contrast);
+    return fail(RVK_ERR_BAD_PARAM, "params->min_contrast = %g, allowed any finite value",
+                p.min_contrast);
   setup->bonus = p.brightness_bonus;
   setup->min_contrast = p.min_contrast;
   return RVK_OK;
@@ -85,7 +90,8 @@ int32_t check_camera(const rvk_camera* cam) {
     if (!std::isfinite(U[k])) return RVK_ERR_BAD_PARAM;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const double dot = U[3 * i] * U[3 * j] + U[3 * i + 1] * U[3 * j + 1] + U[3 * i + 2] * U[3 * j + 2];
+      const double dot =
+          U[3 * i] * U[3 * j] + U[3 * i + 1] * U[3 * j + 1] + U[3 * i + 2] * U[3 * j + 2];
       if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) <= 1e-4)) return RVK_ERR_BAD_PARAM;
     }
   const double det = U[0] * (U[4] * U[8] - U[5] * U[7]) - U[1] * (U[3] * U[8] - U[5] * U[6]) +
@@ -121,8 +127,8 @@ inline void store(const rvk_ball_check_result& r, void* dst, uint32_t size) {
 
 template <class Cand>
 int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
-            const rvk_ball_table* table, const rvk_camera* camera, const Cand* cands,
-            int32_t count, const rvk_ball_check_params* params, rvk_ball_check_result* results) {
+            const rvk_ball_table* table, const rvk_camera* camera, const Cand* cands, int32_t count,
+            const rvk_ball_check_params* params, rvk_ball_check_result* results) {
   using namespace ball;
   ScopedDefaultFloatEnv fenv;  // the checks (camera rotation test) and the check itself
   CheckSetup setup{};
@@ -130,16 +136,19 @@ int32_t run(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
                             camera, &setup);
   if (st != RVK_OK) return st;
   if (camera && (st = check_camera(camera)) != RVK_OK)
-    return fail(st, "camera: allowed reserved 0, finite fx, fy > 0, finite cx, cy, cam_to_upright a rotation "
-                    "(orthonormal, det > 0)");
+    return fail(
+        st,
+        "camera: allowed reserved 0, finite fx, fy > 0, finite cx, cy, cam_to_upright a rotation "
+        "(orthonormal, det > 0)");
   for (int32_t k = 0; k < count; ++k)
     if (!valid(cands[k]))
-      return fail(RVK_ERR_BAD_PARAM, "candidate %d: a coordinate is not finite or the radius is not > 0", k);
+      return fail(RVK_ERR_BAD_PARAM,
+                  "candidate %d: a coordinate is not finite or the radius is not > 0", k);
   if (count == 0) return RVK_OK;
   const int64_t span = results_span(results, setup.result_size, count);
   if (span < 0)
-    return fail(RVK_ERR_SIZE_OVERFLOW, "results: %d of %u bytes do not fit the address space", count,
-                setup.result_size);
+    return fail(RVK_ERR_SIZE_OVERFLOW, "results: %d of %u bytes do not fit the address space",
+                count, setup.result_size);
   const PlaneRef plane{gray, stride, width, height, 1};
   const int64_t gray_span = plane_span(plane);
   if (overlaps_range(results, span, gray, gray_span) ||
@@ -181,15 +190,17 @@ int32_t ball_check_camera_fields(const rvk_camera* camera) { return check_camera
 extern "C" {
 
 RVK_API int32_t rvk_ball_check_params_default(rvk_ball_check_params* params) {
-  return rvk::write_defaults_named("rvk_ball_check_params_default", rvk::ball_check_defaults(), params, "params");
+  return rvk::write_defaults_named("rvk_ball_check_params_default", rvk::ball_check_defaults(),
+                                   params, "params");
 }
 
-RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width,
-                               int32_t height, const struct rvk_ball_table* table,
+RVK_API int32_t rvk_ball_check(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
+                               const struct rvk_ball_table* table,
                                const rvk_ball_candidate* candidate,
                                const rvk_ball_check_params* params, rvk_ball_check_result* result) {
   rvk::detail_begin("rvk_ball_check");
-  if (!candidate || !result) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", candidate ? "result" : "candidate");
+  if (!candidate || !result)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", candidate ? "result" : "candidate");
   return rvk::run(gray, stride, width, height, table, static_cast<const rvk_camera*>(nullptr),
                   candidate, 1, params, result);
 }
@@ -212,15 +223,18 @@ RVK_API int32_t rvk_ball_check_camera(const uint8_t* gray, int64_t stride, int32
                                       rvk_ball_check_result* result) {
   rvk::detail_begin("rvk_ball_check_camera");
   if (!camera || !candidate || !result)
-    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", !camera ? "camera" : !candidate ? "candidate" : "result");
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL",
+                     !camera      ? "camera"
+                     : !candidate ? "candidate"
+                                  : "result");
   return rvk::run(gray, stride, width, height, table, camera, candidate, 1, params, result);
 }
 
 RVK_API int32_t rvk_ball_check_camera_batch(const uint8_t* gray, int64_t stride, int32_t width,
                                             int32_t height, const struct rvk_ball_table* table,
                                             const rvk_camera* camera,
-                                            const rvk_ball_candidate_3d* candidates,
-                                            int32_t count, const rvk_ball_check_params* params,
+                                            const rvk_ball_candidate_3d* candidates, int32_t count,
+                                            const rvk_ball_check_params* params,
                                             rvk_ball_check_result* results) {
   rvk::detail_begin("rvk_ball_check_camera_batch");
   if (!camera) return rvk::fail(RVK_ERR_NULL_POINTER, "camera is NULL");

@@ -49,7 +49,8 @@ template <class T>
 int32_t result_size(const T* r, uint32_t* size, const char* arg) {
   std::memcpy(size, r, sizeof *size);
   if (*size >= 4 && *size <= sizeof(T) && *size % 4 == 0) return RVK_OK;
-  return fail(RVK_ERR_BAD_STRUCT_SIZE, "%s->struct_size = %u, allowed a multiple of 4 from 4 up to %u", arg, *size,
+  return fail(RVK_ERR_BAD_STRUCT_SIZE,
+              "%s->struct_size = %u, allowed a multiple of 4 from 4 up to %u", arg, *size,
               static_cast<unsigned>(sizeof(T)));
 }
 
@@ -58,13 +59,14 @@ int32_t fail_candidate(const char* arg, const rvk_ball_fit_candidate& c) {
   return fail(RVK_ERR_BAD_PARAM,
               "%s = {x %d, y %d, radius %d ... %d, half_window %d}, allowed x, y -%d ... %d, "
               "radius_min %d ... radius_max <= %d, half_window 0 ... %d",
-              arg, c.x, c.y, c.radius_min, c.radius_max, c.half_window, kMaxCoord, kMaxCoord, kMinRadius, kMaxRadius,
-              kMaxWindow);
+              arg, c.x, c.y, c.radius_min, c.radius_max, c.half_window, kMaxCoord, kMaxCoord,
+              kMinRadius, kMaxRadius, kMaxWindow);
 }
 
 template <class T>
 void store(const T& full, void* dst, uint32_t size) {
-  std::memcpy(static_cast<uint8_t*>(dst) + 4, reinterpret_cast<const uint8_t*>(&full) + 4, size - 4);
+  std::memcpy(static_cast<uint8_t*>(dst) + 4, reinterpret_cast<const uint8_t*>(&full) + 4,
+              size - 4);
 }
 
 bool valid(const rvk_ball_fit_candidate& c) {
@@ -99,8 +101,9 @@ rvk_ball_fit_result to_result(const FitOutcome& o) {
 
 FitOutcome fit_circle(const CnsView& v, FitRowsFn row, const rvk_ball_fit_candidate& c,
                       uint16_t* grid) {
-  return fit_search(v, row, c.x, c.y, c.half_window, c.radius_min, c.radius_max, kMinRadius,
-                    kMaxRadius, [](int32_t r, FitPoint* p) { return circle_contour(r, p); }, grid);
+  return fit_search(
+      v, row, c.x, c.y, c.half_window, c.radius_min, c.radius_max, kMinRadius, kMaxRadius,
+      [](int32_t r, FitPoint* p) { return circle_contour(r, p); }, grid);
 }
 
 // Pointers / sizes / strides of a CNS plane (order of rvk.h).
@@ -134,22 +137,28 @@ int32_t run_fit(const uint8_t* cns, int64_t stride, int32_t width, int32_t heigh
     }
   if (single && grid && grid_n < grid_count(cands[0]))
     return fail(RVK_ERR_BUFFER_TOO_SMALL,
-                "grid_count = %lld, allowed >= (radius_max - radius_min + 1) * (2 * half_window + 1)^2 = %lld",
+                "grid_count = %lld, allowed >= (radius_max - radius_min + 1) * (2 * half_window + "
+                "1)^2 = %lld",
                 static_cast<long long>(grid_n), static_cast<long long>(grid_count(cands[0])));
   const int64_t span = array_span(results, size, count);
-  if (span < 0) return fail(RVK_ERR_SIZE_OVERFLOW, "%s: %d of %u bytes do not fit the address space", res_name, count, size);
+  if (span < 0)
+    return fail(RVK_ERR_SIZE_OVERFLOW, "%s: %d of %u bytes do not fit the address space", res_name,
+                count, size);
   const int64_t cns_span = plane_span(plane);
   const int64_t cand_span = static_cast<int64_t>(sizeof *cands) * count;
   const int64_t grid_span = single && grid ? 2 * grid_count(cands[0]) : 0;
   if (overlaps(results, span, cns, cns_span) || overlaps(results, span, cands, cand_span) ||
       overlaps(grid, grid_span, cns, cns_span) || overlaps(grid, grid_span, cands, cand_span) ||
       overlaps(grid, grid_span, results, span))
-    return fail(RVK_ERR_OVERLAP, "%s overlaps %s",
-                overlaps(results, span, cns, cns_span) || overlaps(results, span, cands, cand_span) ? res_name : "grid",
-                overlaps(results, span, cns, cns_span) || overlaps(grid, grid_span, cns, cns_span) ? "cns"
-                : overlaps(results, span, cands, cand_span) || overlaps(grid, grid_span, cands, cand_span)
-                    ? cand_name
-                    : res_name);
+    return fail(
+        RVK_ERR_OVERLAP, "%s overlaps %s",
+        overlaps(results, span, cns, cns_span) || overlaps(results, span, cands, cand_span)
+            ? res_name
+            : "grid",
+        overlaps(results, span, cns, cns_span) || overlaps(grid, grid_span, cns, cns_span) ? "cns"
+        : overlaps(results, span, cands, cand_span) || overlaps(grid, grid_span, cands, cand_span)
+            ? cand_name
+            : res_name);
   const FitRowsFn row = fit_table().select();
   const CnsView v{cns, stride, width, height};
   uint8_t* out = reinterpret_cast<uint8_t*>(results);
@@ -188,8 +197,8 @@ rvk_ball_detect_params detect_defaults() {
 bool params_ok(const rvk_ball_detect_params& p) {
   return in_range(p.cns_min_contrast, 0, 255) && in_range(p.window_percent, 0, 200) &&
          in_range(p.max_half_window, 0, kMaxWindow) && in_range(p.radius_percent, 0, 90) &&
-         in_range(p.min_response, 0, 65536) && in_range(p.recheck_steps, 0, 8) &&
-         p.reserved == 0 && p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0 &&
+         in_range(p.min_response, 0, 65536) && in_range(p.recheck_steps, 0, 8) && p.reserved == 0 &&
+         p.brightness_bonus >= 0.0 && p.brightness_bonus <= 1000.0 &&
          std::isfinite(p.check_min_contrast);
 }
 
@@ -207,8 +216,10 @@ rvk_ball_fit_candidate fit_candidate(const rvk_ball_candidate& c, const rvk_ball
   f.half_window = s >= p.max_half_window ? p.max_half_window : static_cast<int32_t>(s);
   const double lo = std::floor(c.radius * (100 - p.radius_percent) / 100.0);
   const double hi = std::ceil(c.radius * (100 + p.radius_percent) / 100.0);
-  f.radius_min = lo <= kMinRadius ? kMinRadius : (lo >= kMaxRadius ? kMaxRadius : static_cast<int32_t>(lo));
-  f.radius_max = hi >= kMaxRadius ? kMaxRadius : (hi <= f.radius_min ? f.radius_min : static_cast<int32_t>(hi));
+  f.radius_min =
+      lo <= kMinRadius ? kMinRadius : (lo >= kMaxRadius ? kMaxRadius : static_cast<int32_t>(lo));
+  f.radius_max = hi >= kMaxRadius ? kMaxRadius
+                                  : (hi <= f.radius_min ? f.radius_min : static_cast<int32_t>(hi));
   return f;
 }
 
@@ -219,15 +230,19 @@ rvk_rect cns_rect(const rvk_ball_fit_candidate& fc) {
 }
 
 int32_t detect_common(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
-                      const rvk_ball_table* table, const rvk_ball_candidate* cands,
-                      int32_t count, const rvk_ball_detect_params* params, void* scratch,
-                      int64_t scratch_bytes, rvk_ball_detect_result* results, bool detect_single) {
+                      const rvk_ball_table* table, const rvk_ball_candidate* cands, int32_t count,
+                      const rvk_ball_detect_params* params, void* scratch, int64_t scratch_bytes,
+                      rvk_ball_detect_result* results, bool detect_single) {
   const bool single = count == 1 && detect_single;
   const char* const cand_name = single ? "candidate" : "candidates";
   const char* const res_name = single ? "result" : "results";
   if (!gray || !table || !scratch || (count != 0 && (!cands || !results)))
     return fail(RVK_ERR_NULL_POINTER, "%s is NULL",
-                !gray ? "gray" : !table ? "table" : !scratch ? "scratch" : !cands ? cand_name : res_name);
+                !gray      ? "gray"
+                : !table   ? "table"
+                : !scratch ? "scratch"
+                : !cands   ? cand_name
+                           : res_name);
   if (count < 0) return fail(RVK_ERR_BAD_SIZE, "count = %d, allowed >= 0", count);
   int32_t st = check_size_named(width, height);
   if (st != RVK_OK) return st;
@@ -238,31 +253,39 @@ int32_t detect_common(const uint8_t* gray, int64_t stride, int32_t width, int32_
   uint32_t size = 0;
   if (count != 0 && (st = result_size(results, &size, res_name)) != RVK_OK) return st;
   if (!params_ok(p))
-    return fail(RVK_ERR_BAD_PARAM, "params: a field is out of its range (see rvk_ball_detect_params)");
+    return fail(RVK_ERR_BAD_PARAM,
+                "params: a field is out of its range (see rvk_ball_detect_params)");
   for (int32_t k = 0; k < count; ++k)
     if (!valid(cands[k]))
-      return fail(RVK_ERR_BAD_PARAM, "%s[%d] = {cx %g, cy %g, radius %g}, allowed finite, |cx|, |cy| <= %d, radius > 0",
-                  cand_name, k, cands[k].cx, cands[k].cy, cands[k].radius, kMaxCoord);
+      return fail(
+          RVK_ERR_BAD_PARAM,
+          "%s[%d] = {cx %g, cy %g, radius %g}, allowed finite, |cx|, |cy| <= %d, radius > 0",
+          cand_name, k, cands[k].cx, cands[k].cy, cands[k].radius, kMaxCoord);
   const int64_t need = 2 * static_cast<int64_t>(width) * height;
   if (scratch_bytes < need)
-    return fail(RVK_ERR_BUFFER_TOO_SMALL, "scratch_bytes = %lld, allowed >= 2 * width * height = %lld",
+    return fail(RVK_ERR_BUFFER_TOO_SMALL,
+                "scratch_bytes = %lld, allowed >= 2 * width * height = %lld",
                 static_cast<long long>(scratch_bytes), static_cast<long long>(need));
   const int64_t gray_span = plane_span(plane);
   const int64_t cand_span = static_cast<int64_t>(sizeof *cands) * count;
   const int64_t par_span = params ? static_cast<int64_t>(sizeof *params) : 0;
   const int64_t tab_span = static_cast<int64_t>(sizeof *table);
   if (array_span(scratch, need, 1) < 0)
-    return fail(RVK_ERR_SIZE_OVERFLOW, "scratch: %lld bytes do not fit the address space", static_cast<long long>(need));
+    return fail(RVK_ERR_SIZE_OVERFLOW, "scratch: %lld bytes do not fit the address space",
+                static_cast<long long>(need));
   if (overlaps(scratch, need, gray, gray_span) || overlaps(scratch, need, table, tab_span) ||
       overlaps(scratch, need, cands, cand_span) || overlaps(scratch, need, params, par_span))
-    return fail(RVK_ERR_OVERLAP, "scratch (%p, %lld bytes) overlaps %s", scratch, static_cast<long long>(need),
+    return fail(RVK_ERR_OVERLAP, "scratch (%p, %lld bytes) overlaps %s", scratch,
+                static_cast<long long>(need),
                 overlaps(scratch, need, gray, gray_span)    ? "gray"
                 : overlaps(scratch, need, table, tab_span)  ? "table"
                 : overlaps(scratch, need, cands, cand_span) ? cand_name
                                                             : "params");
   if (count == 0) return RVK_OK;
   const int64_t span = array_span(results, size, count);
-  if (span < 0) return fail(RVK_ERR_SIZE_OVERFLOW, "%s: %d of %u bytes do not fit the address space", res_name, count, size);
+  if (span < 0)
+    return fail(RVK_ERR_SIZE_OVERFLOW, "%s: %d of %u bytes do not fit the address space", res_name,
+                count, size);
   if (overlaps(scratch, need, results, span) || overlaps(results, span, gray, gray_span) ||
       overlaps(results, span, table, tab_span) || overlaps(results, span, cands, cand_span) ||
       overlaps(results, span, params, par_span))
@@ -356,7 +379,8 @@ extern "C" {
 
 RVK_API int32_t rvk_ball_fit_grid_count(const rvk_ball_fit_candidate* candidate, int64_t* count) {
   rvk::detail_begin("rvk_ball_fit_grid_count");
-  if (!candidate || !count) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", candidate ? "count" : "candidate");
+  if (!candidate || !count)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", candidate ? "count" : "candidate");
   if (!rvk::valid(*candidate)) return rvk::fail_candidate("*candidate", *candidate);
   *count = rvk::grid_count(*candidate);
   return RVK_OK;
@@ -367,7 +391,10 @@ RVK_API int32_t rvk_ball_fit(const uint8_t* cns, int64_t cns_stride, int32_t wid
                              uint16_t* grid, int64_t grid_count) {
   rvk::detail_begin("rvk_ball_fit");
   if (!cns || !candidate || !result)
-    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", !cns ? "cns" : !candidate ? "candidate" : "result");
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL",
+                     !cns         ? "cns"
+                     : !candidate ? "candidate"
+                                  : "result");
   return rvk::run_fit(cns, cns_stride, width, height, candidate, 1, result, grid, grid_count, true);
 }
 
@@ -387,8 +414,13 @@ RVK_API int32_t rvk_contour_fit(const uint8_t* cns, int64_t cns_stride, int32_t 
   using namespace rvk::fit_math;
   detail_begin("rvk_contour_fit");
   if (!cns || !offsets || !normals || !result)
-    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !cns ? "cns" : !offsets ? "offsets" : !normals ? "normals" : "result");
-  if (count < 1 || count > kMaxPoints) return fail(RVK_ERR_BAD_SIZE, "count = %d, allowed 1 ... %d", count, kMaxPoints);
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL",
+                !cns       ? "cns"
+                : !offsets ? "offsets"
+                : !normals ? "normals"
+                           : "result");
+  if (count < 1 || count > kMaxPoints)
+    return fail(RVK_ERR_BAD_SIZE, "count = %d, allowed 1 ... %d", count, kMaxPoints);
   PlaneRef plane;
   int32_t st = check_cns(cns, cns_stride, width, height, &plane);
   if (st != RVK_OK) return st;
@@ -403,21 +435,31 @@ RVK_API int32_t rvk_contour_fit(const uint8_t* cns, int64_t cns_stride, int32_t 
                       static_cast<int8_t>(ny)};
   }
   if (contour_d(pts, count) < 1)
-    return fail(RVK_ERR_BAD_PARAM, "offsets, normals: the contour's response divisor is < 1 (the normals sum to nothing)");
+    return fail(
+        RVK_ERR_BAD_PARAM,
+        "offsets, normals: the contour's response divisor is < 1 (the normals sum to nothing)");
   if (!in_range(half_window, 0, kMaxWindow) || !in_range(x0, -kMaxCoord, kMaxCoord) ||
       !in_range(y0, -kMaxCoord, kMaxCoord))
-    return fail(RVK_ERR_BAD_PARAM, "x0 = %d, y0 = %d, half_window = %d, allowed x0, y0 -%d ... %d, half_window 0 ... %d",
-                x0, y0, half_window, kMaxCoord, kMaxCoord, kMaxWindow);
+    return fail(
+        RVK_ERR_BAD_PARAM,
+        "x0 = %d, y0 = %d, half_window = %d, allowed x0, y0 -%d ... %d, half_window 0 ... %d", x0,
+        y0, half_window, kMaxCoord, kMaxCoord, kMaxWindow);
   const int64_t n = 2 * static_cast<int64_t>(half_window) + 1;
   if (grid && grid_count < n * n)
-    return fail(RVK_ERR_BUFFER_TOO_SMALL, "grid_count = %lld, allowed >= (2 * half_window + 1)^2 = %lld",
+    return fail(RVK_ERR_BUFFER_TOO_SMALL,
+                "grid_count = %lld, allowed >= (2 * half_window + 1)^2 = %lld",
                 static_cast<long long>(grid_count), static_cast<long long>(n * n));
   const int64_t cns_span = plane_span(plane), grid_span = grid ? 2 * n * n : 0;
-  if (overlaps(result, size, cns, cns_span) || overlaps(result, size, offsets, 4 * int64_t{count}) ||
-      overlaps(result, size, normals, 2 * int64_t{count}) || overlaps(grid, grid_span, cns, cns_span) ||
+  if (overlaps(result, size, cns, cns_span) ||
+      overlaps(result, size, offsets, 4 * int64_t{count}) ||
+      overlaps(result, size, normals, 2 * int64_t{count}) ||
+      overlaps(grid, grid_span, cns, cns_span) ||
       overlaps(grid, grid_span, offsets, 4 * int64_t{count}) ||
-      overlaps(grid, grid_span, normals, 2 * int64_t{count}) || overlaps(grid, grid_span, result, size))
-    return fail(RVK_ERR_OVERLAP, "an output (result, grid) overlaps an input (cns, offsets, normals) or the other output");
+      overlaps(grid, grid_span, normals, 2 * int64_t{count}) ||
+      overlaps(grid, grid_span, result, size))
+    return fail(
+        RVK_ERR_OVERLAP,
+        "an output (result, grid) overlaps an input (cns, offsets, normals) or the other output");
   const FitRowsFn row = fit_table().select();
   const CnsView v{cns, cns_stride, width, height};
   const FitOutcome o = fit_search(
@@ -434,7 +476,8 @@ RVK_API int32_t rvk_contour_fit(const uint8_t* cns, int64_t cns_stride, int32_t 
 }
 
 RVK_API int32_t rvk_ball_fit_camera_params_default(rvk_ball_fit_camera_params* params) {
-  return rvk::write_defaults_named("rvk_ball_fit_camera_params_default", rvk::camera_defaults(), params, "params");
+  return rvk::write_defaults_named("rvk_ball_fit_camera_params_default", rvk::camera_defaults(),
+                                   params, "params");
 }
 
 RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int32_t width,
@@ -447,32 +490,41 @@ RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int3
   using namespace rvk::fit_math;
   detail_begin("rvk_ball_fit_camera");
   if (!cns || !camera || !candidate || !result)
-    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !cns ? "cns" : !camera ? "camera" : !candidate ? "candidate" : "result");
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL",
+                !cns         ? "cns"
+                : !camera    ? "camera"
+                : !candidate ? "candidate"
+                             : "result");
   PlaneRef plane;
   int32_t st = check_cns(cns, cns_stride, width, height, &plane);
   if (st != RVK_OK) return st;
   uint32_t csize = 0;
   std::memcpy(&csize, camera, sizeof csize);
   if (csize != sizeof(rvk_camera))
-    return fail(RVK_ERR_BAD_STRUCT_SIZE, "camera->struct_size = %u, allowed exactly sizeof(rvk_camera) = %u", csize,
+    return fail(RVK_ERR_BAD_STRUCT_SIZE,
+                "camera->struct_size = %u, allowed exactly sizeof(rvk_camera) = %u", csize,
                 static_cast<unsigned>(sizeof(rvk_camera)));
   rvk_ball_fit_camera_params p = camera_defaults();
   if ((st = read_params_named(params, &p, "params")) != RVK_OK) return st;
   uint32_t size = 0;
   if ((st = result_size(result, &size, "result")) != RVK_OK) return st;
   if ((st = ball_check_camera_fields(camera)) != RVK_OK)  // rvk_ball_check_camera's rule
-    return fail(st, "camera: allowed reserved 0, finite fx, fy > 0, finite cx, cy, cam_to_upright a rotation (orthonormal, det > 0)");
+    return fail(st,
+                "camera: allowed reserved 0, finite fx, fy > 0, finite cx, cy, cam_to_upright a "
+                "rotation (orthonormal, det > 0)");
   const rvk_ball_candidate_3d& c = *candidate;
   if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.radius) &&
         c.radius > 0.0 && c.z > c.radius))
-    return fail(RVK_ERR_BAD_PARAM, "candidate = {x %g, y %g, z %g, radius %g}, allowed finite, radius > 0, z > radius",
+    return fail(RVK_ERR_BAD_PARAM,
+                "candidate = {x %g, y %g, z %g, radius %g}, allowed finite, radius > 0, z > radius",
                 c.x, c.y, c.z, c.radius);
   if (!in_range(p.half_window, 0, kMaxWindow) || p.step_min > p.step_max ||
       static_cast<int64_t>(p.step_max) - p.step_min > fit_camera::kMaxSteps - 1)
-    return fail(RVK_ERR_BAD_PARAM,
-                "params: half_window = %d, step_min = %d, step_max = %d, allowed half_window 0 ... %d, "
-                "step_min <= step_max, at most %d steps",
-                p.half_window, p.step_min, p.step_max, kMaxWindow, static_cast<int>(fit_camera::kMaxSteps));
+    return fail(
+        RVK_ERR_BAD_PARAM,
+        "params: half_window = %d, step_min = %d, step_max = %d, allowed half_window 0 ... %d, "
+        "step_min <= step_max, at most %d steps",
+        p.half_window, p.step_min, p.step_max, kMaxWindow, static_cast<int>(fit_camera::kMaxSteps));
   fit_camera::Setup su;
   const double P[3] = {c.x, c.y, c.z};
   if ((st = fit_camera::setup(*camera, P, c.radius, &su)) != RVK_OK)
@@ -484,21 +536,26 @@ RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int3
   for (int32_t i = 0; i < nsteps; ++i) {
     counts[i] = fit_camera::contour(*camera, su, p.step_min + i, contours[i]);
     if (counts[i] < 0)
-      return fail(RVK_ERR_BAD_PARAM, "params: the contour of step %d cannot be projected", p.step_min + i);
+      return fail(RVK_ERR_BAD_PARAM, "params: the contour of step %d cannot be projected",
+                  p.step_min + i);
   }
   const int64_t n = 2 * static_cast<int64_t>(p.half_window) + 1;
   if (grid && grid_count < nsteps * n * n)
-    return fail(RVK_ERR_BUFFER_TOO_SMALL, "grid_count = %lld, allowed >= steps * (2 * half_window + 1)^2 = %lld",
+    return fail(RVK_ERR_BUFFER_TOO_SMALL,
+                "grid_count = %lld, allowed >= steps * (2 * half_window + 1)^2 = %lld",
                 static_cast<long long>(grid_count), static_cast<long long>(nsteps * n * n));
   const int64_t cns_span = plane_span(plane), grid_span = grid ? 2 * nsteps * n * n : 0;
   if (overlaps(result, size, cns, cns_span) || overlaps(result, size, camera, sizeof *camera) ||
       overlaps(result, size, candidate, sizeof *candidate) ||
       overlaps(result, size, params, params ? sizeof *params : 0) ||
-      overlaps(grid, grid_span, cns, cns_span) || overlaps(grid, grid_span, camera, sizeof *camera) ||
+      overlaps(grid, grid_span, cns, cns_span) ||
+      overlaps(grid, grid_span, camera, sizeof *camera) ||
       overlaps(grid, grid_span, candidate, sizeof *candidate) ||
       overlaps(grid, grid_span, params, params ? sizeof *params : 0) ||
       overlaps(grid, grid_span, result, size))
-    return fail(RVK_ERR_OVERLAP, "an output (result, grid) overlaps an input (cns, camera, candidate, params) or the other output");
+    return fail(RVK_ERR_OVERLAP,
+                "an output (result, grid) overlaps an input (cns, camera, candidate, params) or "
+                "the other output");
   const FitRowsFn row = fit_table().select();
   const CnsView v{cns, cns_stride, width, height};
   const FitOutcome o = fit_search(
@@ -514,7 +571,8 @@ RVK_API int32_t rvk_ball_fit_camera(const uint8_t* cns, int64_t cns_stride, int3
 }
 
 RVK_API int32_t rvk_ball_detect_params_default(rvk_ball_detect_params* params) {
-  return rvk::write_defaults_named("rvk_ball_detect_params_default", rvk::detect_defaults(), params, "params");
+  return rvk::write_defaults_named("rvk_ball_detect_params_default", rvk::detect_defaults(), params,
+                                   "params");
 }
 
 RVK_API int32_t rvk_ball_detect_plan(const rvk_ball_candidate* candidate,
@@ -523,15 +581,19 @@ RVK_API int32_t rvk_ball_detect_plan(const rvk_ball_candidate* candidate,
   using namespace rvk;
   detail_begin("rvk_ball_detect_plan");
   if (!candidate) return fail(RVK_ERR_NULL_POINTER, "candidate is NULL");
-  if (!fit && !rect) return fail(RVK_ERR_NO_OUTPUT, "every output (fit, rect) is NULL: give at least one");
+  if (!fit && !rect)
+    return fail(RVK_ERR_NO_OUTPUT, "every output (fit, rect) is NULL: give at least one");
   rvk_ball_detect_params p = detect_defaults();
   const int32_t st = read_params_named(params, &p, "params");
   if (st != RVK_OK) return st;
   if (!params_ok(p))
-    return fail(RVK_ERR_BAD_PARAM, "params: a field is out of its range (see rvk_ball_detect_params)");
+    return fail(RVK_ERR_BAD_PARAM,
+                "params: a field is out of its range (see rvk_ball_detect_params)");
   if (!valid(*candidate))
-    return fail(RVK_ERR_BAD_PARAM, "candidate = {cx %g, cy %g, radius %g}, allowed finite, |cx|, |cy| <= %d, radius > 0",
-                candidate->cx, candidate->cy, candidate->radius, kMaxCoord);
+    return fail(
+        RVK_ERR_BAD_PARAM,
+        "candidate = {cx %g, cy %g, radius %g}, allowed finite, |cx|, |cy| <= %d, radius > 0",
+        candidate->cx, candidate->cy, candidate->radius, kMaxCoord);
   const rvk_ball_fit_candidate fc = fit_candidate(*candidate, p);
   if (fit) *fit = fc;
   if (rect) *rect = cns_rect(fc);
@@ -546,15 +608,19 @@ RVK_API int32_t rvk_ball_detect_scratch_bytes(int32_t width, int32_t height, int
   return RVK_OK;
 }
 
-RVK_API int32_t rvk_ball_detect(const uint8_t* gray, int64_t stride, int32_t width,
-                                int32_t height, const struct rvk_ball_table* table,
+RVK_API int32_t rvk_ball_detect(const uint8_t* gray, int64_t stride, int32_t width, int32_t height,
+                                const struct rvk_ball_table* table,
                                 const rvk_ball_candidate* candidate,
                                 const rvk_ball_detect_params* params, void* scratch,
                                 int64_t scratch_bytes, rvk_ball_detect_result* result) {
   rvk::detail_begin("rvk_ball_detect");
   if (!gray || !table || !candidate || !scratch || !result)
     return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL",
-                     !gray ? "gray" : !table ? "table" : !candidate ? "candidate" : !scratch ? "scratch" : "result");
+                     !gray        ? "gray"
+                     : !table     ? "table"
+                     : !candidate ? "candidate"
+                     : !scratch   ? "scratch"
+                                  : "result");
   return rvk::detect_common(gray, stride, width, height, table, candidate, 1, params, scratch,
                             scratch_bytes, result, true);
 }
@@ -565,8 +631,8 @@ RVK_API int32_t rvk_ball_detect_batch(const uint8_t* gray, int64_t stride, int32
                                       const rvk_ball_detect_params* params, void* scratch,
                                       int64_t scratch_bytes, rvk_ball_detect_result* results) {
   rvk::detail_begin("rvk_ball_detect_batch");
-  return rvk::detect_common(gray, stride, width, height, table, candidates, count, params,
-                            scratch, scratch_bytes, results, false);
+  return rvk::detect_common(gray, stride, width, height, table, candidates, count, params, scratch,
+                            scratch_bytes, results, false);
 }
 
 }  // extern "C"

@@ -97,7 +97,9 @@ RVK_API int32_t rvk_ball_table_create(rvk_ball_table** out) {
   rvk::detail_begin("rvk_ball_table_create");
   if (!out) return rvk::fail(RVK_ERR_NULL_POINTER, "out is NULL");
   rvk_ball_table* t = new (std::nothrow) rvk_ball_table;
-  if (!t) return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate a table (%u bytes)", static_cast<unsigned>(sizeof *t));
+  if (!t)
+    return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate a table (%u bytes)",
+                     static_cast<unsigned>(sizeof *t));
   t->set.clear();
   reset_info(&t->info);
   *out = t;
@@ -127,7 +129,8 @@ RVK_API int32_t rvk_ball_table_insert(rvk_ball_table* table, uint32_t pattern) {
 
 RVK_API int32_t rvk_ball_table_count(const rvk_ball_table* table, uint32_t* count) {
   rvk::detail_begin("rvk_ball_table_count");
-  if (!table || !count) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "count" : "table");
+  if (!table || !count)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "count" : "table");
   *count = table->set.count();
   return RVK_OK;
 }
@@ -135,7 +138,8 @@ RVK_API int32_t rvk_ball_table_count(const rvk_ball_table* table, uint32_t* coun
 RVK_API int32_t rvk_ball_table_contains(const rvk_ball_table* table, uint32_t pattern,
                                         int32_t* found) {
   rvk::detail_begin("rvk_ball_table_contains");
-  if (!table || !found) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "found" : "table");
+  if (!table || !found)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "found" : "table");
   if (pattern >= rvk::ball::kPatternCount)
     return rvk::fail(RVK_ERR_BAD_PARAM, "pattern = %u, allowed 0 ... %u", pattern,
                      static_cast<unsigned>(rvk::ball::kPatternCount - 1));
@@ -143,14 +147,15 @@ RVK_API int32_t rvk_ball_table_contains(const rvk_ball_table* table, uint32_t pa
   return RVK_OK;
 }
 
-RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
-                                              const uint32_t* patterns, int32_t count,
-                                              uint8_t* found) {
+RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table, const uint32_t* patterns,
+                                              int32_t count, uint8_t* found) {
   rvk::detail_begin("rvk_ball_table_contains_batch");
   if (!table) return rvk::fail(RVK_ERR_NULL_POINTER, "table is NULL");
   if (count < 0) return rvk::fail(RVK_ERR_BAD_SIZE, "count = %d, allowed >= 0", count);
   if (count == 0) return RVK_OK;
-  if (!patterns || !found) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL (count = %d)", patterns ? "found" : "patterns", count);
+  if (!patterns || !found)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL (count = %d)",
+                     patterns ? "found" : "patterns", count);
   const size_t n = static_cast<size_t>(count);
   uint32_t any_high = 0;
   for (size_t i = 0; i < n; ++i) any_high |= patterns[i];
@@ -162,7 +167,8 @@ RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
   }
   if (overlaps(patterns, n * sizeof(uint32_t), found, n))
     return rvk::fail(RVK_ERR_OVERLAP, "patterns (%p, %zu bytes) and found (%p, %zu bytes) overlap",
-                     static_cast<const void*>(patterns), n * sizeof(uint32_t), static_cast<void*>(found), n);
+                     static_cast<const void*>(patterns), n * sizeof(uint32_t),
+                     static_cast<void*>(found), n);
   const uint64_t* w = table->set.words;
   for (size_t i = 0; i < n; ++i) {
     const uint32_t p = patterns[i];
@@ -173,23 +179,29 @@ RVK_API int32_t rvk_ball_table_contains_batch(const rvk_ball_table* table,
 
 RVK_API int32_t rvk_ball_table_bits(const rvk_ball_table* table, uint8_t* bits, int64_t bytes) {
   rvk::detail_begin("rvk_ball_table_bits");
-  if (!table || !bits) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "bits" : "table");
+  if (!table || !bits)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "bits" : "table");
   if (bytes < static_cast<int64_t>(rvk::ball::kPatternCount / 8))
-    return rvk::fail(RVK_ERR_BUFFER_TOO_SMALL, "bytes = %lld, allowed >= %lld (one bit per pattern)",
-                     static_cast<long long>(bytes), static_cast<long long>(rvk::ball::kPatternCount / 8));
+    return rvk::fail(
+        RVK_ERR_BUFFER_TOO_SMALL, "bytes = %lld, allowed >= %lld (one bit per pattern)",
+        static_cast<long long>(bytes), static_cast<long long>(rvk::ball::kPatternCount / 8));
   for (size_t i = 0; i < rvk::ball::kSetWords; ++i)
-    for (int k = 0; k < 8; ++k) bits[8 * i + k] = static_cast<uint8_t>(table->set.words[i] >> (8 * k));
+    for (int k = 0; k < 8; ++k)
+      bits[8 * i + k] = static_cast<uint8_t>(table->set.words[i] >> (8 * k));
   return RVK_OK;
 }
 
 RVK_API int32_t rvk_ball_table_info_get(const rvk_ball_table* table, rvk_ball_table_info* info) {
   rvk::detail_begin("rvk_ball_table_info_get");
-  if (!table || !info) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "info" : "table");
+  if (!table || !info)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "info" : "table");
   rvk_ball_table_info full = table->info;
   full.struct_size = sizeof full;
   full.pattern_count = table->set.count();
   const int32_t st = rvk::write_struct(full, info);
-  return st == RVK_OK ? st : rvk::fail_struct_size(st, "info", info->struct_size, sizeof full, alignof(rvk_ball_table_info));
+  return st == RVK_OK ? st
+                      : rvk::fail_struct_size(st, "info", info->struct_size, sizeof full,
+                                              alignof(rvk_ball_table_info));
 }
 
 RVK_API int32_t rvk_ball_grid_preset(int32_t preset, rvk_ball_grid* grid) {
@@ -198,10 +210,13 @@ RVK_API int32_t rvk_ball_grid_preset(int32_t preset, rvk_ball_grid* grid) {
   rvk_ball_grid g;
   int32_t st = rvk::grid_preset(preset, &g);
   if (st != RVK_OK)
-    return rvk::fail(st, "preset = %d, allowed RVK_BALL_GRID_FULL_1DEG (%d) or RVK_BALL_GRID_BHUMAN2016 (%d)", preset,
-                     RVK_BALL_GRID_FULL_1DEG, RVK_BALL_GRID_BHUMAN2016);
+    return rvk::fail(
+        st, "preset = %d, allowed RVK_BALL_GRID_FULL_1DEG (%d) or RVK_BALL_GRID_BHUMAN2016 (%d)",
+        preset, RVK_BALL_GRID_FULL_1DEG, RVK_BALL_GRID_BHUMAN2016);
   st = rvk::write_struct(g, grid);
-  return st == RVK_OK ? st : rvk::fail_struct_size(st, "grid", grid->struct_size, sizeof g, alignof(rvk_ball_grid));
+  return st == RVK_OK ? st
+                      : rvk::fail_struct_size(st, "grid", grid->struct_size, sizeof g,
+                                              alignof(rvk_ball_grid));
 }
 
 RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_texture* texture,
@@ -219,17 +234,20 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
     uint32_t size = 0;
     std::memcpy(&size, texture, sizeof size);
     if (size != sizeof(rvk_ball_texture))
-      return fail(RVK_ERR_BAD_STRUCT_SIZE, "texture->struct_size = %u, allowed exactly sizeof(rvk_ball_texture) = %u",
-                  size, static_cast<unsigned>(sizeof(rvk_ball_texture)));
+      return fail(RVK_ERR_BAD_STRUCT_SIZE,
+                  "texture->struct_size = %u, allowed exactly sizeof(rvk_ball_texture) = %u", size,
+                  static_cast<unsigned>(sizeof(rvk_ball_texture)));
     int32_t st = read_params_named(texture, &tex, "texture");
     if (st != RVK_OK) return st;
     if (!tex.data) return fail(RVK_ERR_NULL_POINTER, "texture->data is NULL");
     if (tex.width < 1 || tex.height < 1 || tex.width > (1 << 24) || tex.height > (1 << 24))
-      return fail(RVK_ERR_BAD_SIZE, "texture->width = %d, texture->height = %d, allowed 1 ... 2^24 each", tex.width,
+      return fail(RVK_ERR_BAD_SIZE,
+                  "texture->width = %d, texture->height = %d, allowed 1 ... 2^24 each", tex.width,
                   tex.height);
     const PlaneRef plane = {tex.data, tex.stride, tex.width, tex.height, 1};
     if ((st = check_plane_named(plane, "texture->data")) != RVK_OK) return st;
-    if (tex.reserved != 0) return fail(RVK_ERR_BAD_PARAM, "texture->reserved = %d, allowed 0", tex.reserved);
+    if (tex.reserved != 0)
+      return fail(RVK_ERR_BAD_PARAM, "texture->reserved = %d, allowed 0", tex.reserved);
   }
   rvk_ball_grid g;
   grid_preset(RVK_BALL_GRID_FULL_1DEG, &g);
@@ -268,8 +286,9 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
     return fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate the pattern set or texture surface");
   }
   if ((st = ball::generate(job, set.get())) != RVK_OK)
-    return st == RVK_ERR_CANCELLED ? fail(st, "progress returned nonzero: cancelled, table unchanged")
-                                   : fail(st, "generation failed (%s)", rvk_status_string(st));
+    return st == RVK_ERR_CANCELLED
+               ? fail(st, "progress returned nonzero: cancelled, table unchanged")
+               : fail(st, "generation failed (%s)", rvk_status_string(st));
   table->set = *set;
   reset_info(&table->info);
   table->info.surface = texture ? RVK_BALL_SURFACE_TEXTURE : RVK_BALL_SURFACE_PROCEDURAL;
@@ -286,22 +305,26 @@ RVK_API int32_t rvk_ball_table_generate(rvk_ball_table* table, const rvk_ball_te
 RVK_API int32_t rvk_ball_table_save(const rvk_ball_table* table, uint8_t* buf, int64_t buf_bytes,
                                     int64_t* written) {
   rvk::detail_begin("rvk_ball_table_save");
-  if (!table || !written) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "written" : "table");
+  if (!table || !written)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "written" : "table");
   if (!buf) {
     *written = rvk::ball::kTableBytes;
     return RVK_OK;
   }
   if (buf_bytes < rvk::ball::kTableBytes) {
     *written = rvk::ball::kTableBytes;
-    return rvk::fail(RVK_ERR_BUFFER_TOO_SMALL, "buf_bytes = %lld, allowed >= %lld (the table's size)",
-                     static_cast<long long>(buf_bytes), static_cast<long long>(rvk::ball::kTableBytes));
+    return rvk::fail(
+        RVK_ERR_BUFFER_TOO_SMALL, "buf_bytes = %lld, allowed >= %lld (the table's size)",
+        static_cast<long long>(buf_bytes), static_cast<long long>(rvk::ball::kTableBytes));
   }
   if (overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), table, sizeof *table) ||
       overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), written, sizeof *written))
-    return rvk::fail(RVK_ERR_OVERLAP, "buf (%p, %lld bytes) overlaps %s", static_cast<void*>(buf),
-                     static_cast<long long>(rvk::ball::kTableBytes),
-                     overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), table, sizeof *table) ? "table"
-                                                                                                     : "written");
+    return rvk::fail(
+        RVK_ERR_OVERLAP, "buf (%p, %lld bytes) overlaps %s", static_cast<void*>(buf),
+        static_cast<long long>(rvk::ball::kTableBytes),
+        overlaps(buf, static_cast<size_t>(rvk::ball::kTableBytes), table, sizeof *table)
+            ? "table"
+            : "written");
   rvk::ball::serialize(*table, buf);
   *written = rvk::ball::kTableBytes;
   return RVK_OK;
@@ -310,25 +333,30 @@ RVK_API int32_t rvk_ball_table_save(const rvk_ball_table* table, uint8_t* buf, i
 RVK_API int32_t rvk_ball_table_load(rvk_ball_table* table, const uint8_t* buf, int64_t bytes) {
   rvk::detail_begin("rvk_ball_table_load");
   if (!table || !buf) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "buf" : "table");
-  if (bytes < 0) return rvk::fail(RVK_ERR_BAD_SIZE, "bytes = %lld, allowed >= 0", static_cast<long long>(bytes));
+  if (bytes < 0)
+    return rvk::fail(RVK_ERR_BAD_SIZE, "bytes = %lld, allowed >= 0", static_cast<long long>(bytes));
   if (overlaps(buf, static_cast<size_t>(bytes), table, sizeof *table))
-    return rvk::fail(RVK_ERR_OVERLAP, "buf (%p, %lld bytes) and table overlap", static_cast<const void*>(buf),
-                     static_cast<long long>(bytes));
+    return rvk::fail(RVK_ERR_OVERLAP, "buf (%p, %lld bytes) and table overlap",
+                     static_cast<const void*>(buf), static_cast<long long>(bytes));
   return rvk::ball::deserialize(buf, bytes, table);
 }
 
 RVK_API int32_t rvk_ball_table_save_file(const rvk_ball_table* table, const char* path) {
   rvk::detail_begin("rvk_ball_table_save_file");
-  if (!table || !path) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
+  if (!table || !path)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[rvk::ball::kTableBytes]);
-  if (!buf) return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate %lld bytes", static_cast<long long>(rvk::ball::kTableBytes));
+  if (!buf)
+    return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate %lld bytes",
+                     static_cast<long long>(rvk::ball::kTableBytes));
   rvk::ball::serialize(*table, buf.get());
   return rvk::write_file_atomic(path, buf.get(), static_cast<size_t>(rvk::ball::kTableBytes));
 }
 
 RVK_API int32_t rvk_ball_table_load_file(rvk_ball_table* table, const char* path) {
   rvk::detail_begin("rvk_ball_table_load_file");
-  if (!table || !path) return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
+  if (!table || !path)
+    return rvk::fail(RVK_ERR_NULL_POINTER, "%s is NULL", table ? "path" : "table");
   const size_t cap = static_cast<size_t>(rvk::ball::kTableBytes) + 1;  // +1: detect longer files
   std::unique_ptr<uint8_t[]> buf(new (std::nothrow) uint8_t[cap]);
   if (!buf) return rvk::fail(RVK_ERR_OUT_OF_MEMORY, "cannot allocate %zu bytes", cap);

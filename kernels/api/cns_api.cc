@@ -49,9 +49,9 @@ int32_t check_frame(const uint8_t* src, int64_t src_stride, int32_t width, int32
 }
 
 // Output rows [y0, y1), pixels [x0, x1) (already clipped to the frame): borders and interior.
-void cns_region(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
-                int32_t y0, int32_t y1, int32_t x0, int32_t x1, CnsRowsFn rows,
-                const CnsRowParams& rp, uint8_t* dst, int64_t dst_stride) {
+void cns_region(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height, int32_t y0,
+                int32_t y1, int32_t x0, int32_t x1, CnsRowsFn rows, const CnsRowParams& rp,
+                uint8_t* dst, int64_t dst_stride) {
   const size_t span = 2 * static_cast<size_t>(x1 - x0);
   // interior rows: [iy0, iy1); the rest are border rows
   const int32_t iy0 = width < 3 ? y1 : (y0 > 1 ? y0 : 1);
@@ -97,21 +97,26 @@ RVK_API int32_t rvk_cns_rois(const uint8_t* src, int64_t src_stride, int32_t wid
   using namespace rvk;
   detail_begin("rvk_cns_rois");
   if (!src || !dst || (!rects && rect_count > 0))
-    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !dst ? "dst" : "rects (with rect_count > 0)");
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL",
+                !src   ? "src"
+                : !dst ? "dst"
+                       : "rects (with rect_count > 0)");
   if (rect_count < 0) return fail(RVK_ERR_BAD_SIZE, "rect_count = %d, allowed >= 0", rect_count);
   CnsRowParams rp;
   int32_t st = check_frame(src, src_stride, width, height, params, dst, dst_stride, &rp);
   if (st != RVK_OK) return st;
   for (int32_t i = 0; i < rect_count; ++i)
     if (rects[i].width < 0 || rects[i].height < 0)
-      return fail(RVK_ERR_BAD_PARAM, "rects[%d] = {x %d, y %d, width %d, height %d}: width and height allowed >= 0",
-                  i, rects[i].x, rects[i].y, rects[i].width, rects[i].height);
+      return fail(RVK_ERR_BAD_PARAM,
+                  "rects[%d] = {x %d, y %d, width %d, height %d}: width and height allowed >= 0", i,
+                  rects[i].x, rects[i].y, rects[i].width, rects[i].height);
   if (rect_count > 0) {
     const PlaneRef planes[2] = {{rects, 0, rect_count, 1, static_cast<int32_t>(sizeof(rvk_rect))},
                                 {dst, dst_stride, width, height, 2}};
     static const char* const roi_names[2] = {"rects", "dst"};
     if (plane_span(planes[0]) < 0)
-      return fail(RVK_ERR_SIZE_OVERFLOW, "rects: %d rectangles run past the end of the address space", rect_count);
+      return fail(RVK_ERR_SIZE_OVERFLOW,
+                  "rects: %d rectangles run past the end of the address space", rect_count);
     if ((st = check_no_overlap_named(planes, roi_names, 2)) != RVK_OK) return st;
   }
   const CnsRowsFn rows = cns_table().select();

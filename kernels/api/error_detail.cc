@@ -56,7 +56,8 @@ int32_t check_planes_named(const PlaneRef* planes, const char* const* names, int
     return fail(st, "every output (%s) is NULL: give at least one", list);
   }
   for (int i = 0; i < n; ++i)
-    if (planes[i].data && check_plane_layout(planes[i]) != RVK_OK) return check_plane_named(planes[i], names[i]);
+    if (planes[i].data && check_plane_layout(planes[i]) != RVK_OK)
+      return check_plane_named(planes[i], names[i]);
   return fail(st, "bad plane");
 }
 
@@ -75,15 +76,17 @@ int32_t check_no_overlap_named(const PlaneRef* planes, const char* const* names,
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (planes[i].data && planes[j].data && planes_overlap(planes[i], planes[j]))
-        return fail(RVK_ERR_OVERLAP, "%s (%p, %lld bytes) and %s (%p, %lld bytes) overlap", names[i],
-                    planes[i].data, static_cast<long long>(plane_span(planes[i])), names[j], planes[j].data,
-                    static_cast<long long>(plane_span(planes[j])));
+        return fail(RVK_ERR_OVERLAP, "%s (%p, %lld bytes) and %s (%p, %lld bytes) overlap",
+                    names[i], planes[i].data, static_cast<long long>(plane_span(planes[i])),
+                    names[j], planes[j].data, static_cast<long long>(plane_span(planes[j])));
   return RVK_OK;
 }
 
-int32_t fail_struct_size(int32_t st, const char* arg, uint32_t size, unsigned long max, unsigned long align) {
-  return fail(st, "%s->struct_size = %u, allowed 4 or a multiple of %lu up to %lu (sizeof in this library)",
-              arg, size, align, max);
+int32_t fail_struct_size(int32_t st, const char* arg, uint32_t size, unsigned long max,
+                         unsigned long align) {
+  return fail(
+      st, "%s->struct_size = %u, allowed 4 or a multiple of %lu up to %lu (sizeof in this library)",
+      arg, size, align, max);
 }
 
 int32_t check_size_named(int32_t width, int32_t height) {
@@ -93,12 +96,14 @@ int32_t check_size_named(int32_t width, int32_t height) {
 
 int32_t check_even_width(int32_t width) {
   if (!(width & 1)) return RVK_OK;
-  return fail(RVK_ERR_ODD_WIDTH, "width = %d is odd, allowed: even widths >= 2 (4:2:2 pixel pairs)", width);
+  return fail(RVK_ERR_ODD_WIDTH, "width = %d is odd, allowed: even widths >= 2 (4:2:2 pixel pairs)",
+              width);
 }
 
 int32_t check_format_named(int32_t format) {
   if (format == RVK_FORMAT_YUYV || format == RVK_FORMAT_UYVY) return RVK_OK;
-  return fail(RVK_ERR_BAD_FORMAT, "format = %d, allowed RVK_FORMAT_YUYV (%d) or RVK_FORMAT_UYVY (%d)", format,
+  return fail(RVK_ERR_BAD_FORMAT,
+              "format = %d, allowed RVK_FORMAT_YUYV (%d) or RVK_FORMAT_UYVY (%d)", format,
               RVK_FORMAT_YUYV, RVK_FORMAT_UYVY);
 }
 

@@ -34,14 +34,17 @@ int32_t check_plane_named(const PlaneRef& plane, const char* name);
 // check_no_overlap() with a detail naming the two planes that overlap.
 int32_t check_no_overlap_named(const PlaneRef* planes, const char* const* names, int n);
 
-int32_t fail_struct_size(int32_t st, const char* arg, uint32_t size, unsigned long max, unsigned long align);
+int32_t fail_struct_size(int32_t st, const char* arg, uint32_t size, unsigned long max,
+                         unsigned long align);
 
 // read_params() with a detail naming the struct argument and its struct_size.
 template <class T>
 int32_t read_params_named(const T* user, T* out, const char* arg) {
   const int32_t st = read_params(user, out);
-  if (st != RVK_OK) return fail_struct_size(st, arg, user ? *static_cast<const uint32_t*>(static_cast<const void*>(user)) : 0u,
-                                            sizeof(T), alignof(T));
+  if (st != RVK_OK)
+    return fail_struct_size(
+        st, arg, user ? *static_cast<const uint32_t*>(static_cast<const void*>(user)) : 0u,
+        sizeof(T), alignof(T));
   return st;
 }
 
@@ -52,8 +55,9 @@ int32_t write_defaults_named(const char* function, const T& full, T* user, const
   detail_begin(function);
   if (!user) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", arg);
   const int32_t st = write_struct(full, user);
-  if (st != RVK_OK) return fail_struct_size(st, arg, *static_cast<const uint32_t*>(static_cast<const void*>(user)),
-                                            sizeof(T), alignof(T));
+  if (st != RVK_OK)
+    return fail_struct_size(st, arg, *static_cast<const uint32_t*>(static_cast<const void*>(user)),
+                            sizeof(T), alignof(T));
   return st;
 }
 

@@ -26,7 +26,8 @@ std::string temp_name(const std::string& dir, unsigned attempt) {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   uint64_t mix = static_cast<uint64_t>(ts.tv_nsec) ^ (static_cast<uint64_t>(ts.tv_sec) << 30) ^
-                 (reinterpret_cast<uintptr_t>(&ts) << 7) ^ (uint64_t{attempt} * 0x9E3779B97F4A7C15ull);
+                 (reinterpret_cast<uintptr_t>(&ts) << 7) ^
+                 (uint64_t{attempt} * 0x9E3779B97F4A7C15ull);
   mix ^= mix >> 31;
   mix *= 0xBF58476D1CE4E5B9ull;
   mix ^= mix >> 29;
@@ -63,7 +64,8 @@ int32_t write_file_atomic(const char* path, const uint8_t* data, size_t n) {
     for (unsigned attempt = 0; attempt < 100 && fd < 0; ++attempt) {
       tmp = temp_name(dir, attempt);
       fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-      if (fd < 0 && errno != EEXIST && errno != EINTR) return fail_io("create a temporary beside", path, errno);
+      if (fd < 0 && errno != EEXIST && errno != EINTR)
+        return fail_io("create a temporary beside", path, errno);
     }
   } catch (const std::bad_alloc&) {
     if (fd >= 0) {

@@ -22,8 +22,8 @@ const IsaTable<HclApplyRowFn>& hcl_apply_table() {
   return table;
 }
 const IsaTable<HclPlanesRowFn>& hcl_planes_table() {
-  static const IsaTable<HclPlanesRowFn> table = {portable::hcl_planes_row, nullptr, nullptr, nullptr,
-                                                 nullptr};
+  static const IsaTable<HclPlanesRowFn> table = {portable::hcl_planes_row, nullptr, nullptr,
+                                                 nullptr, nullptr};
   return table;
 }
 uint32_t hcl_build_isa_paths() { return hcl_build_table().paths(); }
@@ -48,7 +48,8 @@ int64_t hcl_classes_span(const rvk_hcl_classes* user) {
 // table format's load maps their statuses to RVK_ERR_CORRUPT_DATA itself).
 int32_t hcl_check_bits_named(int32_t by, int32_t bu, int32_t bv, int64_t* cells) {
   const int32_t st = hcl_check_bits(by, bu, bv, cells);
-  return fail_if(st, "bits_y = %d, bits_u = %d, bits_v = %d, allowed 1 ... 8 each and a sum <= 24", by, bu, bv);
+  return fail_if(st, "bits_y = %d, bits_u = %d, bits_v = %d, allowed 1 ... 8 each and a sum <= 24",
+                 by, bu, bv);
 }
 
 int32_t hcl_read_classes(const rvk_hcl_classes* user, rvk_hcl_classes* out);
@@ -59,17 +60,21 @@ int32_t hcl_read_classes_named(const rvk_hcl_classes* user, rvk_hcl_classes* out
   uint32_t size = 0;
   int32_t count = 0;
   std::memcpy(&size, user, sizeof size);
-  std::memcpy(&count, reinterpret_cast<const char*>(user) + offsetof(rvk_hcl_classes, count), sizeof count);
+  std::memcpy(&count, reinterpret_cast<const char*>(user) + offsetof(rvk_hcl_classes, count),
+              sizeof count);
   if (st == RVK_ERR_BAD_STRUCT_SIZE)
-    return fail(st, "classes->struct_size = %u for count = %d, allowed a multiple of 4 from 8 + count * %u up to %u",
+    return fail(st,
+                "classes->struct_size = %u for count = %d, allowed a multiple of 4 from 8 + count "
+                "* %u up to %u",
                 size, count, static_cast<unsigned>(sizeof(rvk_hcl_class)),
                 static_cast<unsigned>(sizeof(rvk_hcl_classes)));
   if (!in_range(count, 0, RVK_HCL_MAX_CLASSES))
     return fail(st, "classes->count = %d, allowed 0 ... %d", count, RVK_HCL_MAX_CLASSES);
   for (int32_t k = 0; k < count; ++k) {
     rvk_hcl_class c;
-    std::memcpy(&c, reinterpret_cast<const char*>(user) + offsetof(rvk_hcl_classes, classes) + k * sizeof c,
-                sizeof c);
+    std::memcpy(
+        &c, reinterpret_cast<const char*>(user) + offsetof(rvk_hcl_classes, classes) + k * sizeof c,
+        sizeof c);
     rvk_hcl_classes one;
     std::memset(&one, 0, sizeof one);
     one.struct_size = sizeof one;
@@ -78,7 +83,8 @@ int32_t hcl_read_classes_named(const rvk_hcl_classes* user, rvk_hcl_classes* out
     rvk_hcl_classes scratch;
     if (hcl_read_classes(&one, &scratch) != RVK_OK)
       return fail(st,
-                  "classes->classes[%d] = {id %d, h %d ... %d, c %d ... %d, l %d ... %d}, allowed id 1 ... 15, "
+                  "classes->classes[%d] = {id %d, h %d ... %d, c %d ... %d, l %d ... %d}, allowed "
+                  "id 1 ... 15, "
                   "h 0 ... 255 (wrapping), c and l 0 ... 255 with min <= max",
                   k, c.id, c.h_min, c.h_max, c.c_min, c.c_max, c.l_min, c.l_max);
   }
@@ -157,8 +163,8 @@ namespace {
 
 // Runs slabs [first, last) of a build on the calling thread (with its own float environment:
 // MXCSR is per thread).
-void build_slabs(HclBuildSlabFn fn, const HclBuildCtx* ctx, int32_t by, int32_t first,
-                 int32_t last, uint8_t* table) {
+void build_slabs(HclBuildSlabFn fn, const HclBuildCtx* ctx, int32_t by, int32_t first, int32_t last,
+                 uint8_t* table) {
   ScopedDefaultFloatEnv fenv;
   for (int32_t yi = first; yi < last; ++yi)
     fn(*ctx, hcl_math::cell_centre(yi, by), table + static_cast<int64_t>(yi) * ctx->uv_cells);
@@ -223,8 +229,10 @@ RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes) {
   std::memcpy(&size, classes, sizeof size);
   if (size % 4 != 0 || size < kHclDefaultsSize || size > sizeof(rvk_hcl_classes))
     return fail(RVK_ERR_BAD_STRUCT_SIZE,
-                "classes->struct_size = %u, allowed a multiple of 4 from %u (the %d default classes) up to %u", size,
-                kHclDefaultsSize, kHclDefaultCount, static_cast<unsigned>(sizeof(rvk_hcl_classes)));
+                "classes->struct_size = %u, allowed a multiple of 4 from %u (the %d default "
+                "classes) up to %u",
+                size, kHclDefaultsSize, kHclDefaultCount,
+                static_cast<unsigned>(sizeof(rvk_hcl_classes)));
   rvk_hcl_classes full;
   hcl_default_classes(&full);
   std::memcpy(reinterpret_cast<char*>(classes) + sizeof(uint32_t),
@@ -232,8 +240,7 @@ RVK_API int32_t rvk_hcl_classes_default(rvk_hcl_classes* classes) {
   return RVK_OK;
 }
 
-RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_v,
-                                   int64_t* bytes) {
+RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_v, int64_t* bytes) {
   rvk::detail_begin("rvk_hcl_table_size");
   if (!bytes) return rvk::fail(RVK_ERR_NULL_POINTER, "bytes is NULL");
   int64_t cells = 0;
@@ -243,9 +250,9 @@ RVK_API int32_t rvk_hcl_table_size(int32_t bits_y, int32_t bits_u, int32_t bits_
   return RVK_OK;
 }
 
-RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits_y,
-                                    int32_t bits_u, int32_t bits_v, int32_t threads,
-                                    uint8_t* table, int64_t table_bytes) {
+RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits_y, int32_t bits_u,
+                                    int32_t bits_v, int32_t threads, uint8_t* table,
+                                    int64_t table_bytes) {
   using namespace rvk;
   detail_begin("rvk_hcl_table_build");
   if (!table) return fail(RVK_ERR_NULL_POINTER, "table is NULL");
@@ -253,11 +260,13 @@ RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits
   int32_t st = hcl_check_bits_named(bits_y, bits_u, bits_v, &cells);
   if (st != RVK_OK) return st;
   if (table_bytes < cells)
-    return fail(RVK_ERR_BUFFER_TOO_SMALL, "table_bytes = %lld, allowed >= 2^(bits_y + bits_u + bits_v) = %lld",
+    return fail(RVK_ERR_BUFFER_TOO_SMALL,
+                "table_bytes = %lld, allowed >= 2^(bits_y + bits_u + bits_v) = %lld",
                 static_cast<long long>(table_bytes), static_cast<long long>(cells));
   rvk_hcl_classes cs;
   if ((st = hcl_read_classes_named(classes, &cs)) != RVK_OK) return st;
-  if (!in_range(threads, 0, 64)) return fail(RVK_ERR_BAD_PARAM, "threads = %d, allowed 0 (all cores) ... 64", threads);
+  if (!in_range(threads, 0, 64))
+    return fail(RVK_ERR_BAD_PARAM, "threads = %d, allowed 0 (all cores) ... 64", threads);
   if (hcl_ranges_overlap(classes, hcl_classes_span(classes), table, cells))
     return fail(RVK_ERR_OVERLAP, "table overlaps classes");
   try {
@@ -269,14 +278,15 @@ RVK_API int32_t rvk_hcl_table_build(const rvk_hcl_classes* classes, int32_t bits
   }
 }
 
-RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t width,
-                              int32_t height, int32_t format, const uint8_t* table,
-                              int64_t table_bytes, int32_t bits_y, int32_t bits_u, int32_t bits_v,
-                              uint8_t* dst, int64_t dst_stride) {
+RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
+                              int32_t format, const uint8_t* table, int64_t table_bytes,
+                              int32_t bits_y, int32_t bits_u, int32_t bits_v, uint8_t* dst,
+                              int64_t dst_stride) {
   using namespace rvk;
   static const char* const names[2] = {"src", "dst"};
   detail_begin("rvk_hcl_apply");
-  if (!src || !table || !dst) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !table ? "table" : "dst");
+  if (!src || !table || !dst)
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !src ? "src" : !table ? "table" : "dst");
   int32_t st = check_size_named(width, height);
   if (st != RVK_OK || (st = check_even_width(width)) != RVK_OK) return st;
   const PlaneRef planes[2] = {{src, src_stride, width, height, 2},
@@ -286,12 +296,14 @@ RVK_API int32_t rvk_hcl_apply(const uint8_t* src, int64_t src_stride, int32_t wi
   int64_t cells = 0;
   if ((st = hcl_check_bits_named(bits_y, bits_u, bits_v, &cells)) != RVK_OK) return st;
   if (table_bytes < cells)
-    return fail(RVK_ERR_BUFFER_TOO_SMALL, "table_bytes = %lld, allowed >= 2^(bits_y + bits_u + bits_v) = %lld",
+    return fail(RVK_ERR_BUFFER_TOO_SMALL,
+                "table_bytes = %lld, allowed >= 2^(bits_y + bits_u + bits_v) = %lld",
                 static_cast<long long>(table_bytes), static_cast<long long>(cells));
   if ((st = check_no_overlap_named(planes, names, 2)) != RVK_OK) return st;
   const PlaneRef tab{table, cells, static_cast<int32_t>(cells), 1, 1};
-  if (plane_span(tab) < 0) return fail(RVK_ERR_SIZE_OVERFLOW, "table: %lld bytes do not fit the address space",
-                                       static_cast<long long>(cells));
+  if (plane_span(tab) < 0)
+    return fail(RVK_ERR_SIZE_OVERFLOW, "table: %lld bytes do not fit the address space",
+                static_cast<long long>(cells));
   if (planes_overlap(tab, planes[1])) return fail(RVK_ERR_OVERLAP, "dst overlaps table");
 
   const HclApplyParams p{format, bits_y, bits_u, bits_v, table};
@@ -311,7 +323,8 @@ RVK_API int32_t rvk_hcl_planes(const uint8_t* src, int64_t src_stride, int32_t w
   static const char* const names[4] = {"src", "h", "c", "l"};
   detail_begin("rvk_hcl_planes");
   if (!src) return fail(RVK_ERR_NULL_POINTER, "src is NULL");
-  if (!h && !c && !l) return fail(RVK_ERR_NO_OUTPUT, "every output (h, c, l) is NULL: give at least one");
+  if (!h && !c && !l)
+    return fail(RVK_ERR_NO_OUTPUT, "every output (h, c, l) is NULL: give at least one");
   int32_t st = check_size_named(width, height);
   if (st != RVK_OK || (st = check_even_width(width)) != RVK_OK) return st;
   if ((st = check_planes_named(planes, names, 4)) != RVK_OK) return st;

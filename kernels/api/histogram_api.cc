@@ -54,18 +54,21 @@ int32_t check_region(const uint8_t* src, int64_t stride, int32_t width, int32_t 
   if (rect) {
     const int64_t x = rect->x, y = rect->y, w = rect->width, h = rect->height;
     if (x < 0 || y < 0 || w < 0 || h < 0 || x + w > width || y + h > height)
-      return fail(RVK_ERR_BAD_PARAM,
-                  "rect = {x %lld, y %lld, width %lld, height %lld}, allowed: inside the %dx%d plane, "
-                  "x, y, width, height >= 0 (not clipped)",
-                  static_cast<long long>(x), static_cast<long long>(y), static_cast<long long>(w),
-                  static_cast<long long>(h), width, height);
+      return fail(
+          RVK_ERR_BAD_PARAM,
+          "rect = {x %lld, y %lld, width %lld, height %lld}, allowed: inside the %dx%d plane, "
+          "x, y, width, height >= 0 (not clipped)",
+          static_cast<long long>(x), static_cast<long long>(y), static_cast<long long>(w),
+          static_cast<long long>(h), width, height);
     r.data = src + y * stride + x;
     r.width = rect->width;
     r.height = rect->height;
   }
   if (static_cast<uint64_t>(r.width) * static_cast<uint64_t>(r.height) > UINT32_MAX)
-    return fail(RVK_ERR_SIZE_OVERFLOW, "%dx%d = %llu pixels, allowed <= 2^32 - 1 (the counts are uint32)", r.width,
-                r.height, static_cast<unsigned long long>(r.width) * static_cast<unsigned long long>(r.height));
+    return fail(
+        RVK_ERR_SIZE_OVERFLOW, "%dx%d = %llu pixels, allowed <= 2^32 - 1 (the counts are uint32)",
+        r.width, r.height,
+        static_cast<unsigned long long>(r.width) * static_cast<unsigned long long>(r.height));
   *out = r;
   return RVK_OK;
 }
@@ -74,7 +77,8 @@ int32_t check_region(const uint8_t* src, int64_t stride, int32_t width, int32_t 
 int32_t result_size(const rvk_otsu_result* out, uint32_t* size) {
   std::memcpy(size, out, sizeof *size);
   if (*size < 4 || *size > sizeof(rvk_otsu_result) || *size % 4 != 0)
-    return fail(RVK_ERR_BAD_STRUCT_SIZE, "result->struct_size = %u, allowed a multiple of 4 in 4 ... %u", *size,
+    return fail(RVK_ERR_BAD_STRUCT_SIZE,
+                "result->struct_size = %u, allowed a multiple of 4 in 4 ... %u", *size,
                 static_cast<unsigned>(sizeof(rvk_otsu_result)));
   return RVK_OK;
 }
@@ -113,11 +117,13 @@ int32_t check_out_and_scratch(const PlaneRef& plane, const void* out, uint32_t o
   if (planes_overlap(plane, PlaneRef{out, out_bytes, static_cast<int32_t>(out_bytes), 1, 1}))
     return fail(RVK_ERR_OVERLAP, "the output (hist or result) overlaps src");
   if (scratch_bytes < kPairScratchBytes)
-    return fail(RVK_ERR_BUFFER_TOO_SMALL, "scratch_bytes = %lld, allowed >= rvk_histogram_scratch_bytes() = %lld",
+    return fail(RVK_ERR_BUFFER_TOO_SMALL,
+                "scratch_bytes = %lld, allowed >= rvk_histogram_scratch_bytes() = %lld",
                 static_cast<long long>(scratch_bytes), static_cast<long long>(kPairScratchBytes));
   const PlaneRef s{scratch, kPairScratchBytes, static_cast<int32_t>(kPairScratchBytes), 1, 1};
   if (planes_overlap(plane, s) || ranges_overlap(scratch, kPairScratchBytes, out, out_bytes))
-    return fail(RVK_ERR_OVERLAP, "scratch overlaps %s", planes_overlap(plane, s) ? "src" : "the output");
+    return fail(RVK_ERR_OVERLAP, "scratch overlaps %s",
+                planes_overlap(plane, s) ? "src" : "the output");
   return RVK_OK;
 }
 
@@ -126,8 +132,7 @@ int32_t check_out_and_scratch(const PlaneRef& plane, const void* out, uint32_t o
 void histogram_with_scratch(const Region& r, void* scratch, uint32_t hist[256]) {
   if (static_cast<int64_t>(r.width) * r.height < kPairMinPixels)
     histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
-  else
-    histogram_region_pairs(r.data, r.stride, r.width, r.height, scratch, hist);
+  else histogram_region_pairs(r.data, r.stride, r.width, r.height, scratch, hist);
 }
 
 }  // namespace
@@ -135,16 +140,15 @@ void histogram_with_scratch(const Region& r, void* scratch, uint32_t hist[256]) 
 
 extern "C" {
 
-RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t width,
-                              int32_t height, const rvk_rect* rect, uint32_t hist[256]) {
+RVK_API int32_t rvk_histogram(const uint8_t* src, int64_t src_stride, int32_t width, int32_t height,
+                              const rvk_rect* rect, uint32_t hist[256]) {
   using namespace rvk;
   detail_begin("rvk_histogram");
   if (!src || !hist) return fail(RVK_ERR_NULL_POINTER, "%s is NULL", src ? "hist" : "src");
   Region r;
   const int32_t st = check_region(src, src_stride, width, height, rect, &r);
   if (st != RVK_OK) return st;
-  if (planes_overlap(PlaneRef{src, src_stride, width, height, 1},
-                     PlaneRef{hist, 1024, 1024, 1, 1}))
+  if (planes_overlap(PlaneRef{src, src_stride, width, height, 1}, PlaneRef{hist, 1024, 1024, 1, 1}))
     return fail(RVK_ERR_OVERLAP, "hist overlaps src");
   histogram_region(histogram_table().select(), r.data, r.stride, r.width, r.height, hist);
   return RVK_OK;
@@ -163,7 +167,8 @@ RVK_API int32_t rvk_otsu_histogram(const uint32_t hist[256], rvk_otsu_result* re
   uint32_t size;
   int32_t st = result_size(result, &size);
   if (st != RVK_OK) return st;
-  if (ranges_overlap(hist, 1024, result, size)) return fail(RVK_ERR_OVERLAP, "result overlaps hist");
+  if (ranges_overlap(hist, 1024, result, size))
+    return fail(RVK_ERR_OVERLAP, "result overlaps hist");
   write_result(otsu_from_histogram(hist), result, size);
   return RVK_OK;
 }
@@ -191,9 +196,8 @@ RVK_API int32_t rvk_otsu_plane(const uint8_t* src, int64_t src_stride, int32_t w
 RVK_API int64_t rvk_histogram_scratch_bytes(void) { return rvk::kPairScratchBytes; }
 
 RVK_API int32_t rvk_histogram_with_scratch(const uint8_t* src, int64_t src_stride, int32_t width,
-                                           int32_t height, const rvk_rect* rect,
-                                           uint32_t hist[256], void* scratch,
-                                           int64_t scratch_bytes) {
+                                           int32_t height, const rvk_rect* rect, uint32_t hist[256],
+                                           void* scratch, int64_t scratch_bytes) {
   using namespace rvk;
   detail_begin("rvk_histogram_with_scratch");
   if (!src || !hist || !scratch)
@@ -236,7 +240,8 @@ RVK_API int32_t rvk_otsu_samples(const uint8_t* samples, int32_t count, rvk_otsu
   detail_begin("rvk_otsu_samples");
   ScopedDefaultFloatEnv fenv;
   if (!result || (!samples && count != 0))
-    return fail(RVK_ERR_NULL_POINTER, "%s is NULL", !result ? "result" : "samples (with count > 0)");
+    return fail(RVK_ERR_NULL_POINTER, "%s is NULL",
+                !result ? "result" : "samples (with count > 0)");
   if (count < 0) return fail(RVK_ERR_BAD_SIZE, "count = %d, allowed >= 0", count);
   uint32_t size;
   const int32_t st = result_size(result, &size);

@@ -39,7 +39,8 @@ static_assert(sizeof(kKernelPaths) / sizeof(kKernelPaths[0]) == RVK_KERNEL_BALL_
 // The paths of `kernel`, or 0 (after recording the error detail) for an unknown kernel.
 uint32_t kernel_paths(int32_t kernel) {
   if (kernel < RVK_KERNEL_SPLIT || kernel > RVK_KERNEL_BALL_FIT) {
-    fail(RVK_ERR_BAD_PARAM, "kernel = %d, allowed RVK_KERNEL_SPLIT (%d) ... RVK_KERNEL_BALL_FIT (%d)", kernel,
+    fail(RVK_ERR_BAD_PARAM,
+         "kernel = %d, allowed RVK_KERNEL_SPLIT (%d) ... RVK_KERNEL_BALL_FIT (%d)", kernel,
          RVK_KERNEL_SPLIT, RVK_KERNEL_BALL_FIT);
     return 0;
   }

@@ -30,7 +30,8 @@ rvk_split_params split_defaults() {
 extern "C" {
 
 RVK_API int32_t rvk_split_params_default(rvk_split_params* params) {
-  return rvk::write_defaults_named("rvk_split_params_default", rvk::split_defaults(), params, "params");
+  return rvk::write_defaults_named("rvk_split_params_default", rvk::split_defaults(), params,
+                                   "params");
 }
 
 RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t width,
@@ -48,7 +49,8 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
   detail_begin("rvk_yuv422_split");
   if (!src) return fail(RVK_ERR_NULL_POINTER, "src is NULL");
   if (!gray && !cls && !saturation && !hue)
-    return fail(RVK_ERR_NO_OUTPUT, "every output (gray, cls, saturation, hue) is NULL: give at least one");
+    return fail(RVK_ERR_NO_OUTPUT,
+                "every output (gray, cls, saturation, hue) is NULL: give at least one");
   int32_t st = check_size_named(width, height);
   if (st != RVK_OK) return st;
   if ((st = check_even_width(width)) != RVK_OK) return st;
@@ -60,11 +62,14 @@ RVK_API int32_t rvk_yuv422_split(const uint8_t* src, int64_t src_stride, int32_t
     return fail(RVK_ERR_BAD_PARAM, "params->max_non_color_saturation = %d, allowed 0 ... 256",
                 p.max_non_color_saturation);
   if (!in_range(p.black_white_delimiter, 0, 256))
-    return fail(RVK_ERR_BAD_PARAM, "params->black_white_delimiter = %d, allowed 0 ... 256", p.black_white_delimiter);
+    return fail(RVK_ERR_BAD_PARAM, "params->black_white_delimiter = %d, allowed 0 ... 256",
+                p.black_white_delimiter);
   if (!in_range(p.field_hue_min, 0, 255))
-    return fail(RVK_ERR_BAD_PARAM, "params->field_hue_min = %d, allowed 0 ... 255", p.field_hue_min);
+    return fail(RVK_ERR_BAD_PARAM, "params->field_hue_min = %d, allowed 0 ... 255",
+                p.field_hue_min);
   if (!in_range(p.field_hue_max, 0, 255))
-    return fail(RVK_ERR_BAD_PARAM, "params->field_hue_max = %d, allowed 0 ... 255", p.field_hue_max);
+    return fail(RVK_ERR_BAD_PARAM, "params->field_hue_max = %d, allowed 0 ... 255",
+                p.field_hue_max);
   if ((st = check_no_overlap_named(planes, names, 5)) != RVK_OK) return st;
 
   const SplitRowParams rp{format, p.max_non_color_saturation, p.black_white_delimiter,

@@ -51,7 +51,8 @@ inline int32_t check_plane_layout(const PlaneRef& p) {
 
 // True if the byte ranges of two planes intersect (conservatively: by their spans).
 inline bool planes_overlap(const PlaneRef& a, const PlaneRef& b) {
-  const uintptr_t a0 = reinterpret_cast<uintptr_t>(a.data), b0 = reinterpret_cast<uintptr_t>(b.data);
+  const uintptr_t a0 = reinterpret_cast<uintptr_t>(a.data),
+                  b0 = reinterpret_cast<uintptr_t>(b.data);
   const uintptr_t a1 = a0 + static_cast<uintptr_t>(plane_span(a));
   const uintptr_t b1 = b0 + static_cast<uintptr_t>(plane_span(b));
   return a0 < b1 && b0 < a1;

@@ -7,8 +7,8 @@
 
 namespace rvk::avx2 {
 
-void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
-              int32_t n, int32_t m, uint32_t* R) {
+void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy, int32_t n,
+              int32_t m, uint32_t* R) {
   fit_kernel::fit_rows_kernel<Simd>(cns, pts, K, cx, cy, n, m, R);
 }
 

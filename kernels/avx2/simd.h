@@ -32,7 +32,9 @@ struct Core {
   static inline F set1_f32(float x) { return _mm256_set1_ps(x); }
   static inline V unpacklo_u64(V a, V b) { return _mm256_unpacklo_epi64(a, b); }  // per lane
   static inline F cvt_i32_f32(V x) { return _mm256_cvtepi32_ps(x); }
-  static inline V cvtt_f32_i32(F x) { return _mm256_cvttps_epi32(x); }  // NaN, out of range: INT32_MIN
+  static inline V cvtt_f32_i32(F x) {
+    return _mm256_cvttps_epi32(x);
+  }  // NaN, out of range: INT32_MIN
   static inline F mul_f32(F a, F b) { return _mm256_mul_ps(a, b); }
   static inline F add_f32(F a, F b) { return _mm256_add_ps(a, b); }
   static inline F min_f32(F a, F b) { return _mm256_min_ps(a, b); }
@@ -48,14 +50,14 @@ struct Core {
   static inline V sub16(V a, V b) { return _mm256_sub_epi16(a, b); }
   static inline V sub8(V a, V b) { return _mm256_sub_epi8(a, b); }
   static inline V subs_u8(V a, V b) { return _mm256_subs_epu8(a, b); }  // unsigned saturating
-  static inline V max16(V a, V b) { return _mm256_max_epi16(a, b); }  // signed
-  static inline V min16(V a, V b) { return _mm256_min_epi16(a, b); }  // signed
+  static inline V max16(V a, V b) { return _mm256_max_epi16(a, b); }    // signed
+  static inline V min16(V a, V b) { return _mm256_min_epi16(a, b); }    // signed
   static inline V avg_u16(V a, V b) { return _mm256_avg_epu16(a, b); }  // (a + b + 1) >> 1
   static inline V mullo16(V a, V b) { return _mm256_mullo_epi16(a, b); }
-  static inline V madd16(V a, V b) { return _mm256_madd_epi16(a, b); }  // vpmaddwd
+  static inline V madd16(V a, V b) { return _mm256_madd_epi16(a, b); }          // vpmaddwd
   static inline V unpacklo16(V a, V b) { return _mm256_unpacklo_epi16(a, b); }  // in-lane
   static inline V unpackhi16(V a, V b) { return _mm256_unpackhi_epi16(a, b); }  // in-lane
-  static inline V packs32(V a, V b) { return _mm256_packs_epi32(a, b); }  // undoes zext_lo/hi16
+  static inline V packs32(V a, V b) { return _mm256_packs_epi32(a, b); }    // undoes zext_lo/hi16
   static inline V packus16(V a, V b) { return _mm256_packus_epi16(a, b); }  // in-lane
   static inline V shuffle8(V x, V s) { return _mm256_shuffle_epi8(x, s); }  // vpshufb, in-lane
   static inline V loada(const void* p) { return _mm256_load_si256(static_cast<const V*>(p)); }
@@ -316,7 +318,8 @@ struct Simd : Core {
   // bits would stall store forwarding): the normal pair (nx, ny) as signed bytes, and
   // 128 (nx + ny) as int16, broadcast.
   static FitPt fit_point(int nx, int ny) {
-    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t pair =
+        static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
     const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
     return {_mm256_set1_epi32(static_cast<int32_t>(pair | (pair << 16))),
             _mm256_set1_epi32(static_cast<int32_t>(corr | (corr << 16)))};
@@ -331,7 +334,8 @@ struct Simd : Core {
   static FitSq fit_sq_add(FitSq a, FitSq b) { return _mm256_add_epi16(a, b); }
   // The 16 unsigned 16-bit sums as uint32, in order.
   static void fit_store_widened(uint32_t* out, FitSq s) {
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_cvtepu16_epi32(_mm256_castsi256_si128(s)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
+                        _mm256_cvtepu16_epi32(_mm256_castsi256_si128(s)));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 8),
                         _mm256_cvtepu16_epi32(_mm256_extracti128_si256(s, 1)));
   }

@@ -7,7 +7,9 @@
 
 namespace rvk::avx512 {
 
-void hcl_build_slab(const HclBuildCtx& c, int32_t y, uint8_t* o) { hcl_build_slab_t<Simd>(c, y, o); }
+void hcl_build_slab(const HclBuildCtx& c, int32_t y, uint8_t* o) {
+  hcl_build_slab_t<Simd>(c, y, o);
+}
 
 void hcl_apply_row(const uint8_t* src, int32_t width, const HclApplyParams& p, uint8_t* dst) {
   hcl_apply_row_t<Simd>(src, width, p, dst);

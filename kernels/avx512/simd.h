@@ -33,7 +33,9 @@ struct Core {
   static inline F set1_f32(float x) { return _mm512_set1_ps(x); }
   static inline V unpacklo_u64(V a, V b) { return _mm512_unpacklo_epi64(a, b); }  // per lane
   static inline F cvt_i32_f32(V x) { return _mm512_cvtepi32_ps(x); }
-  static inline V cvtt_f32_i32(F x) { return _mm512_cvttps_epi32(x); }  // NaN, out of range: INT32_MIN
+  static inline V cvtt_f32_i32(F x) {
+    return _mm512_cvttps_epi32(x);
+  }  // NaN, out of range: INT32_MIN
   static inline F mul_f32(F a, F b) { return _mm512_mul_ps(a, b); }
   static inline F add_f32(F a, F b) { return _mm512_add_ps(a, b); }
   static inline F min_f32(F a, F b) { return _mm512_min_ps(a, b); }
@@ -49,14 +51,14 @@ struct Core {
   static inline V sub16(V a, V b) { return _mm512_sub_epi16(a, b); }
   static inline V sub8(V a, V b) { return _mm512_sub_epi8(a, b); }
   static inline V subs_u8(V a, V b) { return _mm512_subs_epu8(a, b); }  // unsigned saturating
-  static inline V max16(V a, V b) { return _mm512_max_epi16(a, b); }  // signed
-  static inline V min16(V a, V b) { return _mm512_min_epi16(a, b); }  // signed
+  static inline V max16(V a, V b) { return _mm512_max_epi16(a, b); }    // signed
+  static inline V min16(V a, V b) { return _mm512_min_epi16(a, b); }    // signed
   static inline V avg_u16(V a, V b) { return _mm512_avg_epu16(a, b); }  // (a + b + 1) >> 1
   static inline V mullo16(V a, V b) { return _mm512_mullo_epi16(a, b); }
-  static inline V madd16(V a, V b) { return _mm512_madd_epi16(a, b); }  // vpmaddwd
+  static inline V madd16(V a, V b) { return _mm512_madd_epi16(a, b); }          // vpmaddwd
   static inline V unpacklo16(V a, V b) { return _mm512_unpacklo_epi16(a, b); }  // in-lane
   static inline V unpackhi16(V a, V b) { return _mm512_unpackhi_epi16(a, b); }  // in-lane
-  static inline V packs32(V a, V b) { return _mm512_packs_epi32(a, b); }  // undoes zext_lo/hi16
+  static inline V packs32(V a, V b) { return _mm512_packs_epi32(a, b); }    // undoes zext_lo/hi16
   static inline V packus16(V a, V b) { return _mm512_packus_epi16(a, b); }  // in-lane
   static inline V shuffle8(V x, V s) { return _mm512_shuffle_epi8(x, s); }  // vpshufb, in-lane
   static inline V loada(const void* p) { return _mm512_load_si512(p); }
@@ -157,8 +159,8 @@ struct Simd : Core {
   // rounded (error < 2^-15, the quotient is at most 256) and a non-integer quotient is >= 1/m
   // below the next integer, so truncation is exact.
   static inline V floor_div32(V n, V m) {
-    const __m512 q = _mm512_div_ps(_mm512_maskz_cvtepi32_ps(kAll32, n),
-                                   _mm512_maskz_cvtepi32_ps(kAll32, m));
+    const __m512 q =
+        _mm512_div_ps(_mm512_maskz_cvtepi32_ps(kAll32, n), _mm512_maskz_cvtepi32_ps(kAll32, m));
     return _mm512_maskz_cvttps_epi32(kAll32, q);
   }
   // packus16(h0, h1) of the build's halves leaves the 8-byte groups as [0, 4 | 1, 5 | 2, 6 |
@@ -200,7 +202,7 @@ struct Simd : Core {
       const V word = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), kAll32,
                                                  _mm512_maskz_srli_epi32(kAll32, off, 2), base, 4);
       const V low2 = _mm512_and_si512(off, _mm512_set1_epi32(3));
-      const V bits = _mm512_maskz_slli_epi32(kAll32, low2, 3);  // 8 (off mod 4)
+      const V bits = _mm512_maskz_slli_epi32(kAll32, low2, 3);     // 8 (off mod 4)
       const V cell = _mm512_maskz_srlv_epi32(kAll32, word, bits);  // the cell in the low byte
       _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + 16 * h),
                        _mm512_maskz_cvtepi32_epi8(kAll32, cell));
@@ -334,7 +336,8 @@ struct Simd : Core {
   // bits would stall store forwarding): the normal pair (nx, ny) as signed bytes, and
   // 128 (nx + ny) as int16, broadcast.
   static FitPt fit_point(int nx, int ny) {
-    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t pair =
+        static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
     const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
     return {_mm512_set1_epi32(static_cast<int32_t>(pair | (pair << 16))),
             _mm512_set1_epi32(static_cast<int32_t>(corr | (corr << 16)))};
@@ -351,23 +354,27 @@ struct Simd : Core {
   // the plain vpmovzxwd / vextracti64x4; GCC 12's unmasked forms merge into an "undefined"
   // vector that -Wmaybe-uninitialized reports.)
   static void fit_store_widened(uint32_t* out, FitSq s) {
-    _mm512_storeu_si512(out, _mm512_maskz_cvtepu16_epi32(
-                                      0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 0)));
-    _mm512_storeu_si512(out + 16, _mm512_maskz_cvtepu16_epi32(
-                                      0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 1)));
+    _mm512_storeu_si512(
+        out, _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 0)));
+    _mm512_storeu_si512(
+        out + 16, _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 1)));
   }
   // R[i] += sum i for i < lanes (1 ... 32): each 16-sum half widened (vpmovzxwd) and added to R
   // with a masked load and store (masked-off lanes are neither read nor written, so R may end
   // anywhere: no fault, no store to a neighbour).
   static void fit_add_widened(uint32_t* R, FitSq s, int32_t lanes) {
-    const __mmask16 m0 = lanes >= 16 ? __mmask16(0xFFFF) : static_cast<__mmask16>((1u << lanes) - 1);
-    const __m512i lo = _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 0));
+    const __mmask16 m0 =
+        lanes >= 16 ? __mmask16(0xFFFF) : static_cast<__mmask16>((1u << lanes) - 1);
+    const __m512i lo =
+        _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 0));
     _mm512_mask_storeu_epi32(R, m0, _mm512_add_epi32(_mm512_maskz_loadu_epi32(m0, R), lo));
     if (lanes <= 16) return;
     const __mmask16 m1 =
         lanes >= 32 ? __mmask16(0xFFFF) : static_cast<__mmask16>((1u << (lanes - 16)) - 1);
-    const __m512i hi = _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 1));
-    _mm512_mask_storeu_epi32(R + 16, m1, _mm512_add_epi32(_mm512_maskz_loadu_epi32(m1, R + 16), hi));
+    const __m512i hi =
+        _mm512_maskz_cvtepu16_epi32(0xFFFF, _mm512_maskz_extracti64x4_epi64(0xFF, s, 1));
+    _mm512_mask_storeu_epi32(R + 16, m1,
+                             _mm512_add_epi32(_mm512_maskz_loadu_epi32(m1, R + 16), hi));
   }
   // (end ball fit)
 };

@@ -18,7 +18,7 @@ namespace ball {
 struct PlacedSamples {
   int32_t px[kSampleCount];  // saturated to int32; INT32_MIN behind the camera
   int32_t py[kSampleCount];
-  bool inside;               // every sample inside the image
+  bool inside;  // every sample inside the image
 };
 
 // Step-2 factors f_i = 1 + (1 - h_i) * bonus, so that b_i = min(255, floor(I_i * f_i)).

@@ -62,8 +62,8 @@ void serialize(const rvk_ball_table& t, uint8_t* buf) {
   put64(buf + 48, in.texture_hash);
   put32(buf + 56, static_cast<uint32_t>(in.grid.blur_count));
   const rvk_ball_grid& g = in.grid;
-  const double axes[9] = {g.a_min_deg, g.a_max_deg, g.a_step_deg, g.b_min_deg, g.b_max_deg,
-                          g.b_step_deg, g.c_min_deg, g.c_max_deg, g.c_step_deg};
+  const double axes[9] = {g.a_min_deg,  g.a_max_deg, g.a_step_deg, g.b_min_deg, g.b_max_deg,
+                          g.b_step_deg, g.c_min_deg, g.c_max_deg,  g.c_step_deg};
   for (int k = 0; k < 9; ++k) putf64(buf + 64 + 8 * k, axes[k]);
   for (int k = 0; k < RVK_BALL_MAX_BLUR; ++k) {
     putf64(buf + 136 + 8 * k, g.blur_da_deg[k]);
@@ -85,32 +85,37 @@ int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
   if (bytes < 24) {
     if (bytes >= 8 && std::memcmp(buf, kMagic, 8) != 0)
       return fail(RVK_ERR_INCOMPATIBLE_DATA, "buf: no \"RVKBALL\" magic (not a ball table)");
-    return fail(RVK_ERR_CORRUPT_DATA, "buf: %lld bytes, truncated (a table has %lld)", static_cast<long long>(bytes),
-                static_cast<long long>(kTableBytes));
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: %lld bytes, truncated (a table has %lld)",
+                static_cast<long long>(bytes), static_cast<long long>(kTableBytes));
   }
   if (std::memcmp(buf, kMagic, 8) != 0)
     return fail(RVK_ERR_INCOMPATIBLE_DATA, "buf: no \"RVKBALL\" magic (not a ball table)");
   if (get32(buf + 8) != kFormatVersion)
-    return fail(RVK_ERR_INCOMPATIBLE_DATA, "buf: format version %u, this library reads %u", get32(buf + 8),
-                kFormatVersion);
+    return fail(RVK_ERR_INCOMPATIBLE_DATA, "buf: format version %u, this library reads %u",
+                get32(buf + 8), kFormatVersion);
   if (bytes != kTableBytes)
-    return fail(RVK_ERR_CORRUPT_DATA, "buf: %lld bytes, a table has exactly %lld", static_cast<long long>(bytes),
-                static_cast<long long>(kTableBytes));
-  if (get64(buf + kSumOffset) != fnv1a(buf, kSumOffset)) return fail(RVK_ERR_CORRUPT_DATA, "buf: checksum mismatch");
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: %lld bytes, a table has exactly %lld",
+                static_cast<long long>(bytes), static_cast<long long>(kTableBytes));
+  if (get64(buf + kSumOffset) != fnv1a(buf, kSumOffset))
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: checksum mismatch");
   if (get32(buf + 12) != kHeaderBytes)
-    return fail(RVK_ERR_CORRUPT_DATA, "buf: header size %u, allowed %u", get32(buf + 12), kHeaderBytes);
-  if (get32(buf + 16) != kSampleCount || get32(buf + 20) != kBitOrder || get64(buf + 24) != sample_hash())
-    return fail(RVK_ERR_INCOMPATIBLE_DATA,
-                "buf: sample points (count %u, bit order %u, hash 0x%016llx) differ from this library's "
-                "(count %u, bit order %u, hash 0x%016llx)",
-                get32(buf + 16), get32(buf + 20), static_cast<unsigned long long>(get64(buf + 24)),
-                static_cast<unsigned>(kSampleCount), static_cast<unsigned>(kBitOrder),
-                static_cast<unsigned long long>(sample_hash()));
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: header size %u, allowed %u", get32(buf + 12),
+                kHeaderBytes);
+  if (get32(buf + 16) != kSampleCount || get32(buf + 20) != kBitOrder ||
+      get64(buf + 24) != sample_hash())
+    return fail(
+        RVK_ERR_INCOMPATIBLE_DATA,
+        "buf: sample points (count %u, bit order %u, hash 0x%016llx) differ from this library's "
+        "(count %u, bit order %u, hash 0x%016llx)",
+        get32(buf + 16), get32(buf + 20), static_cast<unsigned long long>(get64(buf + 24)),
+        static_cast<unsigned>(kSampleCount), static_cast<unsigned>(kBitOrder),
+        static_cast<unsigned long long>(sample_hash()));
   uint32_t count = 0;
   for (size_t i = 0; i < kSetWords; ++i)
     count += static_cast<uint32_t>(__builtin_popcountll(get64(buf + kBitsOffset + 8 * i)));
   if (get32(buf + 32) != count)
-    return fail(RVK_ERR_CORRUPT_DATA, "buf: pattern count %u, the bit set holds %u", get32(buf + 32), count);
+    return fail(RVK_ERR_CORRUPT_DATA, "buf: pattern count %u, the bit set holds %u",
+                get32(buf + 32), count);
   rvk_ball_table_info in;
   std::memset(&in, 0, sizeof in);
   in.struct_size = sizeof in;
@@ -122,8 +127,8 @@ int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
   rvk_ball_grid& g = in.grid;
   g.struct_size = sizeof g;
   g.blur_count = static_cast<int32_t>(get32(buf + 56));
-  double* axes[9] = {&g.a_min_deg, &g.a_max_deg, &g.a_step_deg, &g.b_min_deg, &g.b_max_deg,
-                     &g.b_step_deg, &g.c_min_deg, &g.c_max_deg, &g.c_step_deg};
+  double* axes[9] = {&g.a_min_deg,  &g.a_max_deg, &g.a_step_deg, &g.b_min_deg, &g.b_max_deg,
+                     &g.b_step_deg, &g.c_min_deg, &g.c_max_deg,  &g.c_step_deg};
   for (int k = 0; k < 9; ++k) *axes[k] = getf64(buf + 64 + 8 * k);
   for (int k = 0; k < RVK_BALL_MAX_BLUR; ++k) {
     g.blur_da_deg[k] = getf64(buf + 136 + 8 * k);
@@ -139,8 +144,10 @@ int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
   // Grid: blur entries beyond blur_count are zero bytes (the writer zeroes them).
   if (in.surface < RVK_BALL_SURFACE_NONE || in.surface > RVK_BALL_SURFACE_EDITED ||
       get32(buf + 60) != 0)
-    return fail(RVK_ERR_CORRUPT_DATA, "buf: surface %d (reserved %u), allowed RVK_BALL_SURFACE_NONE ... _EDITED (reserved 0)",
-                in.surface, get32(buf + 60));
+    return fail(
+        RVK_ERR_CORRUPT_DATA,
+        "buf: surface %d (reserved %u), allowed RVK_BALL_SURFACE_NONE ... _EDITED (reserved 0)",
+        in.surface, get32(buf + 60));
   const bool no_texture = all_zero(buf + 40, 16);  // width, height, hash
   const bool no_grid = all_zero(buf + 56, kHeaderBytes - 56);
   const bool texture_ok = in.texture_width >= 1 && in.texture_width <= (1 << 24) &&
@@ -155,10 +162,12 @@ int32_t deserialize(const uint8_t* buf, int64_t bytes, rvk_ball_table* out) {
     case RVK_BALL_SURFACE_PROCEDURAL: consistent = count > 0 && no_texture && grid_ok; break;
     case RVK_BALL_SURFACE_TEXTURE: consistent = count > 0 && texture_ok && grid_ok; break;
     default:  // EDITED
-      consistent = count > 0 && ((no_texture && no_grid) || ((no_texture || texture_ok) && grid_ok));
+      consistent =
+          count > 0 && ((no_texture && no_grid) || ((no_texture || texture_ok) && grid_ok));
   }
   if (!consistent)
-    return fail(RVK_ERR_CORRUPT_DATA, "buf: surface %d with %u patterns does not match its texture and grid fields",
+    return fail(RVK_ERR_CORRUPT_DATA,
+                "buf: surface %d with %u patterns does not match its texture and grid fields",
                 in.surface, count);
   for (size_t i = 0; i < kSetWords; ++i) out->set.words[i] = get64(buf + kBitsOffset + 8 * i);
   out->info = in;

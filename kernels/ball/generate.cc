@@ -18,14 +18,16 @@ namespace ball {
 
 const IsaTable<BallRowFn>& ball_row_table() {
   static const IsaTable<BallRowFn> table = {portable::ball_pattern_row, nullptr,
-                                            RVK_IF_AVX2(avx2::ball_pattern_row), nullptr, RVK_IF_AVX512(avx512::ball_pattern_row)};
+                                            RVK_IF_AVX2(avx2::ball_pattern_row), nullptr,
+                                            RVK_IF_AVX512(avx512::ball_pattern_row)};
   return table;
 }
 
 std::vector<double> grid_axis(double min_deg, double max_deg, double step_deg) {
   const int64_t n = static_cast<int64_t>(std::floor((max_deg - min_deg) / step_deg + 1e-9)) + 1;
   std::vector<double> v(static_cast<size_t>(n));
-  for (int64_t i = 0; i < n; ++i) v[static_cast<size_t>(i)] = min_deg + static_cast<double>(i) * step_deg;
+  for (int64_t i = 0; i < n; ++i)
+    v[static_cast<size_t>(i)] = min_deg + static_cast<double>(i) * step_deg;
   return v;
 }
 
@@ -67,10 +69,10 @@ namespace {
 struct Run {
   const GenerateJob* job;
   RowContext ctx;
-  BallRowFn row;                // job.row or the dispatched path
-  size_t ncp;                   // padded c count
+  BallRowFn row;  // job.row or the dispatched path
+  size_t ncp;     // padded c count
   std::atomic<bool> cancel{false};
-  double reported = -1;         // last fraction passed to the callback (calling thread only)
+  double reported = -1;  // last fraction passed to the callback (calling thread only)
 };
 
 // Runs fn(item, set, scratch) for item in [0, items) on `threads` threads (the calling thread
@@ -123,7 +125,8 @@ double blur_cache_bytes(size_t na, size_t nb, size_t nblur, size_t ncp) {
   // Per (grid item, offset) slot, at most one distinct row each: its index in ref (4 bytes),
   // its (a', b') in uniq (16 bytes, 32 while the vector grows), its node in the std::map index
   // (a 56-byte red-black node, 64 with malloc's header), and the row itself (ncp patterns).
-  const double slots = static_cast<double>(na) * static_cast<double>(nb) * (1.0 + static_cast<double>(nblur));
+  const double slots =
+      static_cast<double>(na) * static_cast<double>(nb) * (1.0 + static_cast<double>(nblur));
   return slots * (4.0 + 32.0 + 64.0 + 4.0 * static_cast<double>(ncp));
 }
 
@@ -268,7 +271,8 @@ struct BlurCache {
 // the rows) fits the budget; otherwise each item recomputes its blurred rows.
 bool use_blur_cache(const GenerateJob& job, size_t ncp) {
   return job.reuse_rows && !job.blur_da.empty() &&
-         blur_cache_bytes(job.a.size(), job.b.size(), job.blur_da.size(), ncp) <= job.row_cache_budget;
+         blur_cache_bytes(job.a.size(), job.b.size(), job.blur_da.size(), ncp) <=
+             job.row_cache_budget;
 }
 
 // The cache lookup: maps every (item, offset) to its distinct row. Angles are keyed by their
@@ -328,27 +332,29 @@ bool fan_out_twins(Run* run, const Twins& tw, const std::vector<PatternSet*>& se
   const size_t ncp = run->ncp, nc = job.c.size(), nr = tw.b_run.size();
   return parallel_for(run, static_cast<int64_t>(job.a.size() * nr), sets, 0.0, 1.0,
                       [&](int64_t item, PatternSet* set, uint32_t* scratch) {
-    const size_t ia = static_cast<size_t>(item) / nr, ib = tw.b_run[static_cast<size_t>(item) % nr];
-    uint32_t* P = scratch;
-    uint8_t* near = reinterpret_cast<uint8_t*>(scratch + ncp);
-    RowContext local = run->ctx;
-    local.near_edge = near;
-    double RxRy[9];
-    rx_ry(job.a[ia], job.b[ib], RxRy);
-    run->row(local, RxRy, P);
-    double Rt[9];
-    bool have_rt = false;
-    for (size_t k = 0; k < nc; ++k) {
-      set->insert(P[k]);
-      if (!near[k]) continue;
-      if (!have_rt) {
-        rx_ry(job.a[tw.a[ia]], job.b[tw.b[ib]], Rt);
-        have_rt = true;
-      }
-      const size_t kt = tw.c[k];
-      set->insert(exact_texture_pattern(*job.texture, Rt, run->ctx.cos_c[kt], run->ctx.sin_c[kt]));
-    }
-  });
+                        const size_t ia = static_cast<size_t>(item) / nr,
+                                     ib = tw.b_run[static_cast<size_t>(item) % nr];
+                        uint32_t* P = scratch;
+                        uint8_t* near = reinterpret_cast<uint8_t*>(scratch + ncp);
+                        RowContext local = run->ctx;
+                        local.near_edge = near;
+                        double RxRy[9];
+                        rx_ry(job.a[ia], job.b[ib], RxRy);
+                        run->row(local, RxRy, P);
+                        double Rt[9];
+                        bool have_rt = false;
+                        for (size_t k = 0; k < nc; ++k) {
+                          set->insert(P[k]);
+                          if (!near[k]) continue;
+                          if (!have_rt) {
+                            rx_ry(job.a[tw.a[ia]], job.b[tw.b[ib]], Rt);
+                            have_rt = true;
+                          }
+                          const size_t kt = tw.c[k];
+                          set->insert(exact_texture_pattern(*job.texture, Rt, run->ctx.cos_c[kt],
+                                                            run->ctx.sin_c[kt]));
+                        }
+                      });
 }
 
 // Fan-out without shortcuts: one item per (a, b), its row and (blur) the row of each offset.
@@ -357,22 +363,23 @@ bool fan_out_direct(Run* run, const std::vector<PatternSet*>& sets) {
   const size_t ncp = run->ncp, nb = job.b.size(), nc = job.c.size(), nblur = job.blur_da.size();
   return parallel_for(run, static_cast<int64_t>(job.a.size() * nb), sets, 0.0, 1.0,
                       [&](int64_t item, PatternSet* set, uint32_t* scratch) {
-    const size_t ia = static_cast<size_t>(item) / nb, ib = static_cast<size_t>(item) % nb;
-    uint32_t* P = scratch;
-    uint32_t* N = scratch + ncp;
-    double RxRy[9];
-    rx_ry(job.a[ia], job.b[ib], RxRy);
-    run->row(run->ctx, RxRy, P);
-    if (nblur == 0) {
-      for (size_t k = 0; k < nc; ++k) set->insert(P[k]);
-      return;
-    }
-    for (size_t d = 0; d < nblur; ++d) {
-      rx_ry(job.a[ia] + job.blur_da[d], job.b[ib] + job.blur_db[d], RxRy);
-      run->row(run->ctx, RxRy, N);
-      insert_blurred(P, N, nc, set);
-    }
-  });
+                        const size_t ia = static_cast<size_t>(item) / nb,
+                                     ib = static_cast<size_t>(item) % nb;
+                        uint32_t* P = scratch;
+                        uint32_t* N = scratch + ncp;
+                        double RxRy[9];
+                        rx_ry(job.a[ia], job.b[ib], RxRy);
+                        run->row(run->ctx, RxRy, P);
+                        if (nblur == 0) {
+                          for (size_t k = 0; k < nc; ++k) set->insert(P[k]);
+                          return;
+                        }
+                        for (size_t d = 0; d < nblur; ++d) {
+                          rx_ry(job.a[ia] + job.blur_da[d], job.b[ib] + job.blur_db[d], RxRy);
+                          run->row(run->ctx, RxRy, N);
+                          insert_blurred(P, N, nc, set);
+                        }
+                      });
 }
 
 // The merge: a union, so neither the thread count nor the order the items were handed out in

@@ -21,7 +21,7 @@ constexpr int kLanes = 4;  // c values per block of the row kernel
 struct RowContext {
   const double* cos_c;  // cos(rad(c_k)), padded with copies to a multiple of kLanes
   const double* sin_c;
-  int32_t nc_padded;    // multiple of kLanes
+  int32_t nc_padded;                    // multiple of kLanes
   const TextureSurface* texture;        // or null: procedural
   const ProceduralSurface* procedural;  // used when texture is null
   double col_scale, row_scale;          // W / (2π), H / π
@@ -41,7 +41,8 @@ constexpr double kPoleR2 = 1e-8;  // (1e-4)²: lon error <= 1e-13 / 1e-4 = 1e-9 
 using BallRowFn = void (*)(const RowContext& ctx, const double RxRy[9], uint32_t* out);
 }  // namespace ball
 // The ISA paths (rvk::portable::ball_pattern_row, rvk::avx2::ball_pattern_row).
-RVK_DECLARE_ALL_ISAS(void ball_pattern_row(const ball::RowContext& ctx, const double RxRy[9], uint32_t* out))
+RVK_DECLARE_ALL_ISAS(void ball_pattern_row(const ball::RowContext& ctx, const double RxRy[9],
+                                           uint32_t* out))
 namespace ball {
 
 const IsaTable<BallRowFn>& ball_row_table();
@@ -77,7 +78,7 @@ struct GenerateJob {
   rvk_progress_fn progress = nullptr;
   void* user = nullptr;
   bool exact_only = false;
-  bool reuse_rows = true;   // blur: compute each distinct (a', b') row once if the cache fits
+  bool reuse_rows = true;  // blur: compute each distinct (a', b') row once if the cache fits
   double row_cache_budget = kRowCacheBytes;  // bytes the cache may use (blur_cache_bytes)
   bool use_twins = true;    // full-circle texture grids: skip b outside [-90, 90] (see .cc)
   BallRowFn row = nullptr;  // null: the dispatched path

@@ -152,7 +152,8 @@ struct RowKernel {
         int64_t any = 0;
         for (int l = 0; l < kNL; ++l) any |= unsure[l];
         if (__builtin_expect(any == 0, 1)) {
-          for (int l = 0; l < kNL; ++l) bits[l] = (bits[l] << 1) | white[static_cast<size_t>(idx[l])];
+          for (int l = 0; l < kNL; ++l)
+            bits[l] = (bits[l] << 1) | white[static_cast<size_t>(idx[l])];
         } else {
           for (int l = 0; l < kNL; ++l) {
             const bool w = unsure[l] ? ball::texture_white_exact(t, x[l], y[l], z[l])
@@ -169,10 +170,8 @@ struct RowKernel {
 
   // The row of patterns (ball::BallRowFn).
   static void run(const ball::RowContext& ctx, const double RxRy[9], uint32_t* out) {
-    if (ctx.texture && !ctx.exact_only)
-      row_texture(ctx, RxRy, out);
-    else
-      row_per_sample(ctx, RxRy, out);
+    if (ctx.texture && !ctx.exact_only) row_texture(ctx, RxRy, out);
+    else row_per_sample(ctx, RxRy, out);
   }
 };
 

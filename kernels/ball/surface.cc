@@ -18,7 +18,8 @@ bool texture_white_exact(const TextureSurface& t, double x, double y, double z) 
   int32_t row = static_cast<int32_t>(lat * t.height / M_PI) % t.height;
   if (col < 0) col += t.width;
   if (row < 0) row += t.height;
-  return t.white[static_cast<size_t>(row) * static_cast<size_t>(t.width) + static_cast<size_t>(col)] != 0;
+  return t.white[static_cast<size_t>(row) * static_cast<size_t>(t.width) +
+                 static_cast<size_t>(col)] != 0;
 }
 
 namespace {
@@ -27,9 +28,9 @@ ProceduralSurface build_procedural() {
   using V = Eigen::Vector3d;
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
   // Vertices (0, ±1, ±φ), (±1, ±φ, 0), (±φ, 0, ±1), listed so that 2j+1 is the antipode of 2j.
-  const V v[12] = {V(0, 1, phi),  V(0, -1, -phi), V(0, -1, phi),  V(0, 1, -phi),
-                   V(1, phi, 0),  V(-1, -phi, 0), V(1, -phi, 0),  V(-1, phi, 0),
-                   V(phi, 0, 1),  V(-phi, 0, -1), V(phi, 0, -1),  V(-phi, 0, 1)};
+  const V v[12] = {V(0, 1, phi), V(0, -1, -phi), V(0, -1, phi), V(0, 1, -phi),
+                   V(1, phi, 0), V(-1, -phi, 0), V(1, -phi, 0), V(-1, phi, 0),
+                   V(phi, 0, 1), V(-phi, 0, -1), V(phi, 0, -1), V(-phi, 0, 1)};
   ProceduralSurface s{};
   for (int k = 0; k < 12; ++k) {
     const V c = v[k].normalized();

@@ -27,7 +27,8 @@ struct PatternSet {
   }
   uint32_t count() const {
     uint32_t n = 0;
-    for (size_t i = 0; i < kSetWords; ++i) n += static_cast<uint32_t>(__builtin_popcountll(words[i]));
+    for (size_t i = 0; i < kSetWords; ++i)
+      n += static_cast<uint32_t>(__builtin_popcountll(words[i]));
     return n;
   }
 };

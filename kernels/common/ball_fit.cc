@@ -39,7 +39,9 @@ int32_t circle_contour(int32_t r, FitPoint* pts) {
 int64_t contour_d(const FitPoint* pts, int32_t K) {
   int64_t d = 0;
   for (int32_t k = 0; k < K; ++k)
-    d += (static_cast<int32_t>(pts[k].nx) * pts[k].nx + static_cast<int32_t>(pts[k].ny) * pts[k].ny) / 4;
+    d += (static_cast<int32_t>(pts[k].nx) * pts[k].nx +
+          static_cast<int32_t>(pts[k].ny) * pts[k].ny) /
+         4;
   return d;
 }
 

@@ -174,8 +174,6 @@ FitOutcome fit_search(const CnsView& cns, FitRowsFn rows, int32_t x0, int32_t y0
   return best;
 }
 
-
 }  // namespace rvk
-
 
 #endif  // RVK_KERNELS_COMMON_BALL_FIT_H

@@ -66,15 +66,16 @@ inline void add_sums(const typename S::FitSq (&sq)[NC], int32_t lanes, uint32_t*
 // When every point of the block lands inside the plane for every lane, the loop is one address
 // add and NC vector steps per point.
 template <class S, int NC>
-inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<S>& b,
-                      int32_t k0, int32_t k1, int64_t cx, int64_t y0, int32_t lanes, uint32_t* R) {
+inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<S>& b, int32_t k0,
+                      int32_t k1, int64_t cx, int64_t y0, int32_t lanes, uint32_t* R) {
   constexpr int32_t L = S::kFitLanes;
   typename S::FitSq sq[NC];
   for (int c = 0; c < NC; ++c) sq[c] = S::fit_sq_zero();
   if (y0 + b.oy_min >= 0 && y0 + b.oy_max < cns.height && cx + b.ox_min >= 0 &&
       cx + b.ox_max + NC * L <= cns.width) {
     const uint64_t base = reinterpret_cast<uintptr_t>(cns.data) +
-                          static_cast<uint64_t>(y0) * static_cast<uint64_t>(cns.stride) + 2 * static_cast<uint64_t>(cx);
+                          static_cast<uint64_t>(y0) * static_cast<uint64_t>(cns.stride) +
+                          2 * static_cast<uint64_t>(cx);
     for (int32_t k = 0; k < k1 - k0; ++k) {
       const uint8_t* p = reinterpret_cast<const uint8_t*>(static_cast<uintptr_t>(base + b.off[k]));
       const typename S::FitPt pt = b.pv[k];
@@ -93,7 +94,8 @@ inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<
     const int64_t xb = cx + pts[k].ox;
     if (xb >= 0 && xb + NC * L <= cns.width) {
       const uint8_t* p = rowp + 2 * xb;
-      for (int c = 0; c < NC; ++c) sq[c] = S::fit_sq_add(sq[c], S::fit_squares(p + 2 * L * c, pv[k - k0]));
+      for (int c = 0; c < NC; ++c)
+        sq[c] = S::fit_sq_add(sq[c], S::fit_squares(p + 2 * L * c, pv[k - k0]));
       continue;
     }
     if (!any_extra) {
@@ -124,7 +126,7 @@ inline void fit_group(const CnsView& cns, const FitPoint* pts, const PointBlock<
 
 template <class S>
 inline void fit_rows_kernel(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx,
-                          int32_t cy, int32_t n, int32_t m, uint32_t* R) {
+                            int32_t cy, int32_t n, int32_t m, uint32_t* R) {
   constexpr int32_t L = S::kFitLanes;
   for (int64_t t = 0; t < static_cast<int64_t>(n) * m; ++t) R[t] = 0;
   PointBlock<S> b;
@@ -133,7 +135,9 @@ inline void fit_rows_kernel(const CnsView& cns, const FitPoint* pts, int32_t K, 
     if (k1 - k0 == kFitBlock) {
       bool all_full = true;
       for (int32_t k = k0; k < k1; ++k)
-        all_full &= (pts[k].nx < 0 ? -pts[k].nx : pts[k].nx) + (pts[k].ny < 0 ? -pts[k].ny : pts[k].ny) == 128;
+        all_full &=
+            (pts[k].nx < 0 ? -pts[k].nx : pts[k].nx) + (pts[k].ny < 0 ? -pts[k].ny : pts[k].ny) ==
+            128;
       k1 -= all_full;
     }
     b.ox_min = b.oy_min = INT32_MAX;

@@ -49,8 +49,8 @@ RVK_DECLARE_ALL_ISAS(void cns_rows(const uint8_t* src, int64_t src_stride, int32
 // namespace, as cns_math::g: each object compiled with its own ISA flags keeps its own copy.
 namespace {
 inline void cns_rows_by_row(CnsRowFn row, const uint8_t* src, int64_t src_stride, int32_t y0,
-                            int32_t y1, int32_t x0, int32_t x1, const CnsRowParams& p,
-                            uint8_t* dst, int64_t dst_stride) {
+                            int32_t y1, int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst,
+                            int64_t dst_stride) {
   for (int32_t y = y0; y < y1; ++y) {
     const uint8_t* r1 = src + y * src_stride;
     row(r1 - src_stride, r1, r1 + src_stride, x0, x1, p, dst + y * dst_stride);
@@ -154,8 +154,8 @@ struct G {
   // y is converted as float(|sy| * 2^16) (no shift), so its grid is that of [2^17, 2^18);
   // J = 8 adds 0xC000 for the lane sharing
   static constexpr float kMagicY = 131072.0f + ((1 << (J - 1)) + (J == 8 ? 0xC000 : 0)) / 64.0f;
-  static constexpr int32_t kExpBits = 0x40000000;                   // bits(2.0f)
-  static constexpr int32_t kExpBitsY = 0x48000000;                  // bits(131072.0f)
+  static constexpr int32_t kExpBits = 0x40000000;   // bits(2.0f)
+  static constexpr int32_t kExpBitsY = 0x48000000;  // bits(131072.0f)
   static constexpr int32_t kFracMask = (1 << J) - 1;
 };
 

@@ -213,22 +213,17 @@ struct Kernel {
     const uint8_t* r[3] = {r0, r1, r2};
     auto in = [&r](int32_t y) { return r[y + 1]; };  // output row 0 of three input rows
     auto out = [dst](int32_t) { return dst; };
-    if (p.bias == 0)
-      rows<true>(in, out, 0, 1, x0, x1, p.bias, p.read_end);
-    else
-      rows<false>(in, out, 0, 1, x0, x1, p.bias, p.read_end);
+    if (p.bias == 0) rows<true>(in, out, 0, 1, x0, x1, p.bias, p.read_end);
+    else rows<false>(in, out, 0, 1, x0, x1, p.bias, p.read_end);
   }
 
   // CnsRowsFn: output rows [y0, y1) of a frame.
-  static void frame_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1,
-                         int32_t x0, int32_t x1, const CnsRowParams& p, uint8_t* dst,
-                         int64_t dst_stride) {
+  static void frame_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1, int32_t x0,
+                         int32_t x1, const CnsRowParams& p, uint8_t* dst, int64_t dst_stride) {
     auto in = [src, src_stride](int32_t y) { return src + y * src_stride; };
     auto out = [dst, dst_stride](int32_t y) { return dst + y * dst_stride; };
-    if (p.bias == 0)
-      rows<true>(in, out, y0, y1, x0, x1, p.bias, p.read_end);
-    else
-      rows<false>(in, out, y0, y1, x0, x1, p.bias, p.read_end);
+    if (p.bias == 0) rows<true>(in, out, y0, y1, x0, x1, p.bias, p.read_end);
+    else rows<false>(in, out, y0, y1, x0, x1, p.bias, p.read_end);
   }
 
   // The test hook: the row kernel's g_pair on (s, V) directly (as both sx and sy; gx is kept).

@@ -58,8 +58,8 @@ using HclPlanesRowFn = void (*)(const uint8_t* src, int32_t width, int32_t forma
                                 uint8_t* c, uint8_t* l);
 
 RVK_DECLARE_ALL_ISAS(void hcl_build_slab(const HclBuildCtx& ctx, int32_t y, uint8_t* out))
-RVK_DECLARE_ALL_ISAS(void hcl_apply_row(const uint8_t* src, int32_t width,
-                                        const HclApplyParams& p, uint8_t* dst))
+RVK_DECLARE_ALL_ISAS(void hcl_apply_row(const uint8_t* src, int32_t width, const HclApplyParams& p,
+                                        uint8_t* dst))
 namespace portable {
 void hcl_planes_row(const uint8_t* src, int32_t width, int32_t format, uint8_t* h, uint8_t* c,
                     uint8_t* l);
@@ -74,7 +74,9 @@ inline int32_t clamp255(int32_t x) { return x < 0 ? 0 : (x > 255 ? 255 : x); }
 
 // SPEC §2 YUV -> RGB offsets (full-range BT.601 / JFIF, exact integer): X = clamp(Y + dX).
 inline int32_t offset_r(int32_t u, int32_t v) { return (void)u, floor_shift16(91881 * v + 32768); }
-inline int32_t offset_g(int32_t u, int32_t v) { return floor_shift16(-22554 * u - 46802 * v + 32768); }
+inline int32_t offset_g(int32_t u, int32_t v) {
+  return floor_shift16(-22554 * u - 46802 * v + 32768);
+}
 inline int32_t offset_b(int32_t u, int32_t v) { return (void)v, floor_shift16(116130 * u + 32768); }
 
 struct Hcl {

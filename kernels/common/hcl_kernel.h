@@ -225,7 +225,8 @@ void hcl_apply_row_g(const uint8_t* src, int32_t width, const HclApplyParams& p,
 template <class S>
 void hcl_apply_row_t(const uint8_t* src, int32_t width, const HclApplyParams& p, uint8_t* dst) {
   if constexpr (S::kGatherCells) {
-    if ((reinterpret_cast<uintptr_t>(p.table) & 3) == 0) return hcl_apply_row_g<S, true>(src, width, p, dst);
+    if ((reinterpret_cast<uintptr_t>(p.table) & 3) == 0)
+      return hcl_apply_row_g<S, true>(src, width, p, dst);
   }
   hcl_apply_row_g<S, false>(src, width, p, dst);
 }

@@ -52,7 +52,8 @@ static inline void count_word(uint64_t w, uint32_t (*b)[kHistogramBankStride]) {
 constexpr int kHistogramBlock = 32;
 template <class CountBlock>
 static inline void count_row_in_blocks(const uint8_t* src, int32_t width,
-                                       uint32_t (*b)[kHistogramBankStride], CountBlock count_block) {
+                                       uint32_t (*b)[kHistogramBankStride],
+                                       CountBlock count_block) {
   int32_t x = 0;
   for (; x + kHistogramBlock <= width; x += kHistogramBlock) count_block(src + x, b);
   const int32_t rest = width - x;
@@ -67,8 +68,7 @@ static inline void count_row_in_blocks(const uint8_t* src, int32_t width,
 // Adds the `width` (>= 1) bytes at src to `banks`. Reads exactly those bytes.
 using HistogramRowFn = void (*)(const uint8_t* src, int32_t width, HistogramBanks* banks);
 
-RVK_DECLARE_ALL_ISAS(void histogram_row(const uint8_t* src, int32_t width,
-                                        HistogramBanks* banks))
+RVK_DECLARE_ALL_ISAS(void histogram_row(const uint8_t* src, int32_t width, HistogramBanks* banks))
 
 const IsaTable<HistogramRowFn>& histogram_table();
 

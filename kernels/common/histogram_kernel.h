@@ -20,7 +20,7 @@ void histogram_row_t(const uint8_t* src, int32_t width, HistogramBanks* banks) {
   static_assert(kHistogramBlock == 32, "S::words32 splits 32-byte blocks");
   // A lambda, not a function pointer, so the block step is inlined into the loop.
   count_row_in_blocks(src, width, banks->bin,
-                      [](const uint8_t* p, uint32_t (*b)[kHistogramBankStride]) {
+                      [](const uint8_t* p, uint32_t(*b)[kHistogramBankStride]) {
                         uint64_t q[4];
                         S::words32(p, q);
                         count_word(q[0], b);

@@ -82,9 +82,9 @@ struct Search {
     r.sum_dark = sd_out;
     r.sum_bright = s_total - sd_out;
     r.mean_dark = nd_out ? static_cast<double>(r.sum_dark) / static_cast<double>(nd_out) : 0.0;
-    r.mean_bright = n_total - nd_out ? static_cast<double>(r.sum_bright) /
-                                           static_cast<double>(n_total - nd_out)
-                                     : 0.0;
+    r.mean_bright = n_total - nd_out
+                        ? static_cast<double>(r.sum_bright) / static_cast<double>(n_total - nd_out)
+                        : 0.0;
     return r;
   }
 };

@@ -13,8 +13,8 @@
 namespace rvk {
 
 struct OtsuResult {
-  int32_t found;       // 1 = a threshold exists, 0 = fewer than two distinct values
-  int32_t threshold;   // t in [0, 254] when found; -1 otherwise
+  int32_t found;                      // 1 = a threshold exists, 0 = fewer than two distinct values
+  int32_t threshold;                  // t in [0, 254] when found; -1 otherwise
   uint32_t count_dark, count_bright;  // pixels <= t, > t (no threshold: all dark, bright 0)
   double mean_dark, mean_bright;      // sum / count in double (correctly rounded); 0 if count 0
   uint64_t sum_dark, sum_bright;      // exact sums of the values in each class

@@ -192,7 +192,7 @@ RVK_SPLIT_INLINE void block(const uint8_t* in, const Consts<S>& c, const Out& o)
   const V eb = S::lookup(table, S::shuffle8(b, idx));
   // The hue of each pixel (its pair's).
   const V h = S::or_(S::shuffle8(ea, S::load_table(kHueBytes<L>.lo)),
-                         S::shuffle8(eb, S::load_table(kHueBytes<L>.hi)));
+                     S::shuffle8(eb, S::load_table(kHueBytes<L>.hi)));
   if (kHue) S::storeu(o.hue, h);
   if (!kSat && !kCls) return;
   const V q_bits = S::set1_32(static_cast<int32_t>(0x00FFFFFFu));
@@ -202,17 +202,17 @@ RVK_SPLIT_INLINE void block(const uint8_t* in, const Consts<S>& c, const Out& o)
   if (kSat) {
     // Per pair the saturation of its pixel 0 and of its pixel 1, then pixel order.
     const V y0 = S::load_table(m.y256_0), y1 = S::load_table(m.y256_1);
-    const V s0 = S::packs32(saturation<S>(qa, S::shuffle8(a, y0)),
-                                  saturation<S>(qb, S::shuffle8(b, y0)));
-    const V s1 = S::packs32(saturation<S>(qa, S::shuffle8(a, y1)),
-                                  saturation<S>(qb, S::shuffle8(b, y1)));
+    const V s0 =
+        S::packs32(saturation<S>(qa, S::shuffle8(a, y0)), saturation<S>(qb, S::shuffle8(b, y0)));
+    const V s1 =
+        S::packs32(saturation<S>(qa, S::shuffle8(a, y1)), saturation<S>(qb, S::shuffle8(b, y1)));
     const V sat = S::shuffle8(S::packus16(s0, s1), S::load_table(kInterleave<L>.b));
     S::storeu(o.sat, sat);
     if (!kCls) return;
     uncoloured = S::le_u8(sat, c.sat_tm1);
   } else {
     const V m_px = S::or_(S::shuffle8(colour_m<S>(qa, c), S::load_table(kLowBytes<L>.lo)),
-                              S::shuffle8(colour_m<S>(qb, c), S::load_table(kLowBytes<L>.hi)));
+                          S::shuffle8(colour_m<S>(qb, c), S::load_table(kLowBytes<L>.hi)));
     uncoloured = S::le_u8(m_px, S::sub8(y, S::set1_8(1)));
   }
   uncoloured = S::mask_and(uncoloured, c.sat_keep);

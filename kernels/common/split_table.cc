@@ -30,8 +30,8 @@ constexpr int64_t cross(int ax, int ay, int bx, int by) {
 // (x, y) lies counter-clockwise of boundary 0 by an angle in [0, 180 degrees).
 constexpr bool upper(int x, int y) {
   const int64_t c = cross(kHueBoundary[0][0], kHueBoundary[0][1], x, y);
-  const int64_t d = static_cast<int64_t>(kHueBoundary[0][0]) * x +
-                    static_cast<int64_t>(kHueBoundary[0][1]) * y;
+  const int64_t d =
+      static_cast<int64_t>(kHueBoundary[0][0]) * x + static_cast<int64_t>(kHueBoundary[0][1]) * y;
   return c > 0 || (c == 0 && d > 0);
 }
 
@@ -48,10 +48,8 @@ constexpr uint32_t exact_hue(int u, int v) {
   int lo = 0, hi = 256;  // boundary_before(lo) holds (boundary 0), hi is past the last one
   while (hi - lo > 1) {
     const int mid = (lo + hi) / 2;
-    if (boundary_before(mid, u, v))
-      lo = mid;
-    else
-      hi = mid;
+    if (boundary_before(mid, u, v)) lo = mid;
+    else hi = mid;
   }
   return static_cast<uint32_t>(lo);
 }
@@ -60,10 +58,8 @@ constexpr uint32_t isqrt(uint64_t a) {
   uint64_t lo = 0, hi = 131073;  // lo^2 <= a < hi^2 for every a <= 524288 * 32768 = 2^34
   while (hi - lo > 1) {
     const uint64_t mid = (lo + hi) / 2;
-    if (mid * mid <= a)
-      lo = mid;
-    else
-      hi = mid;
+    if (mid * mid <= a) lo = mid;
+    else hi = mid;
   }
   return static_cast<uint32_t>(lo);
 }

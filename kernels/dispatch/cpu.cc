@@ -193,8 +193,7 @@ ScopedDefaultFloatEnv::ScopedDefaultFloatEnv() {
   // Default: round to nearest (RMode, bits 23:22), no flush-to-zero (FZ, bit 24; FZ16, bit 19),
   // no default NaN (DN, bit 25), no FEAT_AFP alternate handling (FIZ, AH, NEP: bits 0 ... 2;
   // RES0, so already clear, on processors without it).
-  const uint64_t def =
-      fpcr & ~((3ull << 22) | (1ull << 24) | (1ull << 25) | (1ull << 19) | 7ull);
+  const uint64_t def = fpcr & ~((3ull << 22) | (1ull << 24) | (1ull << 25) | (1ull << 19) | 7ull);
   if (def != fpcr) __asm__ volatile("msr fpcr, %0" : : "r"(def));
 }
 ScopedDefaultFloatEnv::~ScopedDefaultFloatEnv() {

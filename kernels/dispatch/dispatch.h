@@ -143,10 +143,10 @@ class ScopedDefaultFloatEnv {
 #define RVK_IF_AVX512(x) nullptr
 #endif
 // Every path of a kernel family: portable, SSSE3, AVX2, NEON and AVX-512.
-#define RVK_ISA_TABLE(fn)                                                                   \
-  {                                                                                         \
-    portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), RVK_IF_NEON(neon::fn),   \
-        RVK_IF_AVX512(avx512::fn)                                                           \
+#define RVK_ISA_TABLE(fn)                                                                \
+  {                                                                                      \
+    portable::fn, RVK_IF_SSSE3(ssse3::fn), RVK_IF_AVX2(avx2::fn), RVK_IF_NEON(neon::fn), \
+        RVK_IF_AVX512(avx512::fn)                                                        \
   }
 // A family without an AVX-512 path (yet): AVX-512 machines run its AVX2 path.
 #define RVK_ISA_TABLE_NO_AVX512(fn) \

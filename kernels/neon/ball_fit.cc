@@ -25,7 +25,9 @@ struct Simd {
   struct FitPt {
     int16_t nx, ny;
   };
-  static FitPt fit_point(int nx, int ny) { return {static_cast<int16_t>(nx), static_cast<int16_t>(ny)}; }
+  static FitPt fit_point(int nx, int ny) {
+    return {static_cast<int16_t>(nx), static_cast<int16_t>(ny)};
+  }
   static FitSq fit_sq_zero() { return {vdupq_n_u32(0), vdupq_n_u32(0)}; }
   static FitSq fit_squares(const uint8_t* p, const FitPt& pt) {
     const uint8x8x2_t g = vld2_u8(p);
@@ -37,7 +39,9 @@ struct Simd {
     const int32x4_t hi = vmull_high_s16(v, v);
     return {vshrq_n_u32(vreinterpretq_u32_s32(lo), 16), vshrq_n_u32(vreinterpretq_u32_s32(hi), 16)};
   }
-  static FitSq fit_sq_add(FitSq a, FitSq b) { return {vaddq_u32(a.lo, b.lo), vaddq_u32(a.hi, b.hi)}; }
+  static FitSq fit_sq_add(FitSq a, FitSq b) {
+    return {vaddq_u32(a.lo, b.lo), vaddq_u32(a.hi, b.hi)};
+  }
   static void fit_store_widened(uint32_t* out, FitSq s) {
     vst1q_u32(out, s.lo);
     vst1q_u32(out + 4, s.hi);
@@ -46,8 +50,8 @@ struct Simd {
 
 }  // namespace
 
-void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
-              int32_t n, int32_t m, uint32_t* R) {
+void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy, int32_t n,
+              int32_t m, uint32_t* R) {
   fit_kernel::fit_rows_kernel<Simd>(cns, pts, K, cx, cy, n, m, R);
 }
 

@@ -67,7 +67,8 @@ inline int8x16_t g16(int16x8_t s_lo, int16x8_t s_hi, const Q32& v, const float32
 template <bool kZero>
 inline uint8x16_t zero_lanes(const Q32& v) {
   if (!kZero) return vdupq_n_u8(0);
-  return narrow_mask(vceqzq_s32(v.v[0]), vceqzq_s32(v.v[1]), vceqzq_s32(v.v[2]), vceqzq_s32(v.v[3]));
+  return narrow_mask(vceqzq_s32(v.v[0]), vceqzq_s32(v.v[1]), vceqzq_s32(v.v[2]),
+                     vceqzq_s32(v.v[3]));
 }
 
 // Output pixels x .. x+15; p0, p1, p2 point at column x-1 of rows y-1, y, y+1 (reads 18 bytes
@@ -140,10 +141,8 @@ void row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, in
 
 void cns_row(const uint8_t* r0, const uint8_t* r1, const uint8_t* r2, int32_t x0, int32_t x1,
              const CnsRowParams& p, uint8_t* dst) {
-  if (p.bias == 0)
-    row<true>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
-  else
-    row<false>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
+  if (p.bias == 0) row<true>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
+  else row<false>(r0, r1, r2, x0, x1, p.bias, p.read_end, dst);
 }
 
 void cns_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1, int32_t x0,
@@ -153,8 +152,8 @@ void cns_rows(const uint8_t* src, int64_t src_stride, int32_t y0, int32_t y1, in
 
 void cns_g_values(const int16_t* s, const int32_t* v, int32_t n, int8_t* g) {
   for (int32_t i = 0; i + kPixels <= n; i += kPixels) {
-    const Q32 vv = {{vld1q_s32(v + i), vld1q_s32(v + i + 4), vld1q_s32(v + i + 8),
-                     vld1q_s32(v + i + 12)}};
+    const Q32 vv = {
+        {vld1q_s32(v + i), vld1q_s32(v + i + 4), vld1q_s32(v + i + 8), vld1q_s32(v + i + 12)}};
     float32x4_t r[4];
     recip<true>(vv, r);
     vst1q_s8(g + i, g16<true>(vld1q_s16(s + i), vld1q_s16(s + i + 8), vv, r, zero_lanes<true>(vv)));

@@ -46,7 +46,8 @@ void hcl_build_slab(const HclBuildCtx& ctx, int32_t y, uint8_t* out) {
   const int16x8_t vy = vdupq_n_s16(static_cast<int16_t>(y));
   // Blocks of 16 cells; the offset arrays hold at least 64 entries (kHclBuildBlock).
   for (int32_t k = 0; k < ctx.uv_cells; k += 16) {
-    const Hcl16 v = hcl16(channel(vy, ctx.dr + k), channel(vy, ctx.dg + k), channel(vy, ctx.db + k));
+    const Hcl16 v =
+        hcl16(channel(vy, ctx.dr + k), channel(vy, ctx.dg + k), channel(vy, ctx.db + k));
     // Last class first, so that the first matching class is the one left standing.
     uint8x16_t cls = vdupq_n_u8(0);
     for (int32_t q = s.count - 1; q >= 0; --q) {
@@ -73,9 +74,9 @@ namespace {
 struct ApplyConsts {
   bool yuyv;
   uint8x16_t mu, mv;
-  int8x16_t y_shift;     // -(8 - by): vshl by a negative count shifts right
-  int16x8_t v_shift;     // 8 - bu
-  int32x4_t idx_shift;   // -(16 - bu - bv)
+  int8x16_t y_shift;    // -(8 - by): vshl by a negative count shifts right
+  int16x8_t v_shift;    // 8 - bu
+  int32x4_t idx_shift;  // -(16 - bu - bv)
 };
 
 ApplyConsts apply_consts(const HclApplyParams& p) {

@@ -23,8 +23,10 @@ struct U8x16As32 {
 };
 inline U8x16As32 widen_u8(uint8x16_t x) {
   const uint16x8_t lo = vmovl_u8(vget_low_u8(x)), hi = vmovl_u8(vget_high_u8(x));
-  return {{vreinterpretq_s32_u32(vmovl_u16(vget_low_u16(lo))), vreinterpretq_s32_u32(vmovl_u16(vget_high_u16(lo))),
-           vreinterpretq_s32_u32(vmovl_u16(vget_low_u16(hi))), vreinterpretq_s32_u32(vmovl_u16(vget_high_u16(hi)))}};
+  return {{vreinterpretq_s32_u32(vmovl_u16(vget_low_u16(lo))),
+           vreinterpretq_s32_u32(vmovl_u16(vget_high_u16(lo))),
+           vreinterpretq_s32_u32(vmovl_u16(vget_low_u16(hi))),
+           vreinterpretq_s32_u32(vmovl_u16(vget_high_u16(hi)))}};
 }
 
 }  // namespace simd

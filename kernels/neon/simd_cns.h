@@ -37,10 +37,10 @@ namespace rvk {
 namespace neon {
 namespace cns_simd {
 
-constexpr int kPixels = 16;                                  // pixels per block
-constexpr int kJ = 12;                                       // u < 1020 * 181.1 * 2^12 < 2^30
-constexpr float kRScale = 181.01933598375617f * 4096.0f;     // sqrt(32768) * 2^J
-constexpr float kUBias = 2049.0f;                            // (1/2 + 2^-J) * 2^J
+constexpr int kPixels = 16;                               // pixels per block
+constexpr int kJ = 12;                                    // u < 1020 * 181.1 * 2^12 < 2^30
+constexpr float kRScale = 181.01933598375617f * 4096.0f;  // sqrt(32768) * 2^J
+constexpr float kUBias = 2049.0f;                         // (1/2 + 2^-J) * 2^J
 constexpr int32_t kAmbMask = (1 << kJ) - 2;
 
 // 16 lanes of a 32-bit quantity.
@@ -65,7 +65,8 @@ struct Sum4 {
   uint32x4_t lo, hi;
 };
 inline Sum4 sum_sq4(uint8x8_t x, uint8x8_t y, uint8x8_t z, uint8x8_t w) {
-  const uint16x8_t x2 = vmull_u8(x, x), y2 = vmull_u8(y, y), z2 = vmull_u8(z, z), w2 = vmull_u8(w, w);
+  const uint16x8_t x2 = vmull_u8(x, x), y2 = vmull_u8(y, y), z2 = vmull_u8(z, z),
+                   w2 = vmull_u8(w, w);
   uint32x4_t lo = vaddl_u16(vget_low_u16(x2), vget_low_u16(y2));
   uint32x4_t hi = vaddl_high_u16(x2, y2);
   lo = vaddw_u16(vaddw_u16(lo, vget_low_u16(z2)), vget_low_u16(w2));

@@ -62,12 +62,14 @@ inline Hcl16 hcl16(uint8x16_t r, uint8x16_t g, uint8x16_t b) {
     // a^2 + ab + b^2 (a = R - G, b = G - B) is in [0, 65025]: exact modulo 2^16 as unsigned.
     const int16x8_t a = vreinterpretq_s16_u16(vsubl_u8(half(r, k), half(g, k)));
     const int16x8_t bb = vreinterpretq_s16_u16(vsubl_u8(half(g, k), half(b, k)));
-    const uint16x8_t arg = vreinterpretq_u16_s16(vmlaq_s16(vmlaq_s16(vmulq_s16(a, a), a, bb), bb, bb));
+    const uint16x8_t arg =
+        vreinterpretq_u16_s16(vmlaq_s16(vmlaq_s16(vmulq_s16(a, a), a, bb), bb, bb));
     c32[2 * k] = round_sqrt(vmovl_u16(vget_low_u16(arg)));
     c32[2 * k + 1] = round_sqrt(vmovl_high_u16(arg));
     // t modulo 2^16 (x - y wraps, o*d brings it back into [0, 1530]); n = 256 t + 3 d; m = 6 d.
     const uint16x8_t t = vmlal_u8(vsubl_u8(half(x, k), half(y, k)), half(off, k), half(d, k));
-    const uint16x8_t d3 = vmull_u8(half(d, k), vdup_n_u8(3)), m6 = vmull_u8(half(dm, k), vdup_n_u8(6));
+    const uint16x8_t d3 = vmull_u8(half(d, k), vdup_n_u8(3)),
+                     m6 = vmull_u8(half(dm, k), vdup_n_u8(6));
     h32[2 * k] = floor_div(vaddw_u16(vshll_n_u16(vget_low_u16(t), 8), vget_low_u16(d3)),
                            vmovl_u16(vget_low_u16(m6)));
     h32[2 * k + 1] = floor_div(vaddw_high_u16(vshll_high_n_u16(t, 8), d3), vmovl_high_u16(m6));

@@ -88,7 +88,8 @@ inline uint8x16_t classify(uint8x16_t y, uint8x16_t s, uint8x16_t h, const Const
   const uint8x16_t uncoloured = vandq_u8(vcleq_u8(s, c.sat_tm1), c.sat_keep);
   const uint8x16_t black = vandq_u8(vcleq_u8(y, c.bw_dm1), c.bw_keep);
   const uint8x16_t field = vcleq_u8(vsubq_u8(h, c.hue_min), c.hue_width);
-  const uint8x16_t white_black = vsubq_u8(vdupq_n_u8(RVK_CLASS_WHITE), black);  // 1 or 2 (black = 0xFF)
+  const uint8x16_t white_black =
+      vsubq_u8(vdupq_n_u8(RVK_CLASS_WHITE), black);  // 1 or 2 (black = 0xFF)
   const uint8x16_t field_none = vandq_u8(field, vdupq_n_u8(RVK_CLASS_FIELD));
   return vbslq_u8(uncoloured, white_black, field_none);
 }
@@ -117,10 +118,12 @@ inline void block(const uint8_t* in, const Consts& c, const Out& o) {
     s0[k] = saturation(qh, y0_32.v[k]);
     s1[k] = saturation(qh, y1_32.v[k]);
   }
-  const uint8x16_t sat0 = pack_u8(s0[0], s0[1], s0[2], s0[3]), sat1 = pack_u8(s1[0], s1[1], s1[2], s1[3]);
+  const uint8x16_t sat0 = pack_u8(s0[0], s0[1], s0[2], s0[3]),
+                   sat1 = pack_u8(s1[0], s1[1], s1[2], s1[3]);
   if (o.sat) vst2q_u8(o.sat, (uint8x16x2_t{{sat0, sat1}}));
   if (o.hue) vst2q_u8(o.hue, (uint8x16x2_t{{hue, hue}}));
-  if (o.cls) vst2q_u8(o.cls, (uint8x16x2_t{{classify(y0, sat0, hue, c), classify(y1, sat1, hue, c)}}));
+  if (o.cls)
+    vst2q_u8(o.cls, (uint8x16x2_t{{classify(y0, sat0, hue, c), classify(y1, sat1, hue, c)}}));
 }
 
 template <bool kColour>

@@ -7,8 +7,8 @@ namespace portable {
 
 namespace {
 
-void fit_row(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
-             int32_t n, uint32_t* R) {
+void fit_row(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy, int32_t n,
+             uint32_t* R) {
   for (int32_t i = 0; i < n; ++i) R[i] = 0;
   for (int32_t k = 0; k < K; ++k) {
     const int64_t y = static_cast<int64_t>(cy) + pts[k].oy;
@@ -28,9 +28,10 @@ void fit_row(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int
 
 }  // namespace
 
-void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy,
-              int32_t n, int32_t m, uint32_t* R) {
-  for (int32_t j = 0; j < m; ++j) fit_row(cns, pts, K, cx, cy + j, n, R + static_cast<int64_t>(j) * n);
+void fit_rows(const CnsView& cns, const FitPoint* pts, int32_t K, int32_t cx, int32_t cy, int32_t n,
+              int32_t m, uint32_t* R) {
+  for (int32_t j = 0; j < m; ++j)
+    fit_row(cns, pts, K, cx, cy + j, n, R + static_cast<int64_t>(j) * n);
 }
 
 }  // namespace portable

@@ -25,9 +25,9 @@ void hcl_build_slab(const HclBuildCtx& ctx, int32_t y, uint8_t* out) {
     ml[x] = l;
   }
   for (int32_t k = 0; k < ctx.uv_cells; ++k) {
-    const hcl_math::Hcl v = hcl_math::hcl_from_rgb(hcl_math::clamp255(y + ctx.dr[k]),
-                                                   hcl_math::clamp255(y + ctx.dg[k]),
-                                                   hcl_math::clamp255(y + ctx.db[k]));
+    const hcl_math::Hcl v =
+        hcl_math::hcl_from_rgb(hcl_math::clamp255(y + ctx.dr[k]), hcl_math::clamp255(y + ctx.dg[k]),
+                               hcl_math::clamp255(y + ctx.db[k]));
     const uint32_t m = mh[v.h] & mc[v.c] & ml[v.l];
     out[k] = m ? s.id[__builtin_ctz(m)] : 0;
   }

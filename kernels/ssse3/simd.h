@@ -48,16 +48,16 @@ struct Core {
   static inline V sub16(V a, V b) { return _mm_sub_epi16(a, b); }
   static inline V sub8(V a, V b) { return _mm_sub_epi8(a, b); }
   static inline V subs_u8(V a, V b) { return _mm_subs_epu8(a, b); }  // unsigned saturating
-  static inline V max16(V a, V b) { return _mm_max_epi16(a, b); }  // signed
-  static inline V min16(V a, V b) { return _mm_min_epi16(a, b); }  // signed
+  static inline V max16(V a, V b) { return _mm_max_epi16(a, b); }    // signed
+  static inline V min16(V a, V b) { return _mm_min_epi16(a, b); }    // signed
   static inline V avg_u16(V a, V b) { return _mm_avg_epu16(a, b); }  // (a + b + 1) >> 1
   static inline V mullo16(V a, V b) { return _mm_mullo_epi16(a, b); }
-  static inline V madd16(V a, V b) { return _mm_madd_epi16(a, b); }  // pmaddwd
+  static inline V madd16(V a, V b) { return _mm_madd_epi16(a, b); }          // pmaddwd
   static inline V unpacklo16(V a, V b) { return _mm_unpacklo_epi16(a, b); }  // in-lane
   static inline V unpackhi16(V a, V b) { return _mm_unpackhi_epi16(a, b); }  // in-lane
-  static inline V packs32(V a, V b) { return _mm_packs_epi32(a, b); }  // undoes zext_lo/hi16
-  static inline V packus16(V a, V b) { return _mm_packus_epi16(a, b); }  // in-lane
-  static inline V shuffle8(V x, V s) { return _mm_shuffle_epi8(x, s); }  // pshufb, in-lane
+  static inline V packs32(V a, V b) { return _mm_packs_epi32(a, b); }        // undoes zext_lo/hi16
+  static inline V packus16(V a, V b) { return _mm_packus_epi16(a, b); }      // in-lane
+  static inline V shuffle8(V x, V s) { return _mm_shuffle_epi8(x, s); }      // pshufb, in-lane
   static inline V loada(const void* p) { return _mm_load_si128(static_cast<const V*>(p)); }
   static inline void storea(void* p, V v) { _mm_store_si128(static_cast<V*>(p), v); }
   static inline V add32(V a, V b) { return _mm_add_epi32(a, b); }
@@ -300,7 +300,8 @@ struct Simd : Core {
   // bits would stall store forwarding): the normal pair (nx, ny) as signed bytes, and
   // 128 (nx + ny) as int16, broadcast.
   static FitPt fit_point(int nx, int ny) {
-    const uint32_t pair = static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
+    const uint32_t pair =
+        static_cast<uint32_t>(nx & 0xFF) | (static_cast<uint32_t>(ny & 0xFF) << 8);
     const uint32_t corr = static_cast<uint32_t>(128 * (nx + ny)) & 0xFFFFu;
     return {_mm_set1_epi32(static_cast<int32_t>(pair | (pair << 16))),
             _mm_set1_epi32(static_cast<int32_t>(corr | (corr << 16)))};

@@ -23,8 +23,8 @@ int32_t split_job(uint32_t seed, std::vector<uint8_t>* out) {
   out->assign(size_t(w) * h * 4, 0);
   uint8_t* o = out->data();
   const size_t n = size_t(w) * h;
-  return rvk_yuv422_split(frame.data(), 2 * w, w, h, seed & 1 ? RVK_FORMAT_YUYV : RVK_FORMAT_UYVY, nullptr, o, w,
-                          o + n, w, o + 2 * n, w, o + 3 * n, w);
+  return rvk_yuv422_split(frame.data(), 2 * w, w, h, seed & 1 ? RVK_FORMAT_YUYV : RVK_FORMAT_UYVY,
+                          nullptr, o, w, o + n, w, o + 2 * n, w, o + 3 * n, w);
 }
 
 // A small table (at most 2^9 cells, up to 3 builder threads) applied to a frame, plus the planes.
@@ -34,7 +34,8 @@ int32_t hcl_job(uint32_t seed, std::vector<uint8_t>* out) {
   int32_t st = rvk_hcl_table_size(by, bu, bv, &cells);
   if (st != RVK_OK) return st;
   std::vector<uint8_t> table(static_cast<size_t>(cells));
-  if ((st = rvk_hcl_table_build(nullptr, by, bu, bv, static_cast<int32_t>(seed % 4), table.data(), cells)) != RVK_OK)
+  if ((st = rvk_hcl_table_build(nullptr, by, bu, bv, static_cast<int32_t>(seed % 4), table.data(),
+                                cells)) != RVK_OK)
     return st;
   const int32_t w = 2 * (1 + seed % 90), h = 1 + seed % 7;
   std::vector<uint8_t> frame(size_t(w) * h * 2);
@@ -44,7 +45,8 @@ int32_t hcl_job(uint32_t seed, std::vector<uint8_t>* out) {
   out->resize(table.size() + 4 * n, 0);
   uint8_t* o = out->data() + table.size();
   const int32_t format = seed & 1 ? RVK_FORMAT_YUYV : RVK_FORMAT_UYVY;
-  if ((st = rvk_hcl_apply(frame.data(), 2 * w, w, h, format, table.data(), cells, by, bu, bv, o, w)) != RVK_OK)
+  if ((st = rvk_hcl_apply(frame.data(), 2 * w, w, h, format, table.data(), cells, by, bu, bv, o,
+                          w)) != RVK_OK)
     return st;
   return rvk_hcl_planes(frame.data(), 2 * w, w, h, format, o + n, w, o + 2 * n, w, o + 3 * n, w);
 }
@@ -155,7 +157,8 @@ int32_t ball_table_job(uint32_t seed, std::vector<uint8_t>* out) {
   }
   std::vector<uint8_t> found(patterns.size(), 0xEE);
   if (st == RVK_OK)
-    st = rvk_ball_table_contains_batch(t, patterns.data(), static_cast<int32_t>(patterns.size()), found.data());
+    st = rvk_ball_table_contains_batch(t, patterns.data(), static_cast<int32_t>(patterns.size()),
+                                       found.data());
   rvk_ball_table_destroy(t);
   out->assign(found.begin(), found.end());
   append(out, count);
@@ -201,8 +204,10 @@ int32_t ball_check_job(uint32_t seed, std::vector<uint8_t>* out) {
   for (rvk_ball_check_result& e : r) e.struct_size = sizeof e;
   const rvk_ball_table* t = shared_table();
   int32_t st = rvk_ball_check_batch(gray.data(), w, w, h, t, c2, kN, &p, r);
-  if (st == RVK_OK) st = rvk_ball_check_camera_batch(gray.data(), w, w, h, t, &cam, c3, kN, &p, r + kN);
-  if (st == RVK_OK) st = rvk_ball_check(gray.data(), w, w, h, t, &c2[seed % kN], nullptr, &r[2 * kN]);
+  if (st == RVK_OK)
+    st = rvk_ball_check_camera_batch(gray.data(), w, w, h, t, &cam, c3, kN, &p, r + kN);
+  if (st == RVK_OK)
+    st = rvk_ball_check(gray.data(), w, w, h, t, &c2[seed % kN], nullptr, &r[2 * kN]);
   out->clear();
   for (const rvk_ball_check_result& e : r) append(out, e);  // no padding: int32 and uint8[20]
   return st;
@@ -212,9 +217,12 @@ int32_t ball_check_job(uint32_t seed, std::vector<uint8_t>* out) {
 
 const std::vector<Job>& all_jobs() {
   static const std::vector<Job> jobs = {
-      {"split", split_job},           {"hcl", hcl_job},
-      {"cns", cns_job},               {"histogram", histogram_job},
-      {"ball_table", ball_table_job}, {"ball_check", ball_check_job},
+      {"split", split_job},
+      {"hcl", hcl_job},
+      {"cns", cns_job},
+      {"histogram", histogram_job},
+      {"ball_table", ball_table_job},
+      {"ball_check", ball_check_job},
       {"histogram_scratch", histogram_scratch_job},
   };
   return jobs;

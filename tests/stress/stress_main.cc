@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   std::thread toggler([&] {
     while (!go.load()) {
     }
-    const int32_t isas[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON, RVK_ISA_AUTO};
+    const int32_t isas[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON,
+                            RVK_ISA_AUTO};
     for (unsigned i = 0; !done.load(); ++i) {
       rvk_set_isa(isas[i % 5]);  // unsupported ones fail harmlessly
       (void)rvk_selected_isa(RVK_KERNEL_SPLIT);
@@ -57,9 +58,11 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> ref;
     const int32_t st = jobs[task % jobs.size()].run(static_cast<uint32_t>(task), &ref);
     if (st != statuses[task] || ref != results[task]) {
-      if (++bad <= 5) std::fprintf(stderr, "task %zu (%s) differs\n", task, jobs[task % jobs.size()].name);
+      if (++bad <= 5)
+        std::fprintf(stderr, "task %zu (%s) differs\n", task, jobs[task % jobs.size()].name);
     }
   }
-  std::printf("%zu tasks of %zu kinds on %d threads: %zu differ\n", n_tasks, jobs.size(), threads, bad);
+  std::printf("%zu tasks of %zu kinds on %d threads: %zu differ\n", n_tasks, jobs.size(), threads,
+              bad);
   return bad ? 1 : 0;
 }

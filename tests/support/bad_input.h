@@ -119,10 +119,15 @@ struct Env {
     const auto ts = table_state();
     const int32_t isa = rvk_get_isa();
     const int32_t st = call();
-    const char* what = a != arena ? "an output" : y != yuyv ? "the YUYV input" : g != gray ? "the gray input"
-                       : t != hcl_table ? "the HCL table" : hb != hcl_blob || bb != ball_blob ? "a blob"
-                       : hs != hist ? "the histogram" : ts != table_state() ? "the ball table"
-                       : isa != rvk_get_isa() ? "the ISA restriction" : nullptr;
+    const char* what = a != arena                          ? "an output"
+                       : y != yuyv                         ? "the YUYV input"
+                       : g != gray                         ? "the gray input"
+                       : t != hcl_table                    ? "the HCL table"
+                       : hb != hcl_blob || bb != ball_blob ? "a blob"
+                       : hs != hist                        ? "the histogram"
+                       : ts != table_state()               ? "the ball table"
+                       : isa != rvk_get_isa()              ? "the ISA restriction"
+                                                           : nullptr;
     if (what) failures.push_back(std::string(what) + " changed");
     return st;
   }
@@ -134,8 +139,10 @@ struct Case {
   std::function<int32_t(Env&)> call;
 };
 
-#define CASE(name, status, ...) \
-  Case { name, status, [](Env& e) -> int32_t { __VA_ARGS__; } }
+#define CASE(name, status, ...)                          \
+  Case {                                                 \
+    name, status, [](Env& e) -> int32_t { __VA_ARGS__; } \
+  }
 // The call under test, run with the snapshot check.
 #define RUN(expr) return e.run([&]() -> int32_t { return (expr); })
 

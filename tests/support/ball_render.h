@@ -15,14 +15,15 @@ bool procedural_ball_black(const double p[3]);
 void rotation_xyz(double a, double b, double c, double m[9]);
 
 struct BallRenderParams {
-  double cx = 0, cy = 0, radius = 10;  // pixels; pixel (x, y) covers [x-0.5, x+0.5) x [y-0.5, y+0.5)
+  double cx = 0, cy = 0,
+         radius = 10;  // pixels; pixel (x, y) covers [x-0.5, x+0.5) x [y-0.5, y+0.5)
   double rot[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // M: the visible point p (camera axes, x right,
                                                 // y down, z forward) shows surface(M·p)
-  double white = 220, black = 30;  // gray levels at the top of the ball
-  double bottom_gain = 0.5;        // brightness factor at the bottom (1 at the top, linear in
-                                   // the height -y over the ball)
-  int supersample = 4;             // subsamples per axis per pixel (antialiasing)
-  double noise_sigma = 0;          // Gaussian noise added to ball pixels
+  double white = 220, black = 30;               // gray levels at the top of the ball
+  double bottom_gain = 0.5;  // brightness factor at the bottom (1 at the top, linear in
+                             // the height -y over the ball)
+  int supersample = 4;       // subsamples per axis per pixel (antialiasing)
+  double noise_sigma = 0;    // Gaussian noise added to ball pixels
   uint32_t seed = 1;
 };
 

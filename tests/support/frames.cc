@@ -31,7 +31,8 @@ bool parse_size_from_name(const std::string& name, int32_t* w, int32_t* h) {
   if (dot == std::string::npos || us == std::string::npos) return false;
   int ww = 0, hh = 0;
   char tail = 0;
-  if (std::sscanf(name.c_str() + us + 1, "%dx%d%c", &ww, &hh, &tail) != 3 || tail != '.') return false;
+  if (std::sscanf(name.c_str() + us + 1, "%dx%d%c", &ww, &hh, &tail) != 3 || tail != '.')
+    return false;
   if (ww <= 0 || hh <= 0) return false;
   *w = ww;
   *h = hh;
@@ -56,7 +57,8 @@ std::vector<Frame> real_frames() {
     frames.push_back(std::move(f));
   }
   closedir(d);
-  std::sort(frames.begin(), frames.end(), [](const Frame& a, const Frame& b) { return a.name < b.name; });
+  std::sort(frames.begin(), frames.end(),
+            [](const Frame& a, const Frame& b) { return a.name < b.name; });
   return frames;
 }
 

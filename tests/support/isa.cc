@@ -23,7 +23,8 @@ std::vector<int32_t> supported_isas() {
   std::vector<int32_t> out;
   const uint32_t mask = rvk_isas_supported();
   for (int32_t isa : {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_AVX512, RVK_ISA_NEON})
-    if ((mask & static_cast<uint32_t>(isa)) && (start_limit == RVK_ISA_AUTO || rank(isa) <= rank(start_limit)))
+    if ((mask & static_cast<uint32_t>(isa)) &&
+        (start_limit == RVK_ISA_AUTO || rank(isa) <= rank(start_limit)))
       out.push_back(isa);
   return out;
 }
@@ -39,7 +40,8 @@ std::vector<int32_t> supported_isas(int32_t kernel) {
   const int32_t paths = rvk_kernel_isas(kernel);
   std::vector<int32_t> out;
   for (int32_t isa : supported_isas())
-    if (paths > 0 && (static_cast<uint32_t>(paths) & static_cast<uint32_t>(isa))) out.push_back(isa);
+    if (paths > 0 && (static_cast<uint32_t>(paths) & static_cast<uint32_t>(isa)))
+      out.push_back(isa);
   return out;
 }
 

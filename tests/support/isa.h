@@ -53,9 +53,9 @@ class IsaTest : public ::testing::TestWithParam<int32_t> {
 
 // Instantiates a parameterised suite over every supported SIMD path of `kernel` (none: the suite
 // is reported as not instantiated, which GoogleTest allows by the macro below).
-#define RVK_INSTANTIATE_FOR_SIMD_ISAS(suite, kernel)                                            \
-  GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(suite);                                         \
-  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::simd_isas(kernel)),      \
+#define RVK_INSTANTIATE_FOR_SIMD_ISAS(suite, kernel)                                       \
+  GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(suite);                                    \
+  INSTANTIATE_TEST_SUITE_P(Isa, suite, ::testing::ValuesIn(::rvk_test::simd_isas(kernel)), \
                            ::rvk_test::isa_param_name)
 // ... over every supported path of `kernel`, portable included.
 #define RVK_INSTANTIATE_FOR_ALL_ISAS(suite, kernel)                                             \

@@ -28,7 +28,8 @@ uint8_t ref_hue(int U, int V) {
   const int u = U - 128, v = V - 128;
   if (u == 0 && v == 0) return 0;
   const long double pi = 3.141592653589793238462643383279502884L;
-  const long double t = std::atan2(static_cast<long double>(v), static_cast<long double>(u)) * 128.0L / pi;
+  const long double t =
+      std::atan2(static_cast<long double>(v), static_cast<long double>(u)) * 128.0L / pi;
   const long long k = static_cast<long long>(std::floor(t + 0.5L));
   return static_cast<uint8_t>(((k % 256) + 256) % 256);
 }
@@ -37,7 +38,8 @@ long double ref_hue_margin(int U, int V) {
   const int u = U - 128, v = V - 128;
   if (u == 0 && v == 0) return 0.5L;
   const long double pi = 3.141592653589793238462643383279502884L;
-  const long double t = std::atan2(static_cast<long double>(v), static_cast<long double>(u)) * 128.0L / pi;
+  const long double t =
+      std::atan2(static_cast<long double>(v), static_cast<long double>(u)) * 128.0L / pi;
   const long double f = t - std::floor(t);  // in [0, 1)
   return std::fabs(f - 0.5L);
 }

@@ -45,7 +45,8 @@ const KnownBall kKnownBalls[] = {
 };
 
 const char* verdict_name(int32_t v) {
-  static const char* const n[5] = {"accepted", "outside", "no_threshold", "low_contrast", "not_in_table"};
+  static const char* const n[5] = {"accepted", "outside", "no_threshold", "low_contrast",
+                                   "not_in_table"};
   return v >= 0 && v < 5 ? n[v] : "?";
 }
 
@@ -88,12 +89,15 @@ const rvk_ball_table* demo_table(int32_t* status) {
     st = rvk_ball_grid_preset(RVK_BALL_GRID_BHUMAN2016, &grid);
     if (st == RVK_OK) st = rvk_ball_table_generate(table, nullptr, &grid, 0, nullptr, nullptr);
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   uint32_t count = 0;
   if (st == RVK_OK) st = rvk_ball_table_count(table, &count);
   if (st == RVK_OK)
     std::printf("  table: %s, %u patterns (%.1f ms)\n",
-                file && *file ? file : "procedural ball, B-Human 2016 grid (-60...60 step 2, 25 blur pairs)",
+                file && *file
+                    ? file
+                    : "procedural ball, B-Human 2016 grid (-60...60 step 2, 25 blur pairs)",
                 count, ms);
   *status = st;
   return table;
@@ -107,10 +111,13 @@ void put(std::vector<uint8_t>* rgb, int32_t w, int32_t h, int32_t x, int32_t y, 
   p[2] = c.b;
 }
 
-void draw_circle(std::vector<uint8_t>* rgb, int32_t w, int32_t h, const rvk_ball_candidate& c, Rgb8 col) {
+void draw_circle(std::vector<uint8_t>* rgb, int32_t w, int32_t h, const rvk_ball_candidate& c,
+                 Rgb8 col) {
   const double lo = std::max(0.0, c.radius - 0.5), hi = c.radius + 0.5;
-  const int32_t x0 = static_cast<int32_t>(std::floor(c.cx - hi)), x1 = static_cast<int32_t>(std::ceil(c.cx + hi));
-  const int32_t y0 = static_cast<int32_t>(std::floor(c.cy - hi)), y1 = static_cast<int32_t>(std::ceil(c.cy + hi));
+  const int32_t x0 = static_cast<int32_t>(std::floor(c.cx - hi)),
+                x1 = static_cast<int32_t>(std::ceil(c.cx + hi));
+  const int32_t y0 = static_cast<int32_t>(std::floor(c.cy - hi)),
+                y1 = static_cast<int32_t>(std::ceil(c.cy + hi));
   for (int32_t y = std::max(0, y0); y <= std::min(h - 1, y1); ++y)
     for (int32_t x = std::max(0, x0); x <= std::min(w - 1, x1); ++x) {
       const double dx = x - c.cx, dy = y - c.cy, d2 = dx * dx + dy * dy;
@@ -163,7 +170,8 @@ void draw_inset(std::vector<uint8_t>* rgb, int32_t w, int32_t h, const rvk_ball_
 }
 
 void print_result(const char* label, const rvk_ball_candidate& c, const rvk_ball_check_result& r) {
-  std::printf("  %s (%.2f, %.2f, r %.2f): %s", label, c.cx, c.cy, c.radius, verdict_name(r.verdict));
+  std::printf("  %s (%.2f, %.2f, r %.2f): %s", label, c.cx, c.cy, c.radius,
+              verdict_name(r.verdict));
   if (r.threshold >= 0)
     std::printf(" (t %d, mean dark %d, bright %d, pattern 0x%05x)", r.threshold, r.mean_dark,
                 r.mean_bright, r.pattern);
@@ -199,10 +207,11 @@ int run_ball(const DemoInput& in, const DemoOptions& opt) {
       std::vector<rvk_ball_candidate> s;
       for (int dy = -3; dy <= 3; ++dy)
         for (int dx = -3; dx <= 3; ++dx)
-          for (int k = -3; k <= 3; ++k) s.push_back({c.cx + dx, c.cy + dy, c.radius * (1.0 + 0.05 * k)});
+          for (int k = -3; k <= 3; ++k)
+            s.push_back({c.cx + dx, c.cy + dy, c.radius * (1.0 + 0.05 * k)});
       std::vector<rvk_ball_check_result> rs(s.size(), init);
-      if ((st = rvk_ball_check_batch(gray.data(), w, w, h, table, s.data(), static_cast<int32_t>(s.size()),
-                                     nullptr, rs.data())) != RVK_OK)
+      if ((st = rvk_ball_check_batch(gray.data(), w, w, h, table, s.data(),
+                                     static_cast<int32_t>(s.size()), nullptr, rs.data())) != RVK_OK)
         return st;
       int accepted = 0;
       for (size_t k = 0; k < s.size(); ++k)
@@ -217,8 +226,9 @@ int run_ball(const DemoInput& in, const DemoOptions& opt) {
     shown.push_back(best);
     shown_r.push_back(best_r);
   }
-  std::printf("  legend: circle green = accepted, red = rejected; sample dots white/black = pattern bit "
-              "(b_i > t), grey = no threshold; dot ring blue = inside the image, red = outside\n");
+  std::printf(
+      "  legend: circle green = accepted, red = rejected; sample dots white/black = pattern bit "
+      "(b_i > t), grey = no threshold; dot ring blue = inside the image, red = outside\n");
 
   std::vector<uint8_t> rgb(3 * n);
   for (size_t i = 0; i < n; ++i) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
@@ -228,11 +238,14 @@ int run_ball(const DemoInput& in, const DemoOptions& opt) {
     draw_samples(&rgb, w, h, shown_r[k]);
   }
   draw_inset(&rgb, w, h, shown[0]);
-  const std::vector<LegendEntry> legend = {
-      {true, {0, 255, 0}, "accepted"},      {true, {255, 0, 0}, "rejected"},
-      {true, {255, 255, 255}, "sample bit 1 (b > t)"}, {true, {0, 0, 0}, "bit 0"},
-      {true, {128, 128, 128}, "no threshold"}, {true, {0, 128, 255}, "ring: sample inside"},
-      {true, {255, 0, 0}, "outside the image"},     {true, {255, 255, 0}, "inset: enlarged"}};
+  const std::vector<LegendEntry> legend = {{true, {0, 255, 0}, "accepted"},
+                                           {true, {255, 0, 0}, "rejected"},
+                                           {true, {255, 255, 255}, "sample bit 1 (b > t)"},
+                                           {true, {0, 0, 0}, "bit 0"},
+                                           {true, {128, 128, 128}, "no threshold"},
+                                           {true, {0, 128, 255}, "ring: sample inside"},
+                                           {true, {255, 0, 0}, "outside the image"},
+                                           {true, {255, 255, 0}, "inset: enlarged"}};
   if ((st = save_rgb(opt, in, "ball", rgb, w, h, legend)) != RVK_OK) return st;
 
   // Timed: the local search around the first ball, 343 candidates in one batch call.
@@ -243,8 +256,8 @@ int run_ball(const DemoInput& in, const DemoOptions& opt) {
   std::vector<rvk_ball_check_result> rs(s.size(), init);
   print_timing_header();
   return time_per_isa("ball check, 343 candidates", RVK_KERNEL_BALL_CHECK, opt.repeat, [&]() {
-    return rvk_ball_check_batch(gray.data(), w, w, h, table, s.data(), static_cast<int32_t>(s.size()),
-                                nullptr, rs.data());
+    return rvk_ball_check_batch(gray.data(), w, w, h, table, s.data(),
+                                static_cast<int32_t>(s.size()), nullptr, rs.data());
   });
 }
 
@@ -253,10 +266,12 @@ DemoRegistrar ball_demo("ball", 40, run_ball);
 // ---- rvk-demo ball FRAME --candidate x,y,r: one-call detection of any candidate -------------
 
 // The response as a bar 3 px high above the fit, Q / 65535 of the fitted diameter long.
-void draw_bar(std::vector<uint8_t>* rgb, int32_t w, int32_t h, double cx, double top, double len, Rgb8 col) {
+void draw_bar(std::vector<uint8_t>* rgb, int32_t w, int32_t h, double cx, double top, double len,
+              Rgb8 col) {
   for (int32_t dy = 0; dy < 3; ++dy)
     for (int32_t dx = 0; dx < static_cast<int32_t>(len); ++dx)
-      put(rgb, w, h, static_cast<int32_t>(cx - len / 2) + dx, static_cast<int32_t>(top) - 6 + dy, col);
+      put(rgb, w, h, static_cast<int32_t>(cx - len / 2) + dx, static_cast<int32_t>(top) - 6 + dy,
+          col);
 }
 
 bool parse_candidate(const char* s, rvk_ball_candidate* c) {
@@ -279,11 +294,15 @@ int ball_command(int argc, char** argv) {
     const std::string a = argv[i];
     rvk_ball_candidate c;
     if (a == "--help" || a == "-h") {
-      std::printf("usage: rvk-demo ball FRAME_WxH.yuyv|demo --candidate X,Y,R [--candidate ...] [--out DIR]\n"
-                  "Runs rvk_ball_detect (defaults; procedural 2016 table, or $RVK_DEMO_BALL_TABLE) on each\n"
-                  "rough candidate of any frame and writes <DIR>/<frame>_ball_fit.png: the candidate\n"
-                  "(yellow), the fitted outline (green accepted / red rejected) with its response as a bar\n"
-                  "above it (full width = Q 65535), and the 20 samples of the checked circle.\n");
+      std::printf(
+          "usage: rvk-demo ball FRAME_WxH.yuyv|demo --candidate X,Y,R [--candidate ...] [--out "
+          "DIR]\n"
+          "Runs rvk_ball_detect (defaults; procedural 2016 table, or $RVK_DEMO_BALL_TABLE) on "
+          "each\n"
+          "rough candidate of any frame and writes <DIR>/<frame>_ball_fit.png: the candidate\n"
+          "(yellow), the fitted outline (green accepted / red rejected) with its response as a "
+          "bar\n"
+          "above it (full width = Q 65535), and the 20 samples of the checked circle.\n");
       return 0;
     } else if (a == "--candidate" && i + 1 < argc && parse_candidate(argv[i + 1], &c)) {
       cands.push_back(c);
@@ -298,7 +317,8 @@ int ball_command(int argc, char** argv) {
     }
   }
   if (frame.empty() || cands.empty()) {
-    std::fprintf(stderr, "rvk-demo ball: give FRAME and at least one --candidate X,Y,R (see --help)\n");
+    std::fprintf(stderr,
+                 "rvk-demo ball: give FRAME and at least one --candidate X,Y,R (see --help)\n");
     return 2;
   }
   DemoInput in;
@@ -317,7 +337,8 @@ int ball_command(int argc, char** argv) {
     const size_t slash = frame.rfind('/'), dot = frame.rfind('.');
     in.name = frame.substr(slash == std::string::npos ? 0 : slash + 1);
     if (dot != std::string::npos && dot > (slash == std::string::npos ? 0 : slash + 1))
-      in.name = frame.substr(slash == std::string::npos ? 0 : slash + 1, dot - (slash == std::string::npos ? 0 : slash + 1));
+      in.name = frame.substr(slash == std::string::npos ? 0 : slash + 1,
+                             dot - (slash == std::string::npos ? 0 : slash + 1));
   }
   const int32_t w = in.width, h = in.height;
   std::vector<uint8_t> gray(static_cast<size_t>(w) * h);
@@ -336,19 +357,24 @@ int ball_command(int argc, char** argv) {
   for (const rvk_ball_candidate& c : cands) {
     rvk_ball_detect_result r{};
     r.struct_size = sizeof r;
-    if ((st = rvk_ball_detect(gray.data(), w, w, h, table, &c, nullptr, scratch.data(), bytes, &r)) != RVK_OK) {
+    if ((st = rvk_ball_detect(gray.data(), w, w, h, table, &c, nullptr, scratch.data(), bytes,
+                              &r)) != RVK_OK) {
       std::fprintf(stderr, "rvk-demo ball: candidate (%g, %g, %g): %s\n", c.cx, c.cy, c.radius,
                    rvk_status_string(st));
       return 1;
     }
     const bool ok = r.verdict == RVK_BALL_ACCEPTED;
     const rvk_ball_candidate fit{r.x16 / 16.0, r.y16 / 16.0, r.radius16 / 16.0};
-    std::printf("  candidate (%.2f, %.2f, r %.2f): fit (%.2f, %.2f, r %.2f), response %d (%.3f); %s",
-                c.cx, c.cy, c.radius, fit.cx, fit.cy, fit.radius, r.response, r.response / 65535.0,
-                r.verdict == RVK_BALL_REJECT_WEAK_FIT ? "weak fit" : verdict_name(r.verdict));
-    if (r.check_index > 0) std::printf(" at recheck %d (%.2f, %.2f, r %.2f)", r.check_index, r.cx, r.cy, r.checked_radius);
+    std::printf(
+        "  candidate (%.2f, %.2f, r %.2f): fit (%.2f, %.2f, r %.2f), response %d (%.3f); %s", c.cx,
+        c.cy, c.radius, fit.cx, fit.cy, fit.radius, r.response, r.response / 65535.0,
+        r.verdict == RVK_BALL_REJECT_WEAK_FIT ? "weak fit" : verdict_name(r.verdict));
+    if (r.check_index > 0)
+      std::printf(" at recheck %d (%.2f, %.2f, r %.2f)", r.check_index, r.cx, r.cy,
+                  r.checked_radius);
     if (r.threshold >= 0)
-      std::printf(" (t %d, mean dark %d, bright %d, pattern 0x%05x)", r.threshold, r.mean_dark, r.mean_bright, r.pattern);
+      std::printf(" (t %d, mean dark %d, bright %d, pattern 0x%05x)", r.threshold, r.mean_dark,
+                  r.mean_bright, r.pattern);
     std::printf("\n");
     draw_circle(&rgb, w, h, c, Rgb8{255, 220, 0});
     draw_circle(&rgb, w, h, fit, ok ? Rgb8{0, 255, 0} : Rgb8{255, 0, 0});
@@ -358,25 +384,31 @@ int ball_command(int argc, char** argv) {
       const rvk_ball_candidate at{r.cx, r.cy, r.checked_radius};
       rvk_ball_check_result cr{};
       cr.struct_size = sizeof cr;
-      if (rvk_ball_check(gray.data(), w, w, h, table, &at, nullptr, &cr) == RVK_OK) draw_samples(&rgb, w, h, cr);
+      if (rvk_ball_check(gray.data(), w, w, h, table, &at, nullptr, &cr) == RVK_OK)
+        draw_samples(&rgb, w, h, cr);
     }
   }
   draw_inset(&rgb, w, h, cands[0]);
-  const std::vector<LegendEntry> legend = {
-      {true, {255, 220, 0}, "candidate"},        {true, {0, 255, 0}, "fit, accepted"},
-      {true, {255, 0, 0}, "fit, rejected"},      {false, {0, 0, 0}, "bar: response q (full = 65535)"},
-      {true, {0, 128, 255}, "ring: a sample"},  {true, {255, 255, 255}, "its bit 1"},
-      {true, {0, 0, 0}, "bit 0"},                {true, {255, 255, 0}, "inset: enlarged"}};
+  const std::vector<LegendEntry> legend = {{true, {255, 220, 0}, "candidate"},
+                                           {true, {0, 255, 0}, "fit, accepted"},
+                                           {true, {255, 0, 0}, "fit, rejected"},
+                                           {false, {0, 0, 0}, "bar: response q (full = 65535)"},
+                                           {true, {0, 128, 255}, "ring: a sample"},
+                                           {true, {255, 255, 255}, "its bit 1"},
+                                           {true, {0, 0, 0}, "bit 0"},
+                                           {true, {255, 255, 0}, "inset: enlarged"}};
   DemoOptions opt;
   opt.out_dir = out_dir;
-  if ((st = make_dirs(out_dir)) != RVK_OK || (st = save_rgb(opt, in, "ball_fit", rgb, w, h, legend)) != RVK_OK) {
+  if ((st = make_dirs(out_dir)) != RVK_OK ||
+      (st = save_rgb(opt, in, "ball_fit", rgb, w, h, legend)) != RVK_OK) {
     std::fprintf(stderr, "rvk-demo ball: %s\n", rvk_status_string(st));
     return 1;
   }
   return 0;
 }
 
-CommandRegistrar ball_cmd("ball", "rvk_ball_detect of --candidate X,Y,R on any frame, with a picture",
+CommandRegistrar ball_cmd("ball",
+                          "rvk_ball_detect of --candidate X,Y,R on any frame, with a picture",
                           ball_command);
 
 }  // namespace

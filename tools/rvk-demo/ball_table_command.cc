@@ -63,21 +63,24 @@ int make_ball_table(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: rvk-demo make-ball-table [--texture PNG] [--grid 2016|1deg] [--threads N] OUT.rvkball\n"
-                  "Generates a ball-pattern table (SPEC 5) and saves it (%d bytes).\n"
-                  "  --texture PNG  equirectangular ball texture (red channel, white iff >= 128);\n"
-                  "                 default: rvk's procedural ball\n"
-                  "  --grid G       2016: B-Human's 2016 grid (-60...60 step 2, 25 blur pairs; default)\n"
-                  "                 1deg: every 1 degree on a, b, c (-180...179, no blur)\n"
-                  "  --threads N    worker threads, 0 = all cores (default), at most 256\n"
-                  "RVK_DEMO_BALL_TABLE=OUT.rvkball makes the ball demo use the table.\n",
-                  RVK_BALL_TABLE_BYTES);
+      std::printf(
+          "usage: rvk-demo make-ball-table [--texture PNG] [--grid 2016|1deg] [--threads N] "
+          "OUT.rvkball\n"
+          "Generates a ball-pattern table (SPEC 5) and saves it (%d bytes).\n"
+          "  --texture PNG  equirectangular ball texture (red channel, white iff >= 128);\n"
+          "                 default: rvk's procedural ball\n"
+          "  --grid G       2016: B-Human's 2016 grid (-60...60 step 2, 25 blur pairs; default)\n"
+          "                 1deg: every 1 degree on a, b, c (-180...179, no blur)\n"
+          "  --threads N    worker threads, 0 = all cores (default), at most 256\n"
+          "RVK_DEMO_BALL_TABLE=OUT.rvkball makes the ball demo use the table.\n",
+          RVK_BALL_TABLE_BYTES);
       return 0;
     } else if (a == "--texture" && i + 1 < argc) {
       texture_path = argv[++i];
     } else if (a == "--grid" && i + 1 < argc) {
       grid_name = argv[++i];
-      if (grid_name != "2016" && grid_name != "1deg") return usage_error("unknown grid '" + grid_name + "'");
+      if (grid_name != "2016" && grid_name != "1deg")
+        return usage_error("unknown grid '" + grid_name + "'");
     } else if (a == "--threads" && i + 1 < argc) {
       char* end = nullptr;
       errno = 0;
@@ -97,7 +100,8 @@ int make_ball_table(int argc, char** argv) {
   if (!texture_path.empty()) {
     int32_t w = 0, h = 0;
     if (!read_png_red(texture_path, &red, &w, &h)) {
-      std::fprintf(stderr, "rvk-demo make-ball-table: cannot read the PNG %s\n", texture_path.c_str());
+      std::fprintf(stderr, "rvk-demo make-ball-table: cannot read the PNG %s\n",
+                   texture_path.c_str());
       return 1;
     }
     tex = rvk_ball_texture{sizeof(rvk_ball_texture), w, h, 0, red.data(), w};
@@ -105,12 +109,12 @@ int make_ball_table(int argc, char** argv) {
   rvk_ball_grid grid;
   grid.struct_size = sizeof grid;
   rvk_ball_table* table = nullptr;
-  int32_t st = rvk_ball_grid_preset(grid_name == "1deg" ? RVK_BALL_GRID_FULL_1DEG : RVK_BALL_GRID_BHUMAN2016,
-                                    &grid);
+  int32_t st = rvk_ball_grid_preset(
+      grid_name == "1deg" ? RVK_BALL_GRID_FULL_1DEG : RVK_BALL_GRID_BHUMAN2016, &grid);
   if (st == RVK_OK) st = rvk_ball_table_create(&table);
   std::printf("generating: %s, grid %s, %ld thread(s)%s\n",
-              texture_path.empty() ? "procedural ball" : texture_path.c_str(), grid_name.c_str(), threads,
-              threads == 0 ? " (all cores)" : "");
+              texture_path.empty() ? "procedural ball" : texture_path.c_str(), grid_name.c_str(),
+              threads, threads == 0 ? " (all cores)" : "");
   Progress progress;
   const auto t0 = std::chrono::steady_clock::now();
   if (st == RVK_OK)
@@ -126,11 +130,13 @@ int make_ball_table(int argc, char** argv) {
     return 1;
   }
   std::printf("%u patterns in %.3f s (%s path); wrote %s (%d bytes)\n", count, s,
-              rvk_isa_name(rvk_selected_isa(RVK_KERNEL_BALL_TABLE)), out.c_str(), RVK_BALL_TABLE_BYTES);
+              rvk_isa_name(rvk_selected_isa(RVK_KERNEL_BALL_TABLE)), out.c_str(),
+              RVK_BALL_TABLE_BYTES);
   return 0;
 }
 
-rvk_demo::CommandRegistrar ball_table_cmd("make-ball-table", "generate and save a ball-pattern table",
+rvk_demo::CommandRegistrar ball_table_cmd("make-ball-table",
+                                          "generate and save a ball-pattern table",
                                           make_ball_table);
 
 }  // namespace

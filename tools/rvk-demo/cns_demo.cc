@@ -57,9 +57,8 @@ std::vector<rvk_rect> cns_demo_rects(const DemoInput& in) {
   if (!r.empty()) return r;
   const int32_t w = in.width, h = in.height;
   const int32_t s = std::max(2, std::min(w, h) * 2 / 15);
-  const int32_t centres[6][2] = {{w / 2, h / 2},         {w / 4, h / 4},
-                                 {3 * w / 4, h / 4},     {w / 4, 3 * h / 4},
-                                 {3 * w / 4, 3 * h / 4}, {0, h / 2}};
+  const int32_t centres[6][2] = {{w / 2, h / 2},     {w / 4, h / 4},         {3 * w / 4, h / 4},
+                                 {w / 4, 3 * h / 4}, {3 * w / 4, 3 * h / 4}, {0, h / 2}};
   for (const auto& c : centres) r.push_back({c[0] - s / 2, c[1] - s / 2, s, s});
   return r;
 }
@@ -118,15 +117,17 @@ int run_cns(const DemoInput& in, const DemoOptions& opt) {
   for (size_t i = 0; i < n; ++i)
     if (roi[2 * i] | roi[2 * i + 1]) put(&rois, i, lut[(roi[2 * i] << 8) | roi[2 * i + 1]]);
 
-  std::printf("  min_contrast 10; pixels with |(gx, gy)| >= 32: %.1f%%; %zu rectangles of %dx%d%s\n",
-              100.0 * edges / n, rects.size(), rects[0].width, rects[0].height,
-              demo_ball_candidates(in).empty() ? "" : " (rvk_ball_detect's, around the ball candidates)");
+  std::printf(
+      "  min_contrast 10; pixels with |(gx, gy)| >= 32: %.1f%%; %zu rectangles of %dx%d%s\n",
+      100.0 * edges / n, rects.size(), rects[0].width, rects[0].height,
+      demo_ball_candidates(in).empty() ? "" : " (rvk_ball_detect's, around the ball candidates)");
   // The direction wheel: the colour of a full-scale gradient pointing each way.
-  std::vector<LegendEntry> legend = {{true, cns_colour(255, 128), "brighter to the right"},
-                                     {true, cns_colour(128, 255), "down"},
-                                     {true, cns_colour(1, 128), "left"},
-                                     {true, cns_colour(128, 1), "up"},
-                                     {false, {0, 0, 0}, "brightness = edge strength, black = flat"}};
+  std::vector<LegendEntry> legend = {
+      {true, cns_colour(255, 128), "brighter to the right"},
+      {true, cns_colour(128, 255), "down"},
+      {true, cns_colour(1, 128), "left"},
+      {true, cns_colour(128, 1), "up"},
+      {false, {0, 0, 0}, "brightness = edge strength, black = flat"}};
   std::vector<LegendEntry> rois_legend = legend;
   rois_legend.push_back({true, {255, 255, 255}, "rectangle (outline)"});
   if ((st = save_rgb(opt, in, "cns", full, w, h, legend)) != RVK_OK ||
@@ -135,9 +136,9 @@ int run_cns(const DemoInput& in, const DemoOptions& opt) {
 
   print_timing_header();
   const std::vector<rvk_rect> timed = timing_rects(w, h);
-  if ((st = time_per_isa("cns full frame", RVK_KERNEL_CNS, opt.repeat, [&]() {
-         return rvk_cns(gray.data(), w, w, h, nullptr, grad.data(), ds);
-       })) != RVK_OK ||
+  if ((st = time_per_isa(
+           "cns full frame", RVK_KERNEL_CNS, opt.repeat,
+           [&]() { return rvk_cns(gray.data(), w, w, h, nullptr, grad.data(), ds); })) != RVK_OK ||
       (st = time_per_isa("cns 20 ROIs 64x64", RVK_KERNEL_CNS, opt.repeat, [&]() {
          return rvk_cns_rois(gray.data(), w, w, h, nullptr, timed.data(),
                              static_cast<int32_t>(timed.size()), roi.data(), ds);

@@ -56,7 +56,9 @@ int32_t write_png(const std::string& path, const uint8_t* data, int64_t stride, 
 uint8_t clamp255(int v) { return static_cast<uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v)); }
 
 // Floor division by 2^16 of a possibly negative number (no implementation-defined shift).
-int floor_shift16(int64_t a) { return static_cast<int>(a >= 0 ? a / 65536 : -((-a + 65535) / 65536)); }
+int floor_shift16(int64_t a) {
+  return static_cast<int>(a >= 0 ? a / 65536 : -((-a + 65535) / 65536));
+}
 
 }  // namespace
 
@@ -128,7 +130,8 @@ int32_t save_gray(const DemoOptions& opt, const DemoInput& in, const std::string
 int32_t save_rgb(const DemoOptions& opt, const DemoInput& in, const std::string& suffix,
                  const std::vector<uint8_t>& rgb, int32_t width, int32_t height) {
   const std::string path = out_png(opt, in, suffix);
-  const int32_t st = write_png_rgb(path, rgb.data(), 3 * static_cast<int64_t>(width), width, height);
+  const int32_t st =
+      write_png_rgb(path, rgb.data(), 3 * static_cast<int64_t>(width), width, height);
   if (st == RVK_OK) std::printf("  wrote %s\n", path.c_str());
   else std::fprintf(stderr, "rvk-demo: cannot write %s\n", path.c_str());
   return st;
@@ -149,7 +152,8 @@ bool size_from_name(const std::string& path, int32_t* width, int32_t* height) {
   if (dot == std::string::npos || us == std::string::npos) return false;
   int w = 0, h = 0;
   char tail = 0;
-  if (std::sscanf(name.c_str() + us + 1, "%dx%d%c", &w, &h, &tail) != 3 || tail != '.') return false;
+  if (std::sscanf(name.c_str() + us + 1, "%dx%d%c", &w, &h, &tail) != 3 || tail != '.')
+    return false;
   if (w <= 0 || h <= 0) return false;
   *width = w;
   *height = h;
@@ -161,8 +165,8 @@ bool size_from_name(const std::string& path, int32_t* width, int32_t* height) {
 Rgb8 hsv_to_rgb(int hue, int saturation, int value) {
   const int h = ((hue % 256) + 256) % 256;
   const int s = std::clamp(saturation, 0, 255), v = std::clamp(value, 0, 255);
-  const int sector = h * 6 / 256;   // 0 ... 5
-  const int f = (h * 6) % 256;      // position inside the sector, 0 ... 255
+  const int sector = h * 6 / 256;  // 0 ... 5
+  const int f = (h * 6) % 256;     // position inside the sector, 0 ... 255
   const int p = v * (255 - s) / 255;
   const int q = v * (255 * 255 - s * f) / (255 * 255);
   const int t = v * (255 * 255 - s * (255 - f)) / (255 * 255);
@@ -224,10 +228,11 @@ namespace {
 // The 3x5 font: glyph bits row by row from the top, 3 per row, the leftmost in bit 14.
 constexpr char kGlyphChars[] = " %'()+,-./0123456789:<=>?ABCDEFGHIJKLMNOPQRSTUVWXYZ;";
 constexpr uint16_t kGlyphs[] = {
-    0x0000, 0x52a5, 0x2400, 0x1491, 0x4494, 0x05d0, 0x0014, 0x01c0, 0x0002, 0x12a4, 0x7b6f, 0x2c97, 0x62a7,
-    0x628e, 0x5bc9, 0x798e, 0x39ef, 0x7292, 0x7bef, 0x7bce, 0x0410, 0x1511, 0x0e38, 0x4454, 0x6282, 0x2bed,
-    0x6bae, 0x3923, 0x6b6e, 0x79a7, 0x79a4, 0x396b, 0x5bed, 0x7497, 0x126a, 0x5bad, 0x4927, 0x5fed, 0x6b6d,
-    0x2b6a, 0x6ba4, 0x2b73, 0x6bad, 0x388e, 0x7492, 0x5b6f, 0x5b6a, 0x5bfd, 0x5aad, 0x5a92, 0x72a7, 0x0414};
+    0x0000, 0x52a5, 0x2400, 0x1491, 0x4494, 0x05d0, 0x0014, 0x01c0, 0x0002, 0x12a4, 0x7b6f,
+    0x2c97, 0x62a7, 0x628e, 0x5bc9, 0x798e, 0x39ef, 0x7292, 0x7bef, 0x7bce, 0x0410, 0x1511,
+    0x0e38, 0x4454, 0x6282, 0x2bed, 0x6bae, 0x3923, 0x6b6e, 0x79a7, 0x79a4, 0x396b, 0x5bed,
+    0x7497, 0x126a, 0x5bad, 0x4927, 0x5fed, 0x6b6d, 0x2b6a, 0x6ba4, 0x2b73, 0x6bad, 0x388e,
+    0x7492, 0x5b6f, 0x5b6a, 0x5bfd, 0x5aad, 0x5a92, 0x72a7, 0x0414};
 
 uint16_t glyph(char ch) {
   if (ch >= 'a' && ch <= 'z') ch = static_cast<char>(ch - 'a' + 'A');
@@ -282,7 +287,8 @@ std::vector<uint8_t> with_legend(const std::vector<uint8_t>& rgb, int32_t width,
       for (int r = 0; r < 5; ++r)
         for (int c = 0; c < 3; ++c)
           if (g >> (14 - (3 * r + c)) & 1)
-            for (int k = 0; k < 4; ++k) put(tx + 2 * c + (k & 1), y + 2 + 2 * r + (k >> 1), {255, 255, 255});
+            for (int k = 0; k < 4; ++k)
+              put(tx + 2 * c + (k & 1), y + 2 + 2 * r + (k >> 1), {255, 255, 255});
       tx += kAdvance;
     }
     x += entry_width(e);

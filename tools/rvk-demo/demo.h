@@ -35,7 +35,7 @@ struct DemoOptions {
 };
 
 using DemoFn = int (*)(const DemoInput&, const DemoOptions&);  // returns 0 or an rvk status
-using CommandFn = int (*)(int argc, char** argv);               // returns the exit code
+using CommandFn = int (*)(int argc, char** argv);              // returns the exit code
 
 // Static registration (construct one at namespace scope in the demo's own file).
 struct DemoRegistrar {

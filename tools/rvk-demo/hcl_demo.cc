@@ -32,8 +32,8 @@ Rgb8 hcl_class_colour(uint8_t id) {
       {0, 160, 0},      // RVK_HCL_CLASS_FIELD (the split demo's field green)
       {255, 128, 0},    // RVK_HCL_CLASS_ORANGE
       {255, 255, 0},    // RVK_HCL_CLASS_YELLOW
-      {255, 0, 0},   {0, 0, 255},   {0, 255, 255},  {255, 0, 255},  {128, 0, 255},
-      {0, 128, 255}, {128, 64, 0},  {255, 128, 192}, {0, 255, 128}, {128, 128, 0},
+      {255, 0, 0},     {0, 0, 255},  {0, 255, 255},   {255, 0, 255}, {128, 0, 255},
+      {0, 128, 255},   {128, 64, 0}, {255, 128, 192}, {0, 255, 128}, {128, 128, 0},
   };
   return id < 16 ? palette[id] : palette[0];
 }
@@ -66,14 +66,16 @@ int run_hcl(const DemoInput& in, const DemoOptions& opt) {
     return st;
 
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  std::printf("  default classes, 8/8/8 table (16 MiB) built in %.1f ms (%s, %u threads)\n", build_ms,
-              rvk_isa_name(rvk_selected_isa(RVK_KERNEL_HCL_BUILD)), std::min(cores, 64u));
+  std::printf("  default classes, 8/8/8 table (16 MiB) built in %.1f ms (%s, %u threads)\n",
+              build_ms, rvk_isa_name(rvk_selected_isa(RVK_KERNEL_HCL_BUILD)), std::min(cores, 64u));
   size_t count[16] = {};
   for (uint8_t c : cls) ++count[c & 15];
-  std::printf("  classes: WHITE %.1f%%  BLACK %.1f%%  FIELD %.1f%%  ORANGE %.1f%%  YELLOW %.1f%%  none %.1f%%\n",
-              100.0 * count[RVK_HCL_CLASS_WHITE] / n, 100.0 * count[RVK_HCL_CLASS_BLACK] / n,
-              100.0 * count[RVK_HCL_CLASS_FIELD] / n, 100.0 * count[RVK_HCL_CLASS_ORANGE] / n,
-              100.0 * count[RVK_HCL_CLASS_YELLOW] / n, 100.0 * count[0] / n);
+  std::printf(
+      "  classes: WHITE %.1f%%  BLACK %.1f%%  FIELD %.1f%%  ORANGE %.1f%%  YELLOW %.1f%%  none "
+      "%.1f%%\n",
+      100.0 * count[RVK_HCL_CLASS_WHITE] / n, 100.0 * count[RVK_HCL_CLASS_BLACK] / n,
+      100.0 * count[RVK_HCL_CLASS_FIELD] / n, 100.0 * count[RVK_HCL_CLASS_ORANGE] / n,
+      100.0 * count[RVK_HCL_CLASS_YELLOW] / n, 100.0 * count[0] / n);
 
   std::vector<uint8_t> hue_rgb(3 * n);
   for (size_t i = 0; i < n; ++i) {
@@ -83,27 +85,32 @@ int run_hcl(const DemoInput& in, const DemoOptions& opt) {
     hue_rgb[3 * i + 2] = c.b;
   }
   const std::vector<LegendEntry> class_legend = {
-      {true, hcl_class_colour(RVK_HCL_CLASS_FIELD), "field"},   {true, hcl_class_colour(RVK_HCL_CLASS_WHITE), "white"},
-      {true, hcl_class_colour(RVK_HCL_CLASS_BLACK), "black"},   {true, hcl_class_colour(RVK_HCL_CLASS_ORANGE), "orange"},
-      {true, hcl_class_colour(RVK_HCL_CLASS_YELLOW), "yellow"}, {true, hcl_class_colour(0), "none"}};
-  if ((st = save_rgb(opt, in, "hcl_class", colourise(cls, w, h, hcl_class_colour), w, h, class_legend)) != RVK_OK ||
-      (st = save_rgb(opt, in, "hcl_h", hue_rgb, w, h, hue_legend("hcl hue h (of rgb): field is green; dark = low c"))) !=
-          RVK_OK ||
+      {true, hcl_class_colour(RVK_HCL_CLASS_FIELD), "field"},
+      {true, hcl_class_colour(RVK_HCL_CLASS_WHITE), "white"},
+      {true, hcl_class_colour(RVK_HCL_CLASS_BLACK), "black"},
+      {true, hcl_class_colour(RVK_HCL_CLASS_ORANGE), "orange"},
+      {true, hcl_class_colour(RVK_HCL_CLASS_YELLOW), "yellow"},
+      {true, hcl_class_colour(0), "none"}};
+  if ((st = save_rgb(opt, in, "hcl_class", colourise(cls, w, h, hcl_class_colour), w, h,
+                     class_legend)) != RVK_OK ||
+      (st = save_rgb(opt, in, "hcl_h", hue_rgb, w, h,
+                     hue_legend("hcl hue h (of rgb): field is green; dark = low c"))) != RVK_OK ||
       (st = save_gray(opt, in, "hcl_c", chroma, w, h)) != RVK_OK ||
       (st = save_gray(opt, in, "hcl_l", light, w, h)) != RVK_OK)
     return st;
 
   // A build is the work of ~16M colours: at most 5 timed repetitions per ISA.
   print_timing_header();
-  if ((st = time_per_isa("hcl build 8/8/8 (all cores)", RVK_KERNEL_HCL_BUILD, std::min(opt.repeat, 5),
+  if ((st = time_per_isa(
+           "hcl build 8/8/8 (all cores)", RVK_KERNEL_HCL_BUILD, std::min(opt.repeat, 5),
+           [&]() {
+             return rvk_hcl_table_build(&cs, kBits, kBits, kBits, 0, table.data(), table_bytes);
+           })) != RVK_OK ||
+      (st = time_per_isa("hcl apply 8/8/8", RVK_KERNEL_HCL_APPLY, opt.repeat,
                          [&]() {
-                           return rvk_hcl_table_build(&cs, kBits, kBits, kBits, 0, table.data(),
-                                                      table_bytes);
+                           return rvk_hcl_apply(src, ss, w, h, RVK_FORMAT_YUYV, table.data(),
+                                                table_bytes, kBits, kBits, kBits, cls.data(), w);
                          })) != RVK_OK ||
-      (st = time_per_isa("hcl apply 8/8/8", RVK_KERNEL_HCL_APPLY, opt.repeat, [&]() {
-         return rvk_hcl_apply(src, ss, w, h, RVK_FORMAT_YUYV, table.data(), table_bytes, kBits,
-                              kBits, kBits, cls.data(), w);
-       })) != RVK_OK ||
       (st = time_per_isa("hcl planes h+c+l", RVK_KERNEL_HCL_PLANES, opt.repeat, [&]() {
          return rvk_hcl_planes(src, ss, w, h, RVK_FORMAT_YUYV, hue.data(), w, chroma.data(), w,
                                light.data(), w);

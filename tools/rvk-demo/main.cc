@@ -35,7 +35,8 @@ void print_usage(FILE* f) {
 std::string isa_list(uint32_t mask) {
   std::string s;
   for (int32_t isa : {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON})
-    if (mask & static_cast<uint32_t>(isa)) s += std::string(s.empty() ? "" : " ") + rvk_isa_name(isa);
+    if (mask & static_cast<uint32_t>(isa))
+      s += std::string(s.empty() ? "" : " ") + rvk_isa_name(isa);
   return s.empty() ? "none" : s;
 }
 
@@ -87,9 +88,11 @@ int main(int argc, char** argv) {
     } else if (!a.empty() && a[0] != '-' && positional == 0) {
       frame_path = a;
       ++positional;
-    } else if (!a.empty() && a[0] != '-' && positional == 1 && parse_int(a.c_str(), 1, 1 << 30, &width)) {
+    } else if (!a.empty() && a[0] != '-' && positional == 1 &&
+               parse_int(a.c_str(), 1, 1 << 30, &width)) {
       ++positional;
-    } else if (!a.empty() && a[0] != '-' && positional == 2 && parse_int(a.c_str(), 1, 1 << 30, &height)) {
+    } else if (!a.empty() && a[0] != '-' && positional == 2 &&
+               parse_int(a.c_str(), 1, 1 << 30, &height)) {
       ++positional;
     } else {
       std::fprintf(stderr, "rvk-demo: bad argument '%s'\n\n", a.c_str());
@@ -119,7 +122,8 @@ int main(int argc, char** argv) {
     }
     int32_t w = static_cast<int32_t>(width), h = static_cast<int32_t>(height);
     if (positional < 3 && !size_from_name(frame_path, &w, &h)) {
-      std::fprintf(stderr, "rvk-demo: %s: no _WxH in the name; give WIDTH HEIGHT\n", frame_path.c_str());
+      std::fprintf(stderr, "rvk-demo: %s: no _WxH in the name; give WIDTH HEIGHT\n",
+                   frame_path.c_str());
       return kUsageError;
     }
     in.width = w;
@@ -138,7 +142,8 @@ int main(int argc, char** argv) {
               rvk_isa_name(rvk_get_isa()));
   std::printf("frame: %s (%dx%d)%s\n", in.name.c_str(), in.width, in.height,
               frame_path.empty() ? ", built-in synthetic frame" : "");
-  if (const int32_t st = make_dirs(opt.out_dir); st != RVK_OK) return fail(st, "cannot create " + opt.out_dir);
+  if (const int32_t st = make_dirs(opt.out_dir); st != RVK_OK)
+    return fail(st, "cannot create " + opt.out_dir);
 
   for (const DemoEntry& d : demos()) {
     std::printf("\n[%s]\n", d.name.c_str());

@@ -15,8 +15,9 @@ int render_demo_frame(int argc, char** argv) {
     const std::string a = argv[i];
     char tail = 0;
     if (a == "--help" || a == "-h") {
-      std::printf("usage: rvk-demo render-demo-frame [--size WxH] OUT.yuyv\n"
-                  "Writes rvk_render_demo_frame's picture (default 640x480) as raw YUYV.\n");
+      std::printf(
+          "usage: rvk-demo render-demo-frame [--size WxH] OUT.yuyv\n"
+          "Writes rvk_render_demo_frame's picture (default 640x480) as raw YUYV.\n");
       return 0;
     } else if (a == "--size" && i + 1 < argc &&
                std::sscanf(argv[i + 1], "%dx%d%c", &w, &h, &tail) == 2) {
@@ -24,7 +25,8 @@ int render_demo_frame(int argc, char** argv) {
     } else if (out.empty() && !a.empty() && a[0] != '-') {
       out = a;
     } else {
-      std::fprintf(stderr, "rvk-demo render-demo-frame: bad argument '%s' (see --help)\n", a.c_str());
+      std::fprintf(stderr, "rvk-demo render-demo-frame: bad argument '%s' (see --help)\n",
+                   a.c_str());
       return 2;
     }
   }
@@ -46,14 +48,16 @@ int render_demo_frame(int argc, char** argv) {
   const bool ok = f && std::fwrite(frame.data(), 1, frame.size(), f) == frame.size();
   if (f && std::fclose(f) != 0) return 1;
   if (!ok) {
-    std::fprintf(stderr, "rvk-demo render-demo-frame: %s: %s\n", out.c_str(), rvk_status_string(RVK_ERR_IO));
+    std::fprintf(stderr, "rvk-demo render-demo-frame: %s: %s\n", out.c_str(),
+                 rvk_status_string(RVK_ERR_IO));
     return 1;
   }
   std::printf("wrote %s (%dx%d YUYV, %zu bytes)\n", out.c_str(), w, h, frame.size());
   return 0;
 }
 
-rvk_demo::CommandRegistrar render_cmd("render-demo-frame", "write the built-in synthetic frame as .yuyv",
+rvk_demo::CommandRegistrar render_cmd("render-demo-frame",
+                                      "write the built-in synthetic frame as .yuyv",
                                       render_demo_frame);
 
 }  // namespace

@@ -14,7 +14,8 @@ using namespace rvk_demo;
 
 // The split's hue is the angle of (U, V), not an RGB (HSL) hue: the field lies at 197 ... 302
 // degrees there and is drawn blue.
-constexpr const char* kSplitHueText = "hue = angle of (u, v) from +u, not hsl: field is blue; dark = unsaturated";
+constexpr const char* kSplitHueText =
+    "hue = angle of (u, v) from +u, not hsl: field is blue; dark = unsaturated";
 
 int run_split(const DemoInput& in, const DemoOptions& opt) {
   const int32_t w = in.width, h = in.height;
@@ -29,9 +30,10 @@ int run_split(const DemoInput& in, const DemoOptions& opt) {
 
   size_t count[4] = {0, 0, 0, 0};
   for (uint8_t c : cls) ++count[c & 3];
-  std::printf("  default parameters; classes: FIELD %.1f%%  WHITE %.1f%%  BLACK %.1f%%  NONE %.1f%%\n",
-              100.0 * count[RVK_CLASS_FIELD] / n, 100.0 * count[RVK_CLASS_WHITE] / n,
-              100.0 * count[RVK_CLASS_BLACK] / n, 100.0 * count[RVK_CLASS_NONE] / n);
+  std::printf(
+      "  default parameters; classes: FIELD %.1f%%  WHITE %.1f%%  BLACK %.1f%%  NONE %.1f%%\n",
+      100.0 * count[RVK_CLASS_FIELD] / n, 100.0 * count[RVK_CLASS_WHITE] / n,
+      100.0 * count[RVK_CLASS_BLACK] / n, 100.0 * count[RVK_CLASS_NONE] / n);
 
   // Hue as a rainbow whose brightness is the saturation (x2, clamped): uncoloured pixels, whose
   // hue means little, stay dark.
@@ -44,7 +46,8 @@ int run_split(const DemoInput& in, const DemoOptions& opt) {
   }
   if ((st = save_rgb(opt, in, "input", yuyv_to_rgb(src, w, h), w, h)) != RVK_OK ||
       (st = save_gray(opt, in, "gray", gray, w, h)) != RVK_OK ||
-      (st = save_rgb(opt, in, "class", colourise(cls, w, h, class_colour), w, h, class_legend())) != RVK_OK ||
+      (st = save_rgb(opt, in, "class", colourise(cls, w, h, class_colour), w, h, class_legend())) !=
+          RVK_OK ||
       (st = save_gray(opt, in, "saturation", sat, w, h)) != RVK_OK ||
       (st = save_rgb(opt, in, "hue", hue_rgb, w, h, hue_legend(kSplitHueText))) != RVK_OK)
     return st;
@@ -52,16 +55,17 @@ int run_split(const DemoInput& in, const DemoOptions& opt) {
   print_timing_header();
   auto split = [&](bool with_cls, bool with_sat_hue) {
     return [=, &gray, &cls, &sat, &hue]() {
-      return rvk_yuv422_split(src, ss, w, h, RVK_FORMAT_YUYV, nullptr, gray.data(), w,
-                              with_cls ? cls.data() : nullptr, w,
-                              with_sat_hue ? sat.data() : nullptr, w,
-                              with_sat_hue ? hue.data() : nullptr, w);
+      return rvk_yuv422_split(
+          src, ss, w, h, RVK_FORMAT_YUYV, nullptr, gray.data(), w, with_cls ? cls.data() : nullptr,
+          w, with_sat_hue ? sat.data() : nullptr, w, with_sat_hue ? hue.data() : nullptr, w);
     };
   };
-  if ((st = time_per_isa("split gray", RVK_KERNEL_SPLIT, opt.repeat, split(false, false))) != RVK_OK ||
-      (st = time_per_isa("split gray+class", RVK_KERNEL_SPLIT, opt.repeat, split(true, false))) != RVK_OK ||
-      (st = time_per_isa("split gray+class+sat+hue", RVK_KERNEL_SPLIT, opt.repeat, split(true, true))) !=
-          RVK_OK)
+  if ((st = time_per_isa("split gray", RVK_KERNEL_SPLIT, opt.repeat, split(false, false))) !=
+          RVK_OK ||
+      (st = time_per_isa("split gray+class", RVK_KERNEL_SPLIT, opt.repeat, split(true, false))) !=
+          RVK_OK ||
+      (st = time_per_isa("split gray+class+sat+hue", RVK_KERNEL_SPLIT, opt.repeat,
+                         split(true, true))) != RVK_OK)
     return st;
   return RVK_OK;
 }
