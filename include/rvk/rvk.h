@@ -75,12 +75,11 @@ extern "C" {
  * ============================================================================================ */
 
 #define RVK_OK 0
-#define RVK_ERR_NULL_POINTER (-1)     /* a required pointer is NULL */
-#define RVK_ERR_BAD_SIZE (-2)         /* width or height <= 0, or a count out of range */
-#define RVK_ERR_STRIDE_TOO_SMALL (-3) /* stride < width * bytes per pixel (or negative) */
-#define RVK_ERR_ODD_WIDTH (-4)        /* width must be even (4:2:2 input) */
-#define RVK_ERR_SIZE_OVERFLOW \
-  (-5) /* (height-1)*stride + width*bpp does not fit the user address space */
+#define RVK_ERR_NULL_POINTER (-1)      /* a required pointer is NULL */
+#define RVK_ERR_BAD_SIZE (-2)          /* width or height <= 0, or a count out of range */
+#define RVK_ERR_STRIDE_TOO_SMALL (-3)  /* stride < width * bytes per pixel (or negative) */
+#define RVK_ERR_ODD_WIDTH (-4)         /* width must be even (4:2:2 input) */
+#define RVK_ERR_SIZE_OVERFLOW (-5)     /* (height-1)*stride + width*bpp beyond the address space */
 #define RVK_ERR_BAD_PARAM (-6)         /* a parameter is out of its documented range */
 #define RVK_ERR_BAD_STRUCT_SIZE (-7)   /* struct_size is not one this library accepts */
 #define RVK_ERR_CORRUPT_DATA (-8)      /* serialized data fails its checksum or is malformed */
