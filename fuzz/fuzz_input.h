@@ -44,9 +44,10 @@ class Input {
   // One of the ISA restrictions (every ISA, supported here or not: an unsupported one is
   // refused and leaves the restriction at AUTO).
   void pick_isa() {
-    static const int32_t kIsas[5] = {0, 1, 2, 4, 8};  // AUTO, PORTABLE, SSSE3, AVX2, NEON
+    // AUTO, PORTABLE, SSSE3, AVX2, NEON, AVX-512
+    static const int32_t kIsas[6] = {0, 1, 2, 4, 8, 16};
     rvk_set_isa(0);
-    rvk_set_isa(kIsas[take<uint8_t>() % 5]);
+    rvk_set_isa(kIsas[take<uint8_t>() % 6]);
   }
   void fill(uint8_t* dst, size_t bytes) {
     for (size_t i = 0; i < bytes; ++i)
