@@ -37,10 +37,10 @@ int main(int argc, char** argv) {
   std::thread toggler([&] {
     while (!go.load()) {
     }
-    const int32_t isas[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON,
-                            RVK_ISA_AUTO};
+    const int32_t isas[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2,
+                            RVK_ISA_AVX512,   RVK_ISA_NEON,  RVK_ISA_AUTO};
     for (unsigned i = 0; !done.load(); ++i) {
-      rvk_set_isa(isas[i % 5]);  // unsupported ones fail harmlessly
+      rvk_set_isa(isas[i % 6]);  // unsupported ones fail harmlessly
       (void)rvk_selected_isa(RVK_KERNEL_SPLIT);
       std::this_thread::yield();
     }

@@ -323,7 +323,8 @@ std::vector<LegendEntry> hue_legend(const std::string& what) {
 // ---- timing ------------------------------------------------------------------------------
 
 namespace {
-constexpr int32_t kIsaOrder[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON};
+constexpr int32_t kIsaOrder[] = {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_AVX512,
+                                 RVK_ISA_NEON};
 }
 
 std::vector<int32_t> kernel_isas(int32_t kernel) {

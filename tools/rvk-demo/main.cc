@@ -24,7 +24,7 @@ void print_usage(FILE* f) {
                "name unless WIDTH HEIGHT are given) or, without FRAME, on rvk's built-in\n"
                "synthetic 640x480 frame. Writes PNGs to DIR (default ./rvk-demo-out) and\n"
                "times each kernel N times per supported ISA (default 20).\n"
-               "RVK_ISA=portable|ssse3|avx2 restricts the library as usual.\n\n");
+               "RVK_ISA=portable|ssse3|avx2|avx512|neon restricts the library as usual.\n\n");
   std::fprintf(f, "demos (in order):");
   for (const DemoEntry& d : demos()) std::fprintf(f, " %s", d.name.c_str());
   std::fprintf(f, "\ncommands:\n");
@@ -34,7 +34,7 @@ void print_usage(FILE* f) {
 
 std::string isa_list(uint32_t mask) {
   std::string s;
-  for (int32_t isa : {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_NEON})
+  for (int32_t isa : {RVK_ISA_PORTABLE, RVK_ISA_SSSE3, RVK_ISA_AVX2, RVK_ISA_AVX512, RVK_ISA_NEON})
     if (mask & static_cast<uint32_t>(isa))
       s += std::string(s.empty() ? "" : " ") + rvk_isa_name(isa);
   return s.empty() ? "none" : s;
