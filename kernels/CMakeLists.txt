@@ -26,9 +26,11 @@ if(RVK_HAVE_AVX2)
 endif()
 if(RVK_HAVE_AVX512)
   list(APPEND RVK_SOURCES ${RVK_AVX512_SOURCES})
-  # AVX-512 F/BW/VL only (no VBMI, no IFMA, ...: none behind its own CPUID check yet) and no FMA.
+  # AVX-512 F/BW/VL only (no VBMI, no IFMA, ...: none behind its own CPUID check yet) and no FMA
+  # contraction (-ffp-contract=off, library-wide). GCC also gets -mno-fma; clang cannot: there
+  # AVX-512F depends on FMA, and -mno-fma after -mavx512f turns AVX-512 off again.
   set_source_files_properties(${RVK_AVX512_SOURCES} PROPERTIES COMPILE_OPTIONS
-    "-mavx512f;-mavx512bw;-mavx512vl;-mno-fma")
+    "-mavx512f;-mavx512bw;-mavx512vl;$<$<CXX_COMPILER_ID:GNU>:-mno-fma>")
   list(APPEND RVK_ISA_DEFINES RVK_HAVE_AVX512=1)
 endif()
 if(RVK_HAVE_NEON)
