@@ -2,13 +2,6 @@
 // over this ISA's primitives (kernels/avx512/simd.h, section cns); 32 pixels per block
 // (F/BW/VL only), the J = 11 g scheme with opmasks. kernels/common/cns.h explains why the
 // result equals the portable one bit for bit.
-// GCC 12's avx512fintrin.h builds the pass-through of its unmasked intrinsics from
-// _mm512_undefined_*() (`__m512i __Y = __Y;`), which -Wuninitialized / -Wmaybe-uninitialized
-// report at every inlined use (a false positive of the header, not of this code).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 
 #include "kernels/common/cns.h"
 

@@ -5,6 +5,15 @@
 #ifndef RVK_KERNELS_AVX512_SIMD_H
 #define RVK_KERNELS_AVX512_SIMD_H
 
+// GCC 12's AVX-512 intrinsics (_mm512_shuffle_i64x2, _mm512_unpacklo_epi64, ...) build their
+// unmasked forms on _mm512_undefined_*(), a self-initialised variable, and -Wuninitialized /
+// -Wmaybe-uninitialized then warn at every inlined use (GCC bug 105593, fixed in GCC 13): a false
+// positive of the header. Off here, once, for every file of this folder (all include this one).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <immintrin.h>
 
 #include <cstdint>

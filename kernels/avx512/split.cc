@@ -5,12 +5,6 @@
 // arguments are those of kernels/ssse3/split.cc (see its top comment), with 512-bit vectors:
 // the table lookup is one 16-lane vpgatherdd per 16 pairs, rcp_nr starts from vrcp14ps (a
 // tighter bound than the proof needs), byte masks are opmasks.
-// GCC 12's AVX-512 intrinsics (_mm512_shuffle_i64x2, _mm512_unpacklo_epi64, ...) pass
-// _mm512_undefined_epi32 (), a self-initialised variable, and -Wmaybe-uninitialized then warns
-// at every inlined use (GCC bug 105593, fixed in GCC 13): a false positive, off for this file.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 
 #include "kernels/common/split_kernel.h"
 #include "kernels/avx512/simd.h"
